@@ -1,0 +1,53 @@
+"""fkref: a from-scratch reference forward kinematics for cross-checking robot engines.
+
+    import fkref
+    robot = fkref.load_urdf("robot.urdf")
+    poses = robot.fk({"shoulder_pan_joint": 0.3})
+    poses["tool0"]          # (4, 4) float64, in the root link's frame
+"""
+
+from .config import CONTINUOUS_RANGE, UNBOUNDED_TRANSLATION, Configuration, Coordinate
+from .constraints import JointResidual
+from .errors import (
+    ConfigurationError,
+    FkrefError,
+    UnknownNameError,
+    URDFError,
+    URDFStructureError,
+    URDFSyntaxError,
+)
+from .frames import LinkPoses
+from .metrics import position_error, rotation_error
+from .model import Joint, JointType, Limits, Link, Mimic, Origin
+from .robot import DEFAULT_FLOATING_BASE, Robot
+from .urdf import load_urdf, parse_urdf
+
+__version__ = "0.1.0"
+
+__all__ = [
+    "CONTINUOUS_RANGE",
+    "UNBOUNDED_TRANSLATION",
+    "DEFAULT_FLOATING_BASE",
+    "Configuration",
+    "Coordinate",
+    "ConfigurationError",
+    "FkrefError",
+    "Joint",
+    "JointResidual",
+    "JointType",
+    "Limits",
+    "Link",
+    "LinkPoses",
+    "Mimic",
+    "Origin",
+    "Robot",
+    "UnknownNameError",
+    "URDFError",
+    "URDFStructureError",
+    "URDFSyntaxError",
+    "load_urdf",
+    "parse_urdf",
+    "position_error",
+    "rotation_error",
+    "__version__",
+]

@@ -1,0 +1,125 @@
+"""From maximal coordinates (every link's pose) back to generalized coordinates.
+
+Maximal coordinates can hold dislocated, infeasible poses; generalized ones cannot.
+For each joint, ``T_joint_child = T_parent_joint^-1 @ T_world_parent^-1 @ T_world_child``
+should be a motion ``M(q)`` of the joint. We project it onto the joint's coordinates
+(the angle about the axis, the displacement along it, ...), rebuild the child's pose
+from that projection, and measure what the projection could not explain: the joint
+point must coincide in parent and child (``x_p + R_p p_p = x_c + R_c p_c``) and the
+relative rotation must be about the joint axis. A mimic joint's projection is the value
+its master implies, so breaking a mimic relation shows as a residual too.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from dataclasses import dataclass
+from typing import TYPE_CHECKING
+
+import numpy as np
+from numpy.typing import ArrayLike
+
+from .errors import ConfigurationError
+from .fk import joint_transform
+from .metrics import position_error, rotation_error
+from .model import Joint, JointType
+from .spatial import angle_about_axis, invert_transform, make_transform, matrix_to_quat_wxyz, plane_basis
+
+if TYPE_CHECKING:
+    from .robot import Robot
+
+__all__ = ["JointResidual", "generalized_from_maximal", "constraint_residuals"]
+
+
+@dataclass(frozen=True)
+class JointResidual:
+    """A joint's constraint violation per pose: ``position`` [m], ``rotation`` [rad]."""
+
+    position: np.ndarray
+    rotation: np.ndarray
+
+
+def _stacked(robot: "Robot", poses: Mapping[str, ArrayLike]) -> dict[str, np.ndarray]:
+    missing = [name for name in robot.link_names if name not in poses]
+    if missing:
+        raise ConfigurationError(f"{robot.source}: poses lack links {missing[:6]!r} (every link's pose is needed)")
+    out = {}
+    for name in robot.link_names:
+        T = np.asarray(poses[name], dtype=np.float64)
+        if T.shape[-2:] != (4, 4) or T.ndim not in (2, 3):
+            raise ConfigurationError(f"{robot.source}: pose of link {name!r} has shape {T.shape}, expected (4, 4) or (B, 4, 4)")
+        out[name] = T.reshape((-1, 4, 4))
+    return out
+
+
+def _motion(joint: Joint, T: dict[str, np.ndarray]) -> np.ndarray:
+    """``T_joint_child``, which is ``M(q)`` when the poses satisfy the joint."""
+    return invert_transform(joint.origin.matrix) @ invert_transform(T[joint.parent]) @ T[joint.child]
+
+
+def _project(joint: Joint, M: np.ndarray) -> np.ndarray:
+    """The joint coordinates ``(B, nq)`` best explaining the motion ``M`` ``(B, 4, 4)``."""
+    axis = np.array(joint.axis)
+    R, p = M[:, :3, :3], M[:, :3, 3]
+    kind = joint.type
+    if kind in (JointType.REVOLUTE, JointType.CONTINUOUS):
+        return angle_about_axis(R, axis)[:, None]
+    if kind is JointType.PRISMATIC:
+        return (p @ axis)[:, None]
+    if kind is JointType.PLANAR:
+        e1, e2 = plane_basis(axis)
+        return np.column_stack([p @ e1, p @ e2, angle_about_axis(R, axis)])
+    if kind is JointType.FLOATING:
+        return np.concatenate([p, matrix_to_quat_wxyz(R)], axis=-1)
+    return np.zeros((M.shape[0], 0))
+
+
+def _projected_values(robot: "Robot", T: dict[str, np.ndarray]) -> dict[str, np.ndarray]:
+    values = {}
+    for joint in robot.joints:
+        if joint.mimic is None:
+            values[joint.name] = _project(joint, _motion(joint, T))
+    for name, m in robot.mimics.items():
+        values[name] = m.multiplier * values[m.master] + m.offset
+    return values
+
+
+def _unbatch(robot: "Robot", poses: Mapping[str, ArrayLike], value: np.ndarray) -> np.ndarray:
+    return value[0] if np.asarray(poses[robot.link_names[0]]).ndim == 2 else value
+
+
+def generalized_from_maximal(robot: "Robot", poses: Mapping[str, ArrayLike]) -> dict[str, np.ndarray]:
+    """The canonical configuration whose FK best matches ``poses`` (exactly, if feasible).
+
+    Without a floating base, only relative poses matter (the root need not be at the
+    identity). Angles come back in (-pi, pi], so a continuous joint is recovered modulo
+    2 pi; the poses round-trip exactly all the same.
+    """
+    T = _stacked(robot, poses)
+    values = _projected_values(robot, T)
+    q: dict[str, np.ndarray] = {}
+    for name in robot.joint_names:
+        if name == robot.floating_base:
+            T_root = T[robot.root_link]
+            value = np.concatenate([T_root[:, :3, 3], matrix_to_quat_wxyz(T_root[:, :3, :3])], axis=-1)
+        else:
+            value = values[name]
+        if value.shape[-1] == 1:
+            value = value[:, 0]
+        q[name] = _unbatch(robot, poses, value)
+    return q
+
+
+def constraint_residuals(robot: "Robot", poses: Mapping[str, ArrayLike]) -> dict[str, JointResidual]:
+    """Per joint: how far ``poses`` violate it, zero (to rounding) for any FK output."""
+    T = _stacked(robot, poses)
+    values = _projected_values(robot, T)
+    out = {}
+    for joint in robot.joints:
+        R_j, p_j = joint_transform(joint, values.get(joint.name, np.zeros((T[joint.child].shape[0], 0))))
+        T_expected = T[joint.parent] @ make_transform(R_j, p_j)
+        out[joint.name] = JointResidual(
+            position=_unbatch(robot, poses, position_error(T_expected, T[joint.child])),
+            rotation=_unbatch(robot, poses, rotation_error(T_expected, T[joint.child])),
+        )
+    return out

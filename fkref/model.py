@@ -1,0 +1,110 @@
+"""The kinematic model's parts: links, joints, limits, mimic relations (all immutable).
+
+A joint joins a parent link and a child link. ``origin`` places the joint frame in the
+parent's frame (``T_parent_joint``); the child's frame is the joint frame moved by the
+joint's motion: ``T_parent_child = T_parent_joint @ M(q)``.
+"""
+
+from __future__ import annotations
+
+import enum
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from .spatial import make_transform, rpy_to_matrix
+
+__all__ = ["JointType", "Limits", "Mimic", "Joint", "Link", "Origin"]
+
+
+class JointType(str, enum.Enum):
+    """URDF joint types. ``nq`` is the size of the joint's canonical coordinates."""
+
+    REVOLUTE = "revolute"
+    CONTINUOUS = "continuous"
+    PRISMATIC = "prismatic"
+    FIXED = "fixed"
+    FLOATING = "floating"
+    PLANAR = "planar"
+
+    @property
+    def nq(self) -> int:
+        return _NQ[self]
+
+    @property
+    def has_axis(self) -> bool:
+        """Whether the URDF ``<axis>`` element means something for this type."""
+        return self not in (JointType.FIXED, JointType.FLOATING)
+
+
+_NQ = {
+    JointType.REVOLUTE: 1,
+    JointType.CONTINUOUS: 1,
+    JointType.PRISMATIC: 1,
+    JointType.FIXED: 0,
+    JointType.FLOATING: 7,  # x, y, z [m], qw, qx, qy, qz
+    JointType.PLANAR: 3,  # x, y [m] in the plane normal to the axis, theta [rad] about it
+}
+
+
+@dataclass(frozen=True)
+class Origin:
+    """A pose given as URDF writes it: ``xyz`` [m] and fixed-axis ``rpy`` [rad]."""
+
+    xyz: tuple[float, float, float] = (0.0, 0.0, 0.0)
+    rpy: tuple[float, float, float] = (0.0, 0.0, 0.0)
+
+    @property
+    def matrix(self) -> np.ndarray:
+        """The (4, 4) transform, e.g. ``T_parent_joint`` for a joint origin."""
+        return make_transform(rpy_to_matrix(np.array(self.rpy)), np.array(self.xyz))
+
+
+@dataclass(frozen=True)
+class Limits:
+    """Joint limits as written in ``<limit>``: lower/upper in [rad] or [m].
+
+    ``None`` means unbounded (continuous, floating and planar joints have no limits).
+    """
+
+    lower: float | None = None
+    upper: float | None = None
+    effort: float | None = None
+    velocity: float | None = None
+
+
+@dataclass(frozen=True)
+class Mimic:
+    """``value = multiplier * value(joint) + offset``, as URDF's ``<mimic>``."""
+
+    joint: str
+    multiplier: float = 1.0
+    offset: float = 0.0
+
+
+@dataclass(frozen=True)
+class Joint:
+    """One URDF joint. ``axis`` is already unit length (parsers normalize it)."""
+
+    name: str
+    type: JointType
+    parent: str
+    child: str
+    origin: Origin = field(default_factory=Origin)
+    axis: tuple[float, float, float] = (1.0, 0.0, 0.0)
+    limits: Limits = field(default_factory=Limits)
+    mimic: Mimic | None = None
+
+    @property
+    def nq(self) -> int:
+        """Number of canonical coordinates; a mimic joint has none of its own."""
+        return 0 if self.mimic is not None else self.type.nq
+
+
+@dataclass(frozen=True)
+class Link:
+    """One URDF link; only what kinematics needs: the centre of mass (from ``<inertial>``)."""
+
+    name: str
+    inertial_origin: Origin | None = None
+    mass: float | None = None

@@ -1,0 +1,191 @@
+"""`Robot`: an immutable tree of links and joints, and the kinematics on it."""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from typing import TYPE_CHECKING
+
+import numpy as np
+from numpy.typing import ArrayLike
+
+from . import config as _config
+from .config import Configuration, Coordinate
+from .errors import URDFStructureError, UnknownNameError, format_choices
+from .fk import forward_kinematics, joint_motion
+from .frames import LinkPoses
+from .model import Joint, JointType, Limits, Link
+from .spatial import make_transform
+from .tree import MimicSource, build_tree, resolve_mimics
+
+if TYPE_CHECKING:
+    from .constraints import JointResidual
+
+__all__ = ["Robot", "DEFAULT_FLOATING_BASE"]
+
+DEFAULT_FLOATING_BASE = "root_joint"  # Pinocchio's name for its free-flyer root joint
+
+
+class Robot:
+    """A kinematic tree. Build it with `fkref.load_urdf` / `fkref.parse_urdf`.
+
+    Attributes:
+        name: the ``<robot name>``.
+        source: where it came from (a file path, or ``"<string>"``), for messages.
+        links, joints: as parsed, in document order.
+        root_link: the link whose frame FK poses are expressed in (without floating base).
+        floating_base: the name of the free joint attaching the root to the world, or None.
+        link_names: every link, canonical order (depth-first from the root).
+        joint_names: the independent joints (not fixed, not mimic), canonical order;
+            the floating base first when there is one.
+    """
+
+    def __init__(
+        self,
+        name: str,
+        links: tuple[Link, ...],
+        joints: tuple[Joint, ...],
+        *,
+        source: str = "<string>",
+        root: str | None = None,
+        floating_base: str | None = None,
+    ) -> None:
+        self.name = name
+        self.source = source
+        self.links = tuple(links)
+        self.joints = tuple(joints)
+        self._tree = build_tree(self.links, self.joints, source, root)
+        self.mimics: Mapping[str, MimicSource] = resolve_mimics(self.joints, source)
+        self.root_link = self._tree.root
+        self.floating_base = floating_base
+        if floating_base is not None and floating_base in {j.name for j in self.joints}:
+            raise URDFStructureError(f"{source}: floating base joint name {floating_base!r} is already a joint's name")
+        coords = [Coordinate(floating_base, JointType.FLOATING, Limits())] if floating_base else []
+        coords += [
+            Coordinate(e.joint.name, e.joint.type, e.joint.limits)
+            for e in self._tree.edges
+            if e.joint.nq > 0
+        ]
+        self._coords = tuple(coords)
+        self.joint_names: tuple[str, ...] = tuple(c.name for c in coords)
+        self.link_names: tuple[str, ...] = self._tree.link_order
+        self._joints_by_name = {j.name: j for j in self.joints}
+        self._links_by_name = {link.name: link for link in self.links}
+
+    def __repr__(self) -> str:
+        base = f", floating_base={self.floating_base!r}" if self.floating_base else ""
+        return (
+            f"Robot({self.name!r}, {len(self.links)} links, {len(self.joints)} joints, "
+            f"nq={self.nq}, root={self.root_link!r}{base})"
+        )
+
+    # -- lookups ---------------------------------------------------------------------
+    @property
+    def nq(self) -> int:
+        """Length of the flat configuration vector."""
+        return sum(c.nq for c in self._coords)
+
+    @property
+    def coordinates(self) -> tuple[Coordinate, ...]:
+        """Each independent joint's type and limits, in ``joint_names`` order."""
+        return self._coords
+
+    @property
+    def frame(self) -> str:
+        """The frame FK poses are expressed in."""
+        return "world" if self.floating_base else self.root_link
+
+    def joint(self, name: str) -> Joint:
+        try:
+            return self._joints_by_name[name]
+        except KeyError:
+            raise UnknownNameError(f"{self.source}: no joint {name!r} ({format_choices(name, self._joints_by_name)})") from None
+
+    def link(self, name: str) -> Link:
+        try:
+            return self._links_by_name[name]
+        except KeyError:
+            raise UnknownNameError(f"{self.source}: no link {name!r} ({format_choices(name, self.link_names)})") from None
+
+    # -- derived robots ----------------------------------------------------------------
+    def with_floating_base(self, joint_name: str = DEFAULT_FLOATING_BASE) -> "Robot":
+        """The same robot with its root attached to the world by a free joint.
+
+        The joint's value is ``(x, y, z, qw, qx, qy, qz)``, the root's pose in the world.
+        """
+        return Robot(self.name, self.links, self.joints, source=self.source, root=self.root_link, floating_base=joint_name)
+
+    def reroot(self, link: str) -> "Robot":
+        """The same robot with ``link`` as the root of the tree.
+
+        Joints between the old and the new root are walked backwards; every joint keeps
+        its name and its value, so every relative link pose is unchanged.
+        """
+        self.link(link)
+        return Robot(self.name, self.links, self.joints, source=self.source, root=link, floating_base=self.floating_base)
+
+    # -- configurations -------------------------------------------------------------
+    def neutral_configuration(self, batch_size: int | None = None) -> dict[str, np.ndarray]:
+        """Every joint at 0 (floating joints at the identity pose)."""
+        return _config.neutral(self._coords, batch_size)
+
+    def random_configuration(
+        self, rng: np.random.Generator | int | None = None, batch_size: int | None = None
+    ) -> dict[str, np.ndarray]:
+        """Uniform within limits; see `fkref.config.random` for unlimited joints."""
+        return _config.random(self._coords, rng, batch_size)
+
+    def configuration_to_vector(self, q: Configuration) -> np.ndarray:
+        """``(nq,)`` or ``(B, nq)``, joints in ``joint_names`` order, each its own coordinates."""
+        return _config.to_vector(self._coords, q, self.source)
+
+    def vector_to_configuration(self, vector: ArrayLike) -> dict[str, np.ndarray]:
+        return _config.from_vector(self._coords, vector, self.source)
+
+    def joint_values(self, q: Configuration) -> tuple[dict[str, np.ndarray], tuple[int, ...]]:
+        """Values ``(B, nq)`` of every moving joint, mimic joints included, and the batch shape."""
+        full, batch_shape = _config.normalize(self._coords, q, self.source)
+        for name, m in self.mimics.items():
+            full[name] = m.multiplier * full[m.master] + m.offset
+        return full, batch_shape
+
+    # -- kinematics -----------------------------------------------------------------
+    def fk(self, q: Configuration | None = None) -> LinkPoses:
+        """Every link's pose ``T_frame_link`` for configuration ``q`` (omitted joints: neutral).
+
+        Unbatched values give ``poses[link]`` of shape ``(4, 4)``; batched values of
+        batch size B give ``(B, 4, 4)``; ``poses.array`` stacks all links.
+        """
+        values, batch_shape = self.joint_values({} if q is None else q)
+        B = 1 if not batch_shape else batch_shape[0]
+        T_world_root = None
+        if self.floating_base:
+            R, p = joint_motion(_FREE, values[self.floating_base])
+            T_world_root = make_transform(R, p)
+        T = forward_kinematics(self._tree, values, T_world_root, B)
+        return LinkPoses(T.reshape(batch_shape + T.shape[1:]), self.link_names, self.frame)
+
+    maximal_coordinates = fk  # every link's pose: the maximal coordinates of a configuration
+
+    def com_positions(self, q: Configuration | None = None) -> dict[str, np.ndarray]:
+        """World position ``(..., 3)`` [m] of each link's centre of mass (links with ``<inertial>``)."""
+        poses = self.fk(q)
+        return {
+            link.name: poses.point_to_world(link.name, np.array(link.inertial_origin.xyz))
+            for link in self.links
+            if link.inertial_origin is not None
+        }
+
+    def generalized_coordinates(self, poses: Mapping[str, ArrayLike]) -> dict[str, np.ndarray]:
+        """Recover the configuration from every link's pose (see `fkref.constraints`)."""
+        from .constraints import generalized_from_maximal
+
+        return generalized_from_maximal(self, poses)
+
+    def constraint_residuals(self, poses: Mapping[str, ArrayLike]) -> dict[str, "JointResidual"]:
+        """How far each joint's constraint is violated by a set of link poses."""
+        from .constraints import constraint_residuals
+
+        return constraint_residuals(self, poses)
+
+
+_FREE = Joint("floating_base", JointType.FLOATING, "world", "root")

@@ -1,0 +1,161 @@
+"""Checks that links and joints form one tree, and orders it for kinematics.
+
+The canonical order of links and joints is depth-first pre-order from the root, a
+link's children taken in the document order of their joints.
+"""
+
+from __future__ import annotations
+
+from collections import Counter
+from dataclasses import dataclass
+
+from .errors import URDFStructureError, format_choices
+from .model import Joint, JointType, Link
+
+__all__ = ["Edge", "Tree", "build_tree", "resolve_mimics", "MimicSource"]
+
+# Mimic joints copy the value of a one-coordinate joint.
+_SCALAR_TYPES = (JointType.REVOLUTE, JointType.CONTINUOUS, JointType.PRISMATIC)
+
+
+@dataclass(frozen=True)
+class Edge:
+    """A joint as the tree walks it, from ``parent`` to ``child`` link.
+
+    ``reversed`` is True when the walk goes from the joint's URDF child to its URDF
+    parent (after re-rooting); then ``T_parent_child = (T_origin @ M(q))^-1``.
+    """
+
+    joint: Joint
+    parent: str
+    child: str
+    reversed: bool = False
+
+
+@dataclass(frozen=True)
+class Tree:
+    root: str
+    link_order: tuple[str, ...]
+    edges: tuple[Edge, ...]  # one per joint, each after the edge of its parent link
+
+
+@dataclass(frozen=True)
+class MimicSource:
+    """A mimic joint's value, resolved to an independent joint: ``a * q[master] + b``."""
+
+    master: str
+    multiplier: float
+    offset: float
+
+
+def _fail(source: str, message: str) -> URDFStructureError:
+    return URDFStructureError(f"{source}: {message}")
+
+
+def _check_unique(source: str, kind: str, names: list[str]) -> None:
+    dupes = [n for n, c in Counter(names).items() if c > 1]
+    if dupes:
+        raise _fail(source, f"duplicate {kind} name {dupes[0]!r} ({kind} names must be unique)")
+
+
+def build_tree(
+    links: tuple[Link, ...], joints: tuple[Joint, ...], source: str, root: str | None = None
+) -> Tree:
+    """Validate the structure and walk it from ``root`` (default: the URDF root)."""
+    if not links:
+        raise _fail(source, "<robot> has no <link> (a robot needs at least one link)")
+    link_names = [link.name for link in links]
+    _check_unique(source, "link", link_names)
+    _check_unique(source, "joint", [j.name for j in joints])
+    known = set(link_names)
+    parent_joint: dict[str, str] = {}
+    for joint in joints:
+        for role, name in (("parent", joint.parent), ("child", joint.child)):
+            if name not in known:
+                raise _fail(
+                    source,
+                    f"<joint name={joint.name!r}> {role} link {name!r} does not exist "
+                    f"({format_choices(name, link_names)})",
+                )
+        if joint.parent == joint.child:
+            raise _fail(source, f"<joint name={joint.name!r}> joins link {joint.child!r} to itself (a cycle)")
+        if joint.child in parent_joint:
+            raise _fail(
+                source,
+                f"link {joint.child!r} has two parents: it is the child of joints "
+                f"{parent_joint[joint.child]!r} and {joint.name!r}",
+            )
+        parent_joint[joint.child] = joint.name
+    urdf_roots = [n for n in link_names if n not in parent_joint]
+    if not urdf_roots:
+        raise _fail(source, "no root link: every link is a child, so the joints form a cycle")
+    if len(urdf_roots) > 1:
+        raise _fail(
+            source,
+            f"{len(urdf_roots)} root links {urdf_roots[:6]!r}: a URDF must be one tree "
+            "with exactly one link that is no joint's child",
+        )
+    if root is None:
+        root = urdf_roots[0]
+    elif root not in known:
+        raise _fail(source, f"no link {root!r} to root the tree at ({format_choices(root, link_names)})")
+
+    # Undirected walk, so that any link can be the root.
+    adjacent: dict[str, list[Edge]] = {n: [] for n in link_names}
+    for joint in joints:
+        adjacent[joint.parent].append(Edge(joint, joint.parent, joint.child, False))
+        adjacent[joint.child].append(Edge(joint, joint.child, joint.parent, True))
+    order: list[str] = []
+    edges: list[Edge] = []
+    seen = {root}
+    stack: list[tuple[str, Edge | None]] = [(root, None)]
+    while stack:
+        link, via = stack.pop()
+        order.append(link)
+        if via is not None:
+            edges.append(via)
+        for edge in reversed(adjacent[link]):
+            if edge.child not in seen:
+                seen.add(edge.child)
+                stack.append((edge.child, edge))
+    if len(order) != len(link_names):
+        # One root and one parent per link, yet unreachable links: they lie on a cycle.
+        cut_off = [n for n in link_names if n not in seen]
+        raise _fail(source, f"links {cut_off[:6]!r} are not reachable from root {root!r}: their joints form a cycle")
+    return Tree(root=root, link_order=tuple(order), edges=tuple(edges))
+
+
+def resolve_mimics(joints: tuple[Joint, ...], source: str) -> dict[str, MimicSource]:
+    """Resolve every mimic joint (through chains of mimics) to an independent joint."""
+    by_name = {j.name: j for j in joints}
+    direct: dict[str, Joint] = {}
+    for joint in joints:
+        if joint.mimic is None or joint.type is JointType.FIXED:
+            continue  # a fixed joint has no value to copy (talos' grippers carry such mimics)
+        where = f"<joint name={joint.name!r}> <mimic joint={joint.mimic.joint!r}>"
+        if joint.type not in _SCALAR_TYPES:
+            raise _fail(source, f"{where}: a {joint.type.value} joint cannot mimic (only revolute, continuous, prismatic)")
+        master = by_name.get(joint.mimic.joint)
+        if master is None:
+            raise _fail(source, f"{where}: no such joint ({format_choices(joint.mimic.joint, by_name)})")
+        if master.type not in _SCALAR_TYPES:
+            raise _fail(source, f"{where}: cannot follow a {master.type.value} joint (only revolute, continuous, prismatic)")
+        direct[joint.name] = joint
+    resolved: dict[str, MimicSource] = {}
+    for name in direct:
+        chain = [name]
+        multiplier, offset = 1.0, 0.0
+        current = name
+        while current in direct:
+            mimic = direct[current].mimic
+            assert mimic is not None
+            # value(current) = m * value(next) + o, composed onto what we have so far.
+            offset += multiplier * mimic.offset
+            multiplier *= mimic.multiplier
+            current = mimic.joint
+            if current in chain:
+                cycle = " -> ".join(chain[chain.index(current):] + [current])
+                raise _fail(source, f"mimic cycle {cycle} (a mimic must end at an independent joint)")
+            chain.append(current)
+        resolved[name] = MimicSource(current, multiplier, offset)
+    return resolved
