@@ -61,11 +61,12 @@ def _neutral_value(coord: Coordinate) -> np.ndarray:
 
 
 def normalize(
-    coords: tuple[Coordinate, ...], q: Configuration, robot: str
+    coords: tuple[Coordinate, ...], q: Configuration, robot: str, batch_size: int | None = None
 ) -> tuple[dict[str, np.ndarray], tuple[int, ...]]:
     """Check ``q`` against ``coords``; return values of shape ``(B, nq)`` and the batch shape.
 
-    The batch shape is ``()`` when every value is unbatched, else ``(B,)``.
+    The batch shape is ``()`` when every value is unbatched and no ``batch_size`` is
+    given, else ``(B,)``.
     """
     if not isinstance(q, Mapping):
         raise ConfigurationError(f"{robot}: a configuration is a mapping from joint name to value, got {type(q).__name__}")
@@ -77,7 +78,7 @@ def normalize(
             f"({format_choices(str(unknown[0]), by_name)}; fixed and mimic joints take no value)"
         )
     values: dict[str, np.ndarray] = {}
-    batch: int | None = None
+    batch: int | None = batch_size
     for name, raw in q.items():
         coord = by_name[name]
         try:
@@ -99,7 +100,7 @@ def normalize(
         if value.ndim == unbatched_ndim + 1:
             if batch is not None and value.shape[0] != batch:
                 raise ConfigurationError(
-                    f"{robot}: joint {name!r}: batch of {value.shape[0]} values, but others have {batch}"
+                    f"{robot}: joint {name!r}: batch of {value.shape[0]} values, expected {batch}"
                 )
             batch = value.shape[0]
         values[name] = value
@@ -110,7 +111,7 @@ def normalize(
         value = values.get(coord.name)
         if value is None:
             value = _neutral_value(coord)
-        full[coord.name] = np.broadcast_to(value.reshape(-1, coord.nq) if value.ndim > 0 else value.reshape(1, 1), (B, coord.nq))
+        full[coord.name] = np.broadcast_to(value.reshape(-1, coord.nq), (B, coord.nq))
     return full, batch_shape
 
 

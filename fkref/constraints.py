@@ -74,11 +74,57 @@ def _project(joint: Joint, M: np.ndarray) -> np.ndarray:
     return np.zeros((M.shape[0], 0))
 
 
+# How many turns either way a continuous joint with mimic followers is searched over:
+# covers the +-1000 rad that fkref.strategies draws for "large" angles.
+_MAX_TURNS = 200
+# Candidates whose squared misfit [rad^2, m^2] is within this of the best one tie, and
+# the one with the fewest turns wins (integer multipliers make several fit exactly).
+_TIE = 1e-12
+
+
+def _wrap(angle: np.ndarray) -> np.ndarray:
+    return np.arctan2(np.sin(angle), np.cos(angle))
+
+
+def _unwrap(robot: "Robot", joint: Joint, angle: np.ndarray, T: dict[str, np.ndarray]) -> np.ndarray:
+    """Choose the turn count ``k`` of a rotational joint's angle ``angle + 2 pi k``.
+
+    The poses fix the angle only modulo 2 pi. Two things pin ``k`` down: a revolute
+    joint's limits (UR arms go to +-2 pi), and the joint's mimic followers, whose poses
+    see ``multiplier * (angle + 2 pi k) + offset``. Fewest turns break ties.
+    """
+    followers = [(robot.joint(n), m) for n, m in robot.mimics.items() if m.master == joint.name]
+    lim = joint.limits
+    if joint.type is JointType.REVOLUTE and lim.lower is not None and lim.upper is not None:
+        turns = int(np.ceil(max(abs(lim.lower), abs(lim.upper)) / (2 * np.pi))) + 1
+    elif followers:
+        turns = _MAX_TURNS
+    else:
+        return angle
+    k = np.array(sorted(range(-turns, turns + 1), key=abs), dtype=np.float64)
+    candidates = angle[:, None] + 2 * np.pi * k  # (B, K)
+    misfit = np.zeros_like(candidates)
+    if joint.type is JointType.REVOLUTE:
+        outside = (candidates < lim.lower - 1e-9) | (candidates > lim.upper + 1e-9)  # type: ignore[operator]
+        misfit += np.where(outside, 1.0, 0.0)
+    for follower, m in followers:
+        measured = _project(follower, _motion(follower, T))[:, :1]
+        diff = m.multiplier * candidates + m.offset - measured
+        if follower.type is not JointType.PRISMATIC:
+            diff = _wrap(diff)
+        misfit += diff**2
+    best = np.argmax(misfit <= misfit.min(axis=1, keepdims=True) + _TIE, axis=1)
+    return np.take_along_axis(candidates, best[:, None], axis=1)[:, 0]
+
+
 def _projected_values(robot: "Robot", T: dict[str, np.ndarray]) -> dict[str, np.ndarray]:
     values = {}
     for joint in robot.joints:
         if joint.mimic is None:
-            values[joint.name] = _project(joint, _motion(joint, T))
+            value = _project(joint, _motion(joint, T))
+            if joint.type in (JointType.REVOLUTE, JointType.CONTINUOUS):
+                value = _unwrap(robot, joint, value[:, 0], T)[:, None]
+            values[joint.name] = value
     for name, m in robot.mimics.items():
         values[name] = m.multiplier * values[m.master] + m.offset
     return values
@@ -92,8 +138,9 @@ def generalized_from_maximal(robot: "Robot", poses: Mapping[str, ArrayLike]) -> 
     """The canonical configuration whose FK best matches ``poses`` (exactly, if feasible).
 
     Without a floating base, only relative poses matter (the root need not be at the
-    identity). Angles come back in (-pi, pi], so a continuous joint is recovered modulo
-    2 pi; the poses round-trip exactly all the same.
+    identity). Poses fix angles only modulo 2 pi: a revolute angle is the one within its
+    limits, a continuous one the one in (-pi, pi] unless its mimic followers' poses
+    call for more turns (see `_unwrap`); the poses round-trip exactly either way.
     """
     T = _stacked(robot, poses)
     values = _projected_values(robot, T)

@@ -141,21 +141,24 @@ class Robot:
     def vector_to_configuration(self, vector: ArrayLike) -> dict[str, np.ndarray]:
         return _config.from_vector(self._coords, vector, self.source)
 
-    def joint_values(self, q: Configuration) -> tuple[dict[str, np.ndarray], tuple[int, ...]]:
+    def joint_values(
+        self, q: Configuration, batch_size: int | None = None
+    ) -> tuple[dict[str, np.ndarray], tuple[int, ...]]:
         """Values ``(B, nq)`` of every moving joint, mimic joints included, and the batch shape."""
-        full, batch_shape = _config.normalize(self._coords, q, self.source)
+        full, batch_shape = _config.normalize(self._coords, q, self.source, batch_size)
         for name, m in self.mimics.items():
             full[name] = m.multiplier * full[m.master] + m.offset
         return full, batch_shape
 
     # -- kinematics -----------------------------------------------------------------
-    def fk(self, q: Configuration | None = None) -> LinkPoses:
+    def fk(self, q: Configuration | None = None, batch_size: int | None = None) -> LinkPoses:
         """Every link's pose ``T_frame_link`` for configuration ``q`` (omitted joints: neutral).
 
         Unbatched values give ``poses[link]`` of shape ``(4, 4)``; batched values of
-        batch size B give ``(B, 4, 4)``; ``poses.array`` stacks all links.
+        batch size B (or ``batch_size=B``, which broadcasts unbatched values) give
+        ``(B, 4, 4)``; ``poses.array`` stacks all links.
         """
-        values, batch_shape = self.joint_values({} if q is None else q)
+        values, batch_shape = self.joint_values({} if q is None else q, batch_size)
         B = 1 if not batch_shape else batch_shape[0]
         T_world_root = None
         if self.floating_base:

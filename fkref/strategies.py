@@ -1,0 +1,193 @@
+"""Hypothesis strategies for robots and configurations, for fkref's tests and yours.
+
+    from fkref.strategies import configurations, urdf_models
+
+    @given(data=st.data())
+    def test_mine(data):
+        model = data.draw(urdf_models())          # a GeneratedModel: URDF text + robot
+        q = data.draw(configurations(model.robot))
+
+Everything shrinks towards simple cases: few links, revolute joints, zero origins,
+unit axes along x, zero joint values.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+import numpy as np
+from hypothesis import strategies as st
+
+from .config import CONTINUOUS_RANGE, UNBOUNDED_TRANSLATION
+from .model import JointType
+from .robot import Robot
+from .urdf import parse_urdf
+
+__all__ = [
+    "ALL_JOINT_TYPES",
+    "GeneratedModel",
+    "urdf_models",
+    "configurations",
+    "joint_values",
+]
+
+# Revolute first: Hypothesis shrinks sampled_from towards the first element.
+ALL_JOINT_TYPES = (
+    JointType.REVOLUTE,
+    JointType.FIXED,
+    JointType.PRISMATIC,
+    JointType.CONTINUOUS,
+    JointType.PLANAR,
+    JointType.FLOATING,
+)
+_SCALAR = (JointType.REVOLUTE, JointType.CONTINUOUS, JointType.PRISMATIC)
+# Gimbal lock (pitch = +-pi/2) and half turns, where rpy conversions go wrong.
+_SPECIAL_ANGLES = (0.0, math.pi / 2, -math.pi / 2, math.pi, -math.pi)
+_UNIT_AXES = ((1.0, 0.0, 0.0), (0.0, 1.0, 0.0), (0.0, 0.0, 1.0), (0.0, 0.0, -1.0))
+
+
+@dataclass(frozen=True)
+class GeneratedModel:
+    """A random model: its URDF text (what every engine reads) and fkref's robot."""
+
+    urdf: str
+    robot: Robot
+
+
+def _finite(lo: float, hi: float) -> st.SearchStrategy[float]:
+    return st.floats(lo, hi, allow_nan=False, allow_infinity=False)
+
+
+_angle = st.one_of(st.sampled_from(_SPECIAL_ANGLES), _finite(-math.pi, math.pi))
+_length = _finite(-1.0, 1.0)
+
+
+@st.composite
+def _axis(draw: st.DrawFn, allow_missing: bool) -> tuple[float, float, float] | None:
+    if allow_missing and draw(st.booleans()):
+        return None  # URDF default: (1, 0, 0)
+    kind = draw(st.sampled_from(["unit", "scaled", "random"]))
+    if kind == "unit":
+        return draw(st.sampled_from(_UNIT_AXES))
+    if kind == "scaled":  # non-unit axes must be normalized by every reader
+        base = draw(st.sampled_from(_UNIT_AXES))
+        scale = draw(st.sampled_from([0.5, 2.0, 3.0, 10.0]))
+        return (base[0] * scale, base[1] * scale, base[2] * scale)
+    v = draw(st.tuples(_length, _length, _length).filter(lambda v: math.sqrt(sum(c * c for c in v)) > 0.1))
+    return v
+
+
+def _fmt(values: Sequence[float]) -> str:
+    return " ".join(repr(float(v)) for v in values)  # repr round-trips a float exactly
+
+
+@st.composite
+def urdf_models(
+    draw: st.DrawFn,
+    max_links: int = 8,
+    joint_types: Sequence[JointType] = ALL_JOINT_TYPES,
+    mimic: bool = True,
+    missing_axes: bool = True,
+) -> GeneratedModel:
+    """Valid URDF trees of random shape.
+
+    Args:
+        max_links: at most this many links (at least 1).
+        joint_types: the joint types to draw from (e.g. without planar and floating for
+            an engine that lacks them).
+        mimic: whether scalar joints may mimic an earlier scalar joint (with random
+            multiplier and offset).
+        missing_axes: whether some joints omit ``<axis>`` (URDF default: x).
+    """
+    n_links = draw(st.integers(1, max_links))
+    lines = ['<robot name="generated">']
+    for i in range(n_links):
+        lines.append(f'  <link name="link{i}"/>')
+    scalar_joints: list[str] = []
+    for i in range(1, n_links):
+        parent = draw(st.integers(0, i - 1))
+        kind = draw(st.sampled_from(list(joint_types)))
+        name = f"joint{i}"
+        xyz = draw(st.tuples(_length, _length, _length))
+        rpy = draw(st.tuples(_angle, _angle, _angle))
+        lines.append(f'  <joint name="{name}" type="{kind.value}">')
+        lines.append(f'    <parent link="link{parent}"/>')
+        lines.append(f'    <child link="link{i}"/>')
+        lines.append(f'    <origin xyz="{_fmt(xyz)}" rpy="{_fmt(rpy)}"/>')
+        if kind.has_axis:
+            axis = draw(_axis(missing_axes))
+            if axis is not None:
+                lines.append(f'    <axis xyz="{_fmt(axis)}"/>')
+        if kind in (JointType.REVOLUTE, JointType.PRISMATIC):
+            lower = draw(_finite(-3.0, 0.0))
+            upper = draw(_finite(0.0, 3.0))
+            lines.append(f'    <limit lower="{lower!r}" upper="{upper!r}" effort="10" velocity="1"/>')
+        if kind in _SCALAR:
+            if mimic and scalar_joints and draw(st.booleans()):
+                master = draw(st.sampled_from(scalar_joints))
+                multiplier = draw(st.one_of(st.just(1.0), _finite(-2.0, 2.0)))
+                offset = draw(st.one_of(st.just(0.0), _finite(-1.0, 1.0)))
+                lines.append(f'    <mimic joint="{master}" multiplier="{multiplier!r}" offset="{offset!r}"/>')
+            scalar_joints.append(name)
+        lines.append("  </joint>")
+    lines.append("</robot>")
+    text = "\n".join(lines) + "\n"
+    return GeneratedModel(text, parse_urdf(text, source="<generated>"))
+
+
+def _scalar_bounds(robot: Robot, name: str) -> tuple[float, float]:
+    lim = next(c for c in robot.coordinates if c.name == name).limits
+    if lim.lower is not None and lim.upper is not None:
+        return lim.lower, lim.upper
+    return -CONTINUOUS_RANGE, CONTINUOUS_RANGE
+
+
+@st.composite
+def joint_values(draw: st.DrawFn, robot: Robot, name: str, mode: str) -> float | tuple[float, ...]:
+    """One joint's value under ``mode``: "zero", "near_zero", "uniform", "limits", "large"."""
+    coord = next(c for c in robot.coordinates if c.name == name)
+    if coord.type is JointType.FLOATING:
+        xyz = draw(st.tuples(*[_finite(-UNBOUNDED_TRANSLATION, UNBOUNDED_TRANSLATION)] * 3))
+        quat = draw(st.tuples(*[_finite(-1.0, 1.0)] * 4).filter(lambda v: math.sqrt(sum(c * c for c in v)) > 0.1))
+        return xyz + quat if mode != "zero" else (0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0)
+    if coord.type is JointType.PLANAR:
+        if mode == "zero":
+            return (0.0, 0.0, 0.0)
+        lo, hi = (-100.0, 100.0) if mode == "large" else (-CONTINUOUS_RANGE, CONTINUOUS_RANGE)
+        xy = draw(st.tuples(*[_finite(-UNBOUNDED_TRANSLATION, UNBOUNDED_TRANSLATION)] * 2))
+        return xy + (draw(_finite(lo, hi)),)
+    lo, hi = _scalar_bounds(robot, name)
+    if mode == "zero":
+        return 0.0
+    if mode == "near_zero":
+        return draw(_finite(-1e-6, 1e-6).map(lambda v: min(max(v, lo), hi)))
+    if mode == "limits":
+        eps = draw(st.sampled_from([0.0, 1e-9, 1e-6]))
+        return draw(st.sampled_from([lo, hi, min(lo + eps, hi), max(hi - eps, lo)]))
+    if mode == "large" and coord.type is JointType.CONTINUOUS:  # far beyond +-pi
+        return draw(_finite(-1000.0, 1000.0))
+    return draw(_finite(lo, hi))
+
+
+@st.composite
+def configurations(draw: st.DrawFn, robot: Robot, modes: Sequence[str] | None = None) -> dict[str, object]:
+    """A configuration for ``robot``: each joint drawn by a mode picked per joint.
+
+    Modes: "zero", "near_zero", "uniform" (within limits), "limits" (at and near the
+    limits), "large" (continuous joints far beyond +-pi). By default a mixture, which
+    shrinks towards every joint at zero.
+    """
+    modes = list(modes or ("zero", "uniform", "limits", "near_zero", "large"))
+    q: dict[str, object] = {}
+    for name in robot.joint_names:
+        q[name] = draw(joint_values(robot, name, draw(st.sampled_from(modes))))
+    return q
+
+
+def as_batch(configs: Sequence[dict[str, object]]) -> dict[str, np.ndarray]:
+    """Stack single configurations into one batched configuration."""
+    if not configs:
+        return {}
+    return {name: np.array([c[name] for c in configs], dtype=np.float64) for name in configs[0]}

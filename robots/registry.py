@@ -1,0 +1,161 @@
+"""The corpus: every robot model fkref checks, one `RobotModel` entry each.
+
+Sources:
+- every URDF the installed example-robot-data package ships, found through the
+  package's own file list (``importlib.metadata``), never a hard-coded path;
+- fkref's own edge-case models in ``robots/models/``, each opening with a comment that
+  says what it exercises.
+A file fkref rejects stays in the registry, marked ``invalid`` with the reason.
+"""
+
+from __future__ import annotations
+
+import importlib.metadata
+import re
+import xml.etree.ElementTree as ET
+from dataclasses import dataclass
+from functools import cache
+from pathlib import Path
+
+import fkref
+from fkref.errors import UnknownNameError, format_choices
+
+__all__ = ["RobotModel", "registry", "get", "select", "EDGE_CASES_DIR"]
+
+EDGE_CASES_DIR = Path(__file__).parent / "models"
+_ERD = "example-robot-data"
+# Links and joints beyond which a model counts as deep or wide, for the features list.
+_DEEP_LINKS = 100
+_WIDE_CHILDREN = 10
+
+
+@dataclass(frozen=True)
+class RobotModel:
+    """One registered model.
+
+    Attributes:
+        name: unique id, used in test ids and reports.
+        path: the URDF file.
+        source: where it comes from, with the version ("example-robot-data 6.0.0").
+        license: the license where known.
+        description: what the model is, or for edge cases what it exercises.
+        dof: size of the configuration vector (``Robot.nq``), None if invalid.
+        joint_types: joint types it uses.
+        features: what else it exercises (mimic, non_unit_axis, deep, ...).
+        invalid: why fkref rejects the file, or None.
+    """
+
+    name: str
+    path: Path
+    source: str
+    license: str | None
+    description: str
+    dof: int | None
+    joint_types: tuple[str, ...]
+    features: tuple[str, ...]
+    invalid: str | None = None
+
+    @property
+    def urdf(self) -> str:
+        return self.path.read_text(encoding="utf-8")
+
+    def load(self) -> fkref.Robot:
+        return fkref.load_urdf(self.path)
+
+
+def _features(path: Path, robot: fkref.Robot) -> tuple[tuple[str, ...], tuple[str, ...]]:
+    types = sorted({j.type.value for j in robot.joints})
+    features = set()
+    if robot.mimics:
+        features.add("mimic")
+    if any(j.mimic is not None and j.type is fkref.JointType.FIXED for j in robot.joints):
+        features.add("mimic_on_fixed")
+    root = ET.parse(path).getroot()
+    for element in root.iter("joint"):
+        if element.get("type") in ("fixed", "floating"):
+            continue
+        axis = element.find("axis")
+        if axis is None:
+            features.add("missing_axis")
+        else:
+            values = [float(v) for v in (axis.get("xyz") or "").split()]
+            if len(values) == 3 and abs(sum(v * v for v in values) - 1.0) > 1e-9:
+                features.add("non_unit_axis")
+    for joint in robot.joints:
+        if abs(abs(joint.origin.rpy[1]) - 1.5707963267948966) < 1e-9:
+            features.add("gimbal_lock_origin")
+        lim = joint.limits
+        if joint.type is fkref.JointType.PRISMATIC and lim.upper is not None and lim.upper - lim.lower > 10:  # type: ignore[operator]
+            features.add("large_travel")
+    if not robot.joint_names:
+        features.add("no_moving_joint")
+    if len(robot.links) > _DEEP_LINKS:
+        features.add("deep")
+    if sum(j.parent == robot.root_link for j in robot.joints) > _WIDE_CHILDREN:
+        features.add("wide")
+    if {j.name for j in robot.joints} & {link.name for link in robot.links}:
+        features.add("shared_names")
+    if any(j.type is fkref.JointType.FIXED for j in robot.joints):
+        features.add("fixed")
+    return tuple(types), tuple(sorted(features))
+
+
+def _entry(name: str, path: Path, source: str, license: str | None, description: str) -> RobotModel:
+    try:
+        robot = fkref.load_urdf(path)
+    except fkref.FkrefError as exc:
+        return RobotModel(name, path, source, license, description, None, (), (), invalid=str(exc))
+    types, features = _features(path, robot)
+    return RobotModel(name, path, source, license, description, robot.nq, types, features)
+
+
+def _leading_comment(path: Path) -> str:
+    match = re.search(r"<!--(.*?)-->", path.read_text(encoding="utf-8"), re.S)
+    return " ".join(match.group(1).split()) if match else ""
+
+
+def _example_robot_data() -> list[RobotModel]:
+    try:
+        dist = importlib.metadata.distribution(_ERD)
+    except importlib.metadata.PackageNotFoundError:
+        return []
+    files = sorted(str(f) for f in dist.files or () if str(f).endswith(".urdf"))
+    stems = [Path(f).stem for f in files]
+    source = f"{_ERD} {dist.version}"
+    license = dist.metadata.get("License") or "BSD-3-Clause"
+    entries = []
+    for file, stem in zip(files, stems):
+        parts = Path(file).parts
+        package = next((p for p in parts if p.endswith(("_description", "_data"))), parts[-3])
+        name = stem if stems.count(stem) == 1 else f"{stem}-{package.removesuffix('_description')}"
+        path = Path(dist.locate_file(file))
+        entries.append(_entry(name, path, source, f"{license} (package; upstream models vary)", f"{package}/{Path(file).name}"))
+    return entries
+
+
+def _edge_cases() -> list[RobotModel]:
+    return [
+        _entry(f"edge/{path.stem}", path, "fkref edge cases", "BSD-3-Clause", _leading_comment(path))
+        for path in sorted(EDGE_CASES_DIR.glob("*.urdf"))
+    ]
+
+
+@cache
+def registry() -> tuple[RobotModel, ...]:
+    """Every registered model, sorted by name."""
+    return tuple(sorted(_example_robot_data() + _edge_cases(), key=lambda m: m.name))
+
+
+def get(name: str) -> RobotModel:
+    """The model called ``name``; raises `UnknownNameError` listing close names."""
+    for model in registry():
+        if model.name == name:
+            return model
+    raise UnknownNameError(f"no robot {name!r} in the registry ({format_choices(name, [m.name for m in registry()])})")
+
+
+def select(pattern: str | None = None, *, valid_only: bool = False) -> tuple[RobotModel, ...]:
+    """Models whose name contains ``pattern`` (all when None)."""
+    return tuple(
+        m for m in registry() if (pattern is None or pattern in m.name) and (m.invalid is None or not valid_only)
+    )

@@ -1,0 +1,50 @@
+"""The corpus: fkref loads every valid model, rejects the invalid ones clearly."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+import robots
+from robots import generate
+
+# Files of example-robot-data that are not valid URDF, and why (checked strictly: a
+# file that starts loading, or fails differently, fails this test).
+EXPECTED_INVALID = {
+    "ur3": "<robot>: missing attribute 'name'",  # an empty <robot/>
+    "alex_psyonic_hands": "<mimic joint='index_q1'>: no such joint",  # mimics name no joint
+}
+
+
+def test_registry_is_sorted_and_unique():
+    names = [m.name for m in robots.registry()]
+    assert names == sorted(names)
+    assert len(names) == len(set(names))
+
+
+def test_registry_covers_example_robot_data():
+    erd = [m for m in robots.registry() if m.source.startswith("example-robot-data")]
+    assert len(erd) >= 60, "example-robot-data ships about 70 URDFs"
+
+
+def test_generated_models_are_current():
+    assert generate.main(["--check"]) == 0
+
+
+@pytest.mark.parametrize("model", robots.registry(), ids=lambda m: m.name)
+def test_model_loads_or_is_a_known_invalid_file(model):
+    if model.name in EXPECTED_INVALID:
+        assert model.invalid is not None and EXPECTED_INVALID[model.name] in model.invalid
+        assert model.invalid.startswith(str(model.path))
+        return
+    assert model.invalid is None, model.invalid
+    robot = model.load()
+    assert robot.nq == model.dof
+    poses = robot.fk(robot.random_configuration(0, 8), batch_size=8)
+    assert poses.array.shape == (8, len(robot.link_names), 4, 4)
+    assert np.all(np.isfinite(poses.array))
+
+
+@pytest.mark.parametrize("model", [m for m in robots.registry() if m.source == "fkref edge cases"], ids=lambda m: m.name)
+def test_edge_case_says_what_it_exercises(model):
+    assert model.description.startswith("Exercises: ")
