@@ -71,7 +71,7 @@ def _features(path: Path, robot: fkref.Robot) -> tuple[tuple[str, ...], tuple[st
     if any(j.mimic is not None and j.type is fkref.JointType.FIXED for j in robot.joints):
         features.add("mimic_on_fixed")
     root = ET.parse(path).getroot()
-    for element in root.iter("joint"):
+    for element in root.findall("joint"):  # not iter(): <transmission> has <joint>s too
         if element.get("type") in ("fixed", "floating"):
             continue
         axis = element.find("axis")

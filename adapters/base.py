@@ -1,0 +1,110 @@
+"""The contract every engine adapter follows.
+
+An `Engine` loads a fkref robot (and its URDF text) into its engine and returns an
+`EngineModel`; the model translates batches of canonical configurations into the
+engine's own coordinates and returns every link's pose ``T_frame_link`` as float64
+``(B, 4, 4)`` arrays keyed by URDF link name, in the same frame fkref uses (the root
+link's, or the world's with a floating base).
+
+Everything an adapter does to get URDF semantics out of its engine is an `Adaptation`,
+listed on the model, so reports can say what was changed. What the engine does
+differently from the specification, and no adaptation removes, is left visible: the
+harness measures it and reports it as a finding.
+"""
+
+from __future__ import annotations
+
+import abc
+from collections.abc import Mapping
+from dataclasses import dataclass, field
+
+import numpy as np
+
+import fkref
+
+__all__ = [
+    "Adaptation",
+    "Engine",
+    "EngineModel",
+    "EngineError",
+    "EngineUnavailable",
+    "LoadFailed",
+    "Unsupported",
+    "one_line",
+]
+
+
+@dataclass(frozen=True)
+class Adaptation:
+    """A named workaround, e.g. ``Adaptation("fusestatic_disabled", "fixed-joint children kept as bodies")``."""
+
+    name: str
+    description: str
+
+    def __str__(self) -> str:
+        return self.description
+
+
+class EngineError(Exception):
+    """Base of what an adapter raises on load; the message is one line."""
+
+
+class EngineUnavailable(EngineError):
+    """The engine is not installed (or fails to import)."""
+
+
+class LoadFailed(EngineError):
+    """The engine could not load the model; the message condenses the engine's own."""
+
+
+class Unsupported(EngineError):
+    """The model uses a feature the engine lacks (e.g. a planar joint)."""
+
+
+def one_line(message: object, limit: int = 300) -> str:
+    """An engine's (often multi-line) error message condensed to one line."""
+    text = " ".join(str(message).split())
+    return text if len(text) <= limit else text[: limit - 3] + "..."
+
+
+@dataclass
+class EngineModel(abc.ABC):
+    """A robot loaded into one engine.
+
+    Attributes:
+        robot: the fkref robot it was loaded from (its joint and link names are the keys).
+        adaptations: every workaround applied, in order.
+        missing_links: links the engine cannot provide, with the reason.
+    """
+
+    robot: fkref.Robot
+    adaptations: list[Adaptation] = field(default_factory=list)
+    missing_links: dict[str, str] = field(default_factory=dict)
+
+    @abc.abstractmethod
+    def link_poses(self, values: Mapping[str, np.ndarray], batch_size: int) -> dict[str, np.ndarray]:
+        """Every provided link's pose, ``(B, 4, 4)`` float64, for ``B = batch_size`` poses.
+
+        ``values`` is `fkref.Robot.joint_values` output: ``(B, nq)`` canonical values
+        for every moving joint, mimic joints included (an adapter whose engine follows
+        mimic relations itself must not use the mimic entries).
+        """
+
+    def fk(self, q: fkref.Configuration, batch_size: int | None = None) -> dict[str, np.ndarray]:
+        """Convenience: canonical configuration in, link poses ``(B, 4, 4)`` out."""
+        values, shape = self.robot.joint_values(q, batch_size)
+        return self.link_poses(values, 1 if not shape else shape[0])
+
+
+class Engine(abc.ABC):
+    """One established FK engine. Subclasses live one per module in ``adapters/``."""
+
+    name: str
+
+    @abc.abstractmethod
+    def version(self) -> str:
+        """The installed engine's version."""
+
+    @abc.abstractmethod
+    def load(self, robot: fkref.Robot, urdf: str) -> EngineModel:
+        """Load ``robot`` (whose text is ``urdf``); raise `LoadFailed` or `Unsupported`."""

@@ -1,0 +1,148 @@
+"""MuJoCo: URDF through MuJoCo's own importer, body frames from ``mj_kinematics``.
+
+How it is driven, and why:
+- visual and collision geometry is stripped before import (meshes referenced through
+  ``package://`` fail to load, and FK needs no geometry);
+- every link's inertial is replaced by a valid one (unit mass, small diagonal inertia):
+  many real URDFs fail MuJoCo's inertia checks, and body frames (``xpos``, ``xquat``)
+  do not depend on inertia (``xipos`` does, and is never compared);
+- ``<compiler fusestatic="false"/>`` keeps fixed-joint children as bodies, so their
+  link frames exist;
+- MuJoCo makes mimic joints independent degrees of freedom: the adapter drives them;
+- a floating base is a free joint added to the root body through ``MjSpec``
+  (quaternion ``w, x, y, z``); a planar joint becomes joints ``NAME_TX``, ``NAME_TY``,
+  ``NAME_RZ``.
+Not adapted, so reported: a floating joint below the top of the tree is unsupported.
+"""
+
+from __future__ import annotations
+
+import xml.etree.ElementTree as ET
+from collections.abc import Mapping
+from dataclasses import dataclass, field
+
+import mujoco
+import numpy as np
+
+import fkref
+from fkref.model import JointType
+
+from .base import Adaptation, Engine, EngineModel, LoadFailed, Unsupported, one_line
+
+__all__ = ["MujocoEngine"]
+
+_STRIP = ("visual", "collision", "inertial")
+_INERTIAL = '<inertial><mass value="1"/><inertia ixx="0.01" iyy="0.01" izz="0.01" ixy="0" ixz="0" iyz="0"/></inertial>'
+_PLANAR_SUFFIXES = ("_TX", "_TY", "_RZ")
+
+
+def prepare_urdf(urdf: str) -> str:
+    """The URDF as the adapter feeds it to MuJoCo (see the module docstring)."""
+    root = ET.fromstring(urdf)
+    for link in root.iter("link"):
+        for tag in _STRIP:
+            for element in link.findall(tag):
+                link.remove(element)
+        link.append(ET.fromstring(_INERTIAL))
+    for element in root.findall("mujoco"):
+        root.remove(element)
+    root.append(ET.fromstring('<mujoco><compiler fusestatic="false" discardvisual="true"/></mujoco>'))
+    return ET.tostring(root, encoding="unicode")
+
+
+ADAPTATIONS = [
+    Adaptation("geometry_stripped", "visual and collision geometry stripped"),
+    Adaptation("inertias_replaced", "inertias replaced by valid ones (body frames do not depend on them)"),
+    Adaptation("fusestatic_disabled", "fusestatic disabled, so fixed-joint children keep their frames"),
+]
+
+
+@dataclass
+class MujocoModel(EngineModel):
+    model: mujoco.MjModel = None
+    data: mujoco.MjData = None
+    # (canonical joint name, type, qpos addresses) for every joint the adapter sets.
+    slots: list[tuple[str, JointType, list[int]]] = field(default_factory=list)
+    body_ids: dict[str, int] = field(default_factory=dict)
+
+    def to_engine(self, values: Mapping[str, np.ndarray], batch_size: int) -> np.ndarray:
+        """Canonical values to ``qpos`` rows, ``(B, model.nq)``."""
+        qpos = np.tile(self.model.qpos0, (batch_size, 1))
+        for name, kind, adr in self.slots:
+            v = values[name]
+            if kind is JointType.FLOATING:
+                qpos[:, adr[0] : adr[0] + 3] = v[:, :3]
+                qpos[:, adr[0] + 3 : adr[0] + 7] = v[:, 3:7] / np.linalg.norm(v[:, 3:7], axis=-1, keepdims=True)
+            else:  # one qpos per coordinate: scalar joints, and planar's TX, TY, RZ
+                for k, a in enumerate(adr):
+                    qpos[:, a] = v[:, k]
+        return qpos
+
+    def link_poses(self, values: Mapping[str, np.ndarray], batch_size: int) -> dict[str, np.ndarray]:
+        qpos = self.to_engine(values, batch_size)
+        ids = np.array(list(self.body_ids.values()), dtype=int)
+        T = np.zeros((batch_size, len(ids), 4, 4))
+        T[:, :, 3, 3] = 1.0
+        m, d = self.model, self.data
+        for b in range(batch_size):
+            d.qpos[:] = qpos[b]
+            mujoco.mj_kinematics(m, d)
+            T[b, :, :3, :3] = d.xmat[ids].reshape(-1, 3, 3)
+            T[b, :, :3, 3] = d.xpos[ids]
+        return {name: T[:, i] for i, name in enumerate(self.body_ids)}
+
+
+class MujocoEngine(Engine):
+    name = "mujoco"
+
+    def version(self) -> str:
+        return mujoco.__version__
+
+    def load(self, robot: fkref.Robot, urdf: str) -> MujocoModel:
+        adaptations = list(ADAPTATIONS)
+        try:
+            spec = mujoco.MjSpec.from_string(prepare_urdf(urdf))
+            if robot.floating_base:
+                root_body = spec.worldbody.first_body()
+                root_body.add_freejoint(name=robot.floating_base)
+                adaptations.append(Adaptation("floating_base_freejoint", "floating base: a free joint added to the root body"))
+            model = spec.compile()
+        except Exception as exc:  # noqa: BLE001 - MuJoCo raises ValueError with the compiler's text
+            message = one_line(exc)
+            if "free joint can only be used on top level" in message:
+                raise Unsupported(f"floating joint below the top of the tree: {message}") from None
+            raise LoadFailed(message) from None
+        types = {j.name: j.type for j in robot.joints}
+        if robot.floating_base:
+            types[robot.floating_base] = JointType.FLOATING
+        driven = list(robot.joint_names)
+        if robot.mimics:
+            driven += list(robot.mimics)
+            adaptations.append(Adaptation("mimic_driven_by_adapter", "mimic joints driven by the adapter"))
+        slots = []
+        for name in driven:
+            kind = types[name]
+            mj_names = [name + s for s in _PLANAR_SUFFIXES] if kind is JointType.PLANAR else [name]
+            adr = []
+            for mj_name in mj_names:
+                jid = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_JOINT, mj_name)
+                if jid < 0:
+                    raise LoadFailed(f"MuJoCo model has no joint {mj_name!r}")
+                adr.append(int(model.jnt_qposadr[jid]))
+            slots.append((name, kind, adr))
+        body_ids, missing = {}, {}
+        for link in robot.link_names:
+            bid = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, link)
+            if bid >= 0:
+                body_ids[link] = bid
+            else:
+                missing[link] = "no MuJoCo body of that name"
+        return MujocoModel(
+            robot=robot,
+            adaptations=adaptations,
+            missing_links=missing,
+            model=model,
+            data=mujoco.MjData(model),
+            slots=slots,
+            body_ids=body_ids,
+        )
