@@ -12,7 +12,8 @@ How it is driven, and why:
 - a floating base is a free joint added to the root body through ``MjSpec``
   (quaternion ``w, x, y, z``); a planar joint becomes joints ``NAME_TX``, ``NAME_TY``,
   ``NAME_RZ``.
-Not adapted, so reported: a floating joint below the top of the tree is unsupported.
+Not adapted, so reported: a floating joint below the top of the tree is unsupported,
+and so is a floating base under a root link named "world" (MuJoCo's world body).
 """
 
 from __future__ import annotations
@@ -34,6 +35,7 @@ __all__ = ["MujocoEngine"]
 _STRIP = ("visual", "collision", "inertial")
 _INERTIAL = '<inertial><mass value="1"/><inertia ixx="0.01" iyy="0.01" izz="0.01" ixy="0" ixz="0" iyz="0"/></inertial>'
 _PLANAR_SUFFIXES = ("_TX", "_TY", "_RZ")
+_WORLD = "world"  # a URDF link of this name is merged into MuJoCo's world body
 
 
 def prepare_urdf(urdf: str) -> str:
@@ -99,6 +101,8 @@ class MujocoEngine(Engine):
         return mujoco.__version__
 
     def load(self, robot: fkref.Robot, urdf: str) -> MujocoModel:
+        if robot.floating_base and robot.root_link == _WORLD:
+            raise Unsupported(f"root link {_WORLD!r} becomes MuJoCo's world body, which cannot take a floating base")
         adaptations = list(ADAPTATIONS)
         try:
             spec = mujoco.MjSpec.from_string(prepare_urdf(urdf))

@@ -30,6 +30,8 @@ __all__ = [
     "normalize",
     "neutral",
     "random",
+    "edge_cases",
+    "LARGE_ANGLES",
     "to_vector",
     "from_vector",
 ]
@@ -124,6 +126,30 @@ def neutral(coords: tuple[Coordinate, ...], batch_size: int | None = None) -> di
             value = value[0]
         q[coord.name] = value if batch_size is None else np.broadcast_to(value, (batch_size,) + value.shape).copy()
     return q
+
+
+# Continuous joints are also driven far beyond +-pi, where angle wrapping goes wrong.
+LARGE_ANGLES = (10 * np.pi + 0.3, -1000.0)
+
+
+def edge_cases(coords: tuple[Coordinate, ...]) -> dict[str, np.ndarray]:
+    """A batch of edge-case poses: neutral, every joint at its lower limit, every joint
+    at its upper limit, then continuous joints at each of `LARGE_ANGLES` (B = 5)."""
+    rows: list[dict[str, np.ndarray]] = [neutral(coords)]
+    for bound in ("lower", "upper"):
+        row = neutral(coords)
+        for c in coords:
+            value = getattr(c.limits, bound)
+            if value is not None and c.nq == 1:
+                row[c.name] = np.array(value)
+        rows.append(row)
+    for angle in LARGE_ANGLES:
+        row = neutral(coords)
+        for c in coords:
+            if c.type is JointType.CONTINUOUS:
+                row[c.name] = np.array(angle)
+        rows.append(row)
+    return {c.name: np.stack([np.asarray(r[c.name], dtype=np.float64) for r in rows]) for c in coords}
 
 
 def _uniform_in_limits(coord: Coordinate, rng: np.random.Generator, n: int) -> np.ndarray:

@@ -134,6 +134,11 @@ class Robot:
         """Uniform within limits; see `fkref.config.random` for unlimited joints."""
         return _config.random(self._coords, rng, batch_size)
 
+    def edge_configurations(self) -> dict[str, np.ndarray]:
+        """A batch of 5 edge-case poses: neutral, all at lower limits, all at upper
+        limits, continuous joints at 10 pi + 0.3 and at -1000 rad."""
+        return _config.edge_cases(self._coords)
+
     def configuration_to_vector(self, q: Configuration) -> np.ndarray:
         """``(nq,)`` or ``(B, nq)``, joints in ``joint_names`` order, each its own coordinates."""
         return _config.to_vector(self._coords, q, self.source)

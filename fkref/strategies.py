@@ -16,11 +16,12 @@ from __future__ import annotations
 import math
 from collections.abc import Sequence
 from dataclasses import dataclass
+from functools import lru_cache
 
 import numpy as np
 from hypothesis import strategies as st
 
-from .config import CONTINUOUS_RANGE, UNBOUNDED_TRANSLATION
+from .config import CONTINUOUS_RANGE, UNBOUNDED_TRANSLATION, Coordinate
 from .model import JointType
 from .robot import Robot
 from .urdf import parse_urdf
@@ -31,6 +32,8 @@ __all__ = [
     "urdf_models",
     "configurations",
     "joint_values",
+    "as_batch",
+    "MODES",
 ]
 
 # Revolute first: Hypothesis shrinks sampled_from towards the first element.
@@ -65,10 +68,10 @@ _length = _finite(-1.0, 1.0)
 
 
 @st.composite
-def _axis(draw: st.DrawFn, allow_missing: bool) -> tuple[float, float, float] | None:
+def _axis(draw: st.DrawFn, allow_missing: bool, non_unit: bool) -> tuple[float, float, float] | None:
     if allow_missing and draw(st.booleans()):
         return None  # URDF default: (1, 0, 0)
-    kind = draw(st.sampled_from(["unit", "scaled", "random"]))
+    kind = draw(st.sampled_from(["unit", "scaled", "random"] if non_unit else ["unit"]))
     if kind == "unit":
         return draw(st.sampled_from(_UNIT_AXES))
     if kind == "scaled":  # non-unit axes must be normalized by every reader
@@ -90,6 +93,9 @@ def urdf_models(
     joint_types: Sequence[JointType] = ALL_JOINT_TYPES,
     mimic: bool = True,
     missing_axes: bool = True,
+    non_unit_axes: bool = True,
+    mimic_chains: bool = True,
+    mimic_of_continuous: bool = True,
 ) -> GeneratedModel:
     """Valid URDF trees of random shape.
 
@@ -100,12 +106,16 @@ def urdf_models(
         mimic: whether scalar joints may mimic an earlier scalar joint (with random
             multiplier and offset).
         missing_axes: whether some joints omit ``<axis>`` (URDF default: x).
+        non_unit_axes: whether axes may have any length (else unit axes along x, y, z).
+        mimic_chains: whether a mimic joint may follow another mimic joint.
+        mimic_of_continuous: whether a mimic joint may follow a continuous joint.
     """
     n_links = draw(st.integers(1, max_links))
     lines = ['<robot name="generated">']
     for i in range(n_links):
         lines.append(f'  <link name="link{i}"/>')
     scalar_joints: list[str] = []
+    masters: list[str] = []  # scalar joints that are not mimics
     for i in range(1, n_links):
         parent = draw(st.integers(0, i - 1))
         kind = draw(st.sampled_from(list(joint_types)))
@@ -117,7 +127,7 @@ def urdf_models(
         lines.append(f'    <child link="link{i}"/>')
         lines.append(f'    <origin xyz="{_fmt(xyz)}" rpy="{_fmt(rpy)}"/>')
         if kind.has_axis:
-            axis = draw(_axis(missing_axes))
+            axis = draw(_axis(missing_axes, non_unit_axes))
             if axis is not None:
                 lines.append(f'    <axis xyz="{_fmt(axis)}"/>')
         if kind in (JointType.REVOLUTE, JointType.PRISMATIC):
@@ -125,65 +135,74 @@ def urdf_models(
             upper = draw(_finite(0.0, 3.0))
             lines.append(f'    <limit lower="{lower!r}" upper="{upper!r}" effort="10" velocity="1"/>')
         if kind in _SCALAR:
-            if mimic and scalar_joints and draw(st.booleans()):
-                master = draw(st.sampled_from(scalar_joints))
+            candidates = scalar_joints if mimic_chains else masters
+            if mimic and candidates and draw(st.booleans()):
+                master = draw(st.sampled_from(candidates))
                 multiplier = draw(st.one_of(st.just(1.0), _finite(-2.0, 2.0)))
                 offset = draw(st.one_of(st.just(0.0), _finite(-1.0, 1.0)))
                 lines.append(f'    <mimic joint="{master}" multiplier="{multiplier!r}" offset="{offset!r}"/>')
-            scalar_joints.append(name)
+            elif kind is not JointType.CONTINUOUS or mimic_of_continuous:
+                masters.append(name)
+            if kind is not JointType.CONTINUOUS or mimic_of_continuous:
+                scalar_joints.append(name)
         lines.append("  </joint>")
     lines.append("</robot>")
     text = "\n".join(lines) + "\n"
     return GeneratedModel(text, parse_urdf(text, source="<generated>"))
 
 
-def _scalar_bounds(robot: Robot, name: str) -> tuple[float, float]:
-    lim = next(c for c in robot.coordinates if c.name == name).limits
+def _scalar_bounds(coord: Coordinate) -> tuple[float, float]:
+    lim = coord.limits
     if lim.lower is not None and lim.upper is not None:
         return lim.lower, lim.upper
     return -CONTINUOUS_RANGE, CONTINUOUS_RANGE
 
 
-@st.composite
-def joint_values(draw: st.DrawFn, robot: Robot, name: str, mode: str) -> float | tuple[float, ...]:
+MODES = ("zero", "uniform", "limits", "near_zero", "large")
+_TRANSLATION = _finite(-UNBOUNDED_TRANSLATION, UNBOUNDED_TRANSLATION)
+_QUATERNION = st.tuples(*[_finite(-1.0, 1.0)] * 4).filter(lambda v: math.sqrt(sum(c * c for c in v)) > 0.1)
+
+
+def joint_values(coord: Coordinate, mode: str) -> st.SearchStrategy[object]:
     """One joint's value under ``mode``: "zero", "near_zero", "uniform", "limits", "large"."""
-    coord = next(c for c in robot.coordinates if c.name == name)
     if coord.type is JointType.FLOATING:
-        xyz = draw(st.tuples(*[_finite(-UNBOUNDED_TRANSLATION, UNBOUNDED_TRANSLATION)] * 3))
-        quat = draw(st.tuples(*[_finite(-1.0, 1.0)] * 4).filter(lambda v: math.sqrt(sum(c * c for c in v)) > 0.1))
-        return xyz + quat if mode != "zero" else (0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0)
+        if mode == "zero":
+            return st.just((0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0))
+        return st.tuples(_TRANSLATION, _TRANSLATION, _TRANSLATION).flatmap(lambda xyz: _QUATERNION.map(lambda q: xyz + q))
     if coord.type is JointType.PLANAR:
         if mode == "zero":
-            return (0.0, 0.0, 0.0)
-        lo, hi = (-100.0, 100.0) if mode == "large" else (-CONTINUOUS_RANGE, CONTINUOUS_RANGE)
-        xy = draw(st.tuples(*[_finite(-UNBOUNDED_TRANSLATION, UNBOUNDED_TRANSLATION)] * 2))
-        return xy + (draw(_finite(lo, hi)),)
-    lo, hi = _scalar_bounds(robot, name)
+            return st.just((0.0, 0.0, 0.0))
+        angle = _finite(-100.0, 100.0) if mode == "large" else _finite(-CONTINUOUS_RANGE, CONTINUOUS_RANGE)
+        return st.tuples(_TRANSLATION, _TRANSLATION, angle)
+    lo, hi = _scalar_bounds(coord)
     if mode == "zero":
-        return 0.0
+        return st.just(0.0)
     if mode == "near_zero":
-        return draw(_finite(-1e-6, 1e-6).map(lambda v: min(max(v, lo), hi)))
+        return _finite(-1e-6, 1e-6).map(lambda v: min(max(v, lo), hi))
     if mode == "limits":
-        eps = draw(st.sampled_from([0.0, 1e-9, 1e-6]))
-        return draw(st.sampled_from([lo, hi, min(lo + eps, hi), max(hi - eps, lo)]))
+        return st.sampled_from([lo, hi, min(lo + 1e-9, hi), max(hi - 1e-9, lo), min(lo + 1e-6, hi), max(hi - 1e-6, lo)])
     if mode == "large" and coord.type is JointType.CONTINUOUS:  # far beyond +-pi
-        return draw(_finite(-1000.0, 1000.0))
-    return draw(_finite(lo, hi))
+        return _finite(-1000.0, 1000.0)
+    return _finite(lo, hi)
 
 
-@st.composite
-def configurations(draw: st.DrawFn, robot: Robot, modes: Sequence[str] | None = None) -> dict[str, object]:
+@lru_cache(maxsize=256)
+def _configuration_strategy(robot: Robot, modes: tuple[str, ...]) -> st.SearchStrategy[dict[str, object]]:
+    # Built once per robot: a one_of per joint is far cheaper to draw than nested
+    # composites, which matters on robots with hundreds of joints.
+    return st.fixed_dictionaries(
+        {c.name: st.one_of(*[joint_values(c, mode) for mode in modes]) for c in robot.coordinates}
+    )
+
+
+def configurations(robot: Robot, modes: Sequence[str] | None = None) -> st.SearchStrategy[dict[str, object]]:
     """A configuration for ``robot``: each joint drawn by a mode picked per joint.
 
-    Modes: "zero", "near_zero", "uniform" (within limits), "limits" (at and near the
-    limits), "large" (continuous joints far beyond +-pi). By default a mixture, which
-    shrinks towards every joint at zero.
+    Modes: "zero", "uniform" (within limits), "limits" (at and near the limits),
+    "near_zero", "large" (continuous joints far beyond +-pi). By default a mixture,
+    which shrinks towards every joint at zero (the first mode).
     """
-    modes = list(modes or ("zero", "uniform", "limits", "near_zero", "large"))
-    q: dict[str, object] = {}
-    for name in robot.joint_names:
-        q[name] = draw(joint_values(robot, name, draw(st.sampled_from(modes))))
-    return q
+    return _configuration_strategy(robot, tuple(modes or MODES))
 
 
 def as_batch(configs: Sequence[dict[str, object]]) -> dict[str, np.ndarray]:
