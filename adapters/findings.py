@@ -53,11 +53,11 @@ FINDINGS: list[Finding] = [
     ),
     Finding(
         "pytorch-kinematics", "icub", "load_failed",
-        "its parser rejects a <material> without a name inside <visual>", _PK, message="ParseError",
+        "its parser rejects a <material><texture> without a filename", _PK, message="texture",
     ),
     Finding(
         "pytorch-kinematics", "icub_reduced", "load_failed",
-        "its parser rejects a <material> without a name inside <visual>", _PK, message="ParseError",
+        "its parser rejects a <material><texture> without a filename", _PK, message="texture",
     ),
     Finding(
         "pytorch-kinematics", "pr2", "load_failed",

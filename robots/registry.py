@@ -20,9 +20,15 @@ from pathlib import Path
 import fkref
 from fkref.errors import UnknownNameError, format_choices
 
-__all__ = ["RobotModel", "registry", "get", "select", "EDGE_CASES_DIR"]
+__all__ = ["RobotModel", "registry", "get", "select", "EDGE_CASES_DIR", "FLOATING_BASE_VARIANTS"]
 
 EDGE_CASES_DIR = Path(__file__).parent / "models"
+# Robots also checked with a floating base (the root on a free joint): legged robots and
+# arms as users float them, and the edge cases whose findings a free root could change.
+FLOATING_BASE_VARIANTS = (
+    "a1", "anymal-anymal_b_simple", "solo12", "talos_reduced", "panda", "ur5_robot",
+    "edge/axes", "edge/floating_inside", "edge/joint_types", "edge/mimic_chain", "edge/planar_tilted",
+)
 _ERD = "example-robot-data"
 # Links and joints beyond which a model counts as deep or wide, for the features list.
 _DEEP_LINKS = 100

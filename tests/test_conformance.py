@@ -25,11 +25,6 @@ from adapters.tolerances import tolerance_for
 from fkref.model import JointType
 from fkref.strategies import as_batch, configurations, urdf_models
 
-# Floating-base variants: legged robots and arms as users float them, and edge cases.
-FLOATING_BASE_ROBOTS = (
-    "a1", "anymal-anymal_b_simple", "solo12", "talos_reduced", "panda", "ur5_robot",
-    "edge/axes", "edge/floating_inside", "edge/joint_types", "edge/mimic_chain", "edge/planar_tilted",
-)
 RANDOM_POSES = 64  # the fixed batch, on top of the edge-case poses
 
 
@@ -52,7 +47,7 @@ CASES = [
     Case(m.name, engine, fb)
     for m in robots.registry()
     if m.invalid is None
-    for fb in ((False, True) if m.name in FLOATING_BASE_ROBOTS else (False,))
+    for fb in ((False, True) if m.name in robots.FLOATING_BASE_VARIANTS else (False,))
     for engine in adapters.ENGINES
 ]
 

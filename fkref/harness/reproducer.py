@@ -1,0 +1,70 @@
+"""Shrink a disagreement to a minimal configuration: fewest joints away from neutral.
+
+Hypothesis searches configurations where each joint is neutral, at its value in the
+worst pose, or uniform in its limits, and shrinks towards neutral; a greedy pass then
+resets every joint it can. The result still disagrees, by construction.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+from hypothesis import HealthCheck, find, settings
+from hypothesis import strategies as st
+from hypothesis.errors import NoSuchExample
+
+from ..robot import Robot
+from ..strategies import joint_values
+
+_SETTINGS = settings(
+    max_examples=300, database=None, derandomize=True, deadline=None,
+    suppress_health_check=list(HealthCheck),
+)
+
+
+def _is_neutral(value: Any, neutral: Any) -> bool:
+    return bool(np.allclose(np.asarray(value, dtype=float), np.asarray(neutral, dtype=float), atol=0.0, rtol=0.0))
+
+
+def minimal_reproducer(robot: Robot, model: Any, tol: Any, worst: dict[str, Any]) -> dict[str, Any] | None:
+    """A minimal configuration on which ``model`` still disagrees with ``robot``, or None."""
+    from adapters.compare import compare_poses
+
+    neutral = {name: np.asarray(v).tolist() for name, v in robot.neutral_configuration().items()}
+
+    def failure(q: dict[str, Any]) -> tuple[str, float, float] | None:
+        batch = {name: np.asarray([v], dtype=float) for name, v in q.items()}
+        ref = robot.fk(batch, batch_size=1)
+        errors = compare_poses(ref, model.fk(batch, batch_size=1))
+        bad = [(link, float(e.position[0]), float(e.rotation[0])) for link, e in errors.items() if e.exceeds(tol)[0]]
+        return max(bad, key=lambda b: max(b[1] / tol.position, b[2] / tol.rotation)) if bad else None
+
+    if failure(worst) is None:  # not reproducible on its own (e.g. engine state): no reproducer
+        return None
+    strategy = st.fixed_dictionaries(
+        {
+            c.name: st.one_of(st.just(neutral[c.name]), st.just(worst[c.name]), joint_values(c, "uniform"))
+            for c in robot.coordinates
+        }
+    )
+    try:
+        q = find(strategy, lambda q: failure(q) is not None, settings=_SETTINGS)
+    except NoSuchExample:
+        q = dict(worst)
+    q = {name: (list(v) if isinstance(v, tuple) else v) for name, v in q.items()}
+    for name in robot.joint_names:  # greedy: reset whatever is not needed
+        if not _is_neutral(q[name], neutral[name]):
+            trial = {**q, name: neutral[name]}
+            if failure(trial) is not None:
+                q = trial
+    link, pos, rot = failure(q)  # type: ignore[misc]
+    moved = [name for name in robot.joint_names if not _is_neutral(q[name], neutral[name])]
+    return {
+        "configuration": {name: q[name] for name in moved},
+        "joints_moved": moved,
+        "link": link,
+        "position_error": pos,
+        "rotation_error": rot,
+        "note": "joints not listed are at their neutral value",
+    }
