@@ -48,7 +48,8 @@ class RobotModel:
         dof: size of the configuration vector (``Robot.nq``), None if invalid.
         joint_types: joint types it uses.
         features: what else it exercises (mimic, non_unit_axis, deep, ...).
-        invalid: why fkref rejects the file, or None.
+        invalid: why fkref rejects the file, or None; it names the file as
+            ``example-robot-data:robots/...`` or ``robots/models/...``, not a local path.
     """
 
     name: str
@@ -106,9 +107,9 @@ def _features(path: Path, robot: fkref.Robot) -> tuple[tuple[str, ...], tuple[st
     return tuple(types), tuple(sorted(features))
 
 
-def _entry(name: str, path: Path, source: str, license: str | None, description: str) -> RobotModel:
+def _entry(name: str, path: Path, source: str, license: str | None, description: str, label: str) -> RobotModel:
     try:
-        robot = fkref.load_urdf(path)
+        robot = fkref.parse_urdf(path.read_bytes(), source=label)  # messages name the file portably
     except fkref.FkrefError as exc:
         return RobotModel(name, path, source, license, description, None, (), (), invalid=str(exc))
     types, features = _features(path, robot)
@@ -135,13 +136,14 @@ def _example_robot_data() -> list[RobotModel]:
         package = next((p for p in parts if p.endswith(("_description", "_data"))), parts[-3])
         name = stem if stems.count(stem) == 1 else f"{stem}-{package.removesuffix('_description')}"
         path = Path(dist.locate_file(file))
-        entries.append(_entry(name, path, source, f"{license} (package; upstream models vary)", f"{package}/{Path(file).name}"))
+        label = f"{_ERD}:{file.split('share/example-robot-data/', 1)[-1]}"
+        entries.append(_entry(name, path, source, f"{license} (package; upstream models vary)", f"{package}/{Path(file).name}", label))
     return entries
 
 
 def _edge_cases() -> list[RobotModel]:
     return [
-        _entry(f"edge/{path.stem}", path, "fkref edge cases", "BSD-3-Clause", _leading_comment(path))
+        _entry(f"edge/{path.stem}", path, "fkref edge cases", "BSD-3-Clause", _leading_comment(path), f"robots/models/{path.name}")
         for path in sorted(EDGE_CASES_DIR.glob("*.urdf"))
     ]
 

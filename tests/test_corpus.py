@@ -35,7 +35,7 @@ def test_generated_models_are_current():
 def test_model_loads_or_is_a_known_invalid_file(model):
     if model.name in EXPECTED_INVALID:
         assert model.invalid is not None and EXPECTED_INVALID[model.name] in model.invalid
-        assert model.invalid.startswith(str(model.path))
+        assert model.invalid.startswith("example-robot-data:robots/"), model.invalid
         return
     assert model.invalid is None, model.invalid
     robot = model.load()

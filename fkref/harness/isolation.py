@@ -10,6 +10,7 @@ incomplete.
 from __future__ import annotations
 
 import multiprocessing as mp
+import os
 import signal
 import time
 import traceback
@@ -37,6 +38,10 @@ class CaseSpec:
 def _work(spec: CaseSpec, conn: Connection) -> None:
     from ..urdf import load_urdf
 
+    # Engines' C++ parsers print warnings on stderr ("Unknown tag ..."); the result goes
+    # back through the pipe, so the worker's stderr is dropped.
+    devnull = os.open(os.devnull, os.O_WRONLY)
+    os.dup2(devnull, 2)
     try:
         robot = load_urdf(spec.robot_path)
         if spec.floating_base:

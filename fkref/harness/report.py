@@ -46,9 +46,25 @@ def build_report(
     }
 
 
+def _rounded(value: Any) -> Any:
+    """Errors and timings to 4 significant digits: plenty for reports and baselines,
+    and half the file."""
+    if isinstance(value, float):
+        return float(f"{value:.4g}")
+    if isinstance(value, dict):
+        return {k: _rounded(v) for k, v in value.items()}
+    if isinstance(value, list):
+        return [_rounded(v) for v in value]
+    return value
+
+
 def write_json(report: dict[str, Any], path: Path) -> None:
+    """One result per line, so a diff of two reports shows which cases changed."""
     path.parent.mkdir(parents=True, exist_ok=True)
-    path.write_text(json.dumps(report, indent=1, sort_keys=False) + "\n", encoding="utf-8")
+    head = {k: v for k, v in _rounded(report).items() if k != "results"}
+    lines = [json.dumps(r, separators=(",", ":")) for r in _rounded(report["results"])]
+    text = json.dumps(head, indent=1)[:-2] + ',\n "results": [\n' + ",\n".join(lines) + "\n ]\n}\n"
+    path.write_text(text, encoding="utf-8")
 
 
 class ReportError(Exception):

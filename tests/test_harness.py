@@ -1,0 +1,200 @@
+"""The runner, its worker isolation, the reports, baselines and the command line."""
+
+from __future__ import annotations
+
+import json
+import xml.etree.ElementTree as ET
+from pathlib import Path
+
+import jsonschema
+import numpy as np
+import pytest
+
+import adapters
+import fkref
+import robots
+from fkref.cli import main
+from fkref.harness import baseline
+from fkref.harness.isolation import CaseSpec, run_isolated
+from fkref.harness.report import SCHEMA_PATH, load_report
+
+EDGE = robots.EDGE_CASES_DIR
+REPORTS = Path(__file__).parent.parent / "reports"
+SCHEMA = json.loads(SCHEMA_PATH.read_text())
+
+
+def run_cli(capsys, *argv: str) -> tuple[int, str, str]:
+    code = main(list(argv))
+    out, err = capsys.readouterr()
+    return code, out, err
+
+
+# -- isolation -------------------------------------------------------------------------
+@pytest.fixture
+def misbehaving_engines(monkeypatch):
+    monkeypatch.setitem(adapters.ENGINES, "self-killing", ("tests.crashing_engine", "SelfKillingEngine"))
+    monkeypatch.setitem(adapters.ENGINES, "hanging", ("tests.crashing_engine", "HangingEngine"))
+
+
+def test_a_worker_that_kills_itself_is_recorded_and_the_run_goes_on(misbehaving_engines):
+    path = str(EDGE / "joint_types.urdf")
+    specs = [
+        CaseSpec(path, "edge/joint_types", "self-killing", n_poses=4),
+        CaseSpec(path, "edge/joint_types", "hanging", n_poses=4),
+        CaseSpec(path, "edge/joint_types", "mujoco", n_poses=4),
+    ]
+    results, complete = run_isolated(specs, jobs=2, timeout=3.0)
+    assert complete
+    assert [(r.engine, r.status) for r in results] == [
+        ("self-killing", "crashed"), ("hanging", "crashed"), ("mujoco", "agree")
+    ]
+    assert "SIGKILL" in results[0].reason
+    assert "timed out after 3 s" in results[1].reason
+
+
+def test_interrupted_run_returns_what_it_has():
+    path = str(EDGE / "joint_types.urdf")
+    specs = [CaseSpec(path, "edge/joint_types", e, n_poses=4) for e in ("pinocchio", "mujoco", "yourdfpy")]
+
+    def interrupt(result, done, total):
+        raise KeyboardInterrupt
+
+    results, complete = run_isolated(specs, jobs=1, on_result=interrupt)
+    assert not complete
+    assert len(results) == 1 and results[0].status == "agree"
+
+
+# -- the command line --------------------------------------------------------------------
+def test_engines_lists_every_engine(capsys):
+    code, out, _ = run_cli(capsys, "engines")
+    assert code == 0
+    for name in adapters.ENGINES:
+        assert name in out
+
+
+def test_check_gives_a_verdict_and_plain_words(capsys):
+    code, out, _ = run_cli(capsys, "check", str(EDGE / "axes.urdf"), "--poses", "16")
+    assert code == 1
+    assert "pytorch-kinematics   " in out and "disagree" in out
+    assert "reads the missing <axis> of missing_axis_revolute, missing_axis_prismatic as +z" in out
+    assert "moves prismatic joints by q * |axis|" in out
+    assert "minimal reproducer: fkref fk" in out
+    assert "Verdict: some engines disagree" in out
+
+
+def test_check_on_an_example_robot_data_model(capsys):
+    model = robots.get("panda")
+    code, out, _ = run_cli(capsys, "check", str(model.path), "--poses", "16")
+    assert code == 0, out
+    assert out.count(" agree ") == 4
+    assert "mujoco: would fuse 3 fixed links" in out
+    assert "pytorch-kinematics: ignores the mimic on panda_finger_joint2" in out
+    assert "Verdict: every engine that loads this model agrees" in out
+
+
+def test_fk_prints_reference_poses(capsys):
+    path = EDGE / "joint_types.urdf"
+    code, out, _ = run_cli(capsys, "fk", str(path), "rev_joint=0.4", "slide_joint=0.1", "--link", "slide_tip")
+    assert code == 0
+    row = next(line for line in out.splitlines() if line.startswith("slide_tip"))
+    values = np.array([float(v) for v in row.split()[1:]])
+    T = fkref.load_urdf(path).fk({"rev_joint": 0.4, "slide_joint": 0.1})["slide_tip"]
+    np.testing.assert_allclose(values[:3], T[:3, 3], atol=1e-9)
+
+
+@pytest.mark.parametrize(
+    "argv, fragment",
+    [
+        (["check", "no/such/file.urdf"], "no/such/file.urdf: cannot read"),
+        (["check", str(EDGE / "axes.urdf"), "--engines", "bullet"], "unknown engine 'bullet'"),
+        (["check", str(EDGE / "axes.urdf"), "--tolerance", "mujoco=abc"], "expected ENGINE=POSITION_M,ROTATION_RAD"),
+        (["corpus", "--jobs", "0"], "--jobs must be at least 1"),
+        (["corpus", "no-robot-is-called-this"], "no robot matches 'no-robot-is-called-this'"),
+        (["corpus", "--baseline", "README.md"], "README.md: cannot read report"),
+        (["fk", str(EDGE / "axes.urdf"), "long_axis_revolute=abc"], "value is not a number"),
+        (["fk", str(EDGE / "axes.urdf"), "nope=1"], "'nope' is not an independent joint"),
+        (["fk", str(EDGE / "axes.urdf"), "--link", "l9"], "no link 'l9'"),
+        (["frobnicate"], "invalid choice: 'frobnicate'"),
+        ([], "the following arguments are required: command"),
+    ],
+)
+def test_bad_input_exits_2_with_one_line(capsys, argv, fragment):
+    code, out, err = run_cli(capsys, *argv)
+    assert code == 2
+    assert fragment in err, err
+    assert err.count("\n") == 1 and "Traceback" not in err
+
+
+def test_bad_urdf_exits_2_naming_file_and_element(capsys, tmp_path):
+    bad = tmp_path / "bad.urdf"
+    bad.write_text('<robot name="r"><link name="a"/><joint name="j" type="hinge"/></robot>')
+    code, _, err = run_cli(capsys, "check", str(bad))
+    assert code == 2
+    assert f"{bad}: <joint name='j'>: unknown joint type 'hinge'" in err
+
+
+# -- reports and baselines ---------------------------------------------------------------
+@pytest.fixture(scope="module")
+def edge_report(tmp_path_factory):
+    out = tmp_path_factory.mktemp("report")
+    code = main(["corpus", "edge/", "--poses", "8", "--jobs", "2", "--out", str(out)])
+    return code, out
+
+
+def test_corpus_writes_all_four_reports(edge_report):
+    code, out = edge_report
+    assert code == 0  # every disagreement among the edge cases is a known finding
+    report = load_report(out / "report.json")
+    jsonschema.validate(report, SCHEMA)
+    edge = [m for m in robots.registry() if m.name.startswith("edge/")]
+    assert {r["robot"].split("+")[0] for r in report["results"]} == {m.name for m in edge}
+    md = (out / "report.md").read_text()
+    assert "| robot | pinocchio | mujoco | pytorch-kinematics | yourdfpy |" in md and "## Findings" in md
+    html = (out / "report.html").read_text()
+    assert html.startswith("<!DOCTYPE html>") and html.count("<svg") >= 9 and "http" not in html.split("<body>")[1]
+    junit = ET.parse(out / "junit.xml").getroot()
+    assert len(junit.findall("testcase")) == len(report["results"]) and junit.get("failures") == "0"
+
+
+def test_baseline_catches_an_injected_regression(edge_report, tmp_path, capsys):
+    _, out = edge_report
+    report = load_report(out / "report.json")
+    # Pretend yourdfpy agreed on edge/axes before: today's disagreement is a regression.
+    for r in report["results"]:
+        if (r["robot"], r["engine"]) == ("edge/axes", "yourdfpy"):
+            r.update(status="agree", known_finding=None, max_position_error=1e-16, max_rotation_error=1e-16)
+    old = tmp_path / "old.json"
+    old.write_text(json.dumps(report))
+    code, stdout, _ = run_cli(capsys, "corpus", "edge/axes", "--poses", "8", "--baseline", str(old))
+    assert code == 1
+    assert "regression: yourdfpy on edge/axes: agree -> disagree" in stdout
+    assert "1 regressions" in stdout
+
+
+def test_baseline_factor_and_noise_floor():
+    def report(status, pos):
+        return {"results": [{"robot": "r", "engine": "e", "status": status, "reason": "",
+                             "max_position_error": pos, "max_rotation_error": 0.0}]}
+
+    assert baseline.compare(report("agree", 1e-16), report("agree", 1e-14)) == []  # below the floor
+    [change] = baseline.compare(report("agree", 1e-9), report("agree", 2e-8))
+    assert change.kind == "regression" and "more than 10x" in change.what
+    [change] = baseline.compare(report("disagree", 0.5), report("agree", 1e-16))
+    assert change.kind == "improvement"
+    [change] = baseline.compare(report("agree", 1e-16), report("load_failed", None))
+    assert change.kind == "regression"
+
+
+def test_committed_report_is_valid_and_covers_the_registry():
+    report = load_report(REPORTS / "report.json")
+    jsonschema.validate(report, SCHEMA)
+    assert report["complete"]
+    cases = {(r["robot"], r["engine"]) for r in report["results"]}
+    for model in robots.registry():
+        if model.invalid:
+            assert (model.name, "fkref") in cases, model.name
+            continue
+        for engine in adapters.ENGINES:
+            assert (model.name, engine) in cases, (model.name, engine)
+    for name in ("report.md", "report.html", "junit.xml"):
+        assert (REPORTS / name).stat().st_size > 0
