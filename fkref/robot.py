@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from collections.abc import Mapping
+from functools import cached_property
 from typing import TYPE_CHECKING
 
 import numpy as np
@@ -10,7 +11,8 @@ from numpy.typing import ArrayLike
 
 from . import config as _config
 from .config import Configuration, Coordinate
-from .errors import URDFStructureError, UnknownNameError, format_choices
+from .errors import ConfigurationError, URDFStructureError, UnknownNameError, format_choices
+from .fast import CompiledTree
 from .fk import forward_kinematics, joint_motion
 from .frames import LinkPoses
 from .model import Joint, JointType, Limits, Link
@@ -156,20 +158,27 @@ class Robot:
         return full, batch_shape
 
     # -- kinematics -----------------------------------------------------------------
-    def fk(self, q: Configuration | None = None, batch_size: int | None = None) -> LinkPoses:
+    def fk(self, q: Configuration | None = None, batch_size: int | None = None, method: str = "fast") -> LinkPoses:
         """Every link's pose ``T_frame_link`` for configuration ``q`` (omitted joints: neutral).
 
         Unbatched values give ``poses[link]`` of shape ``(4, 4)``; batched values of
         batch size B (or ``batch_size=B``, which broadcasts unbatched values) give
-        ``(B, 4, 4)``; ``poses.array`` stacks all links.
+        ``(B, 4, 4)``; ``poses.array`` stacks all links. ``method="plain"`` runs the
+        plain formulation (`fkref.fk`), ``"fast"`` (default) the same maths reorganized
+        for speed (`fkref.fast`); the tests hold them equal.
         """
+        if method not in ("fast", "plain"):
+            raise ConfigurationError(f"{self.source}: method {method!r}, expected 'fast' or 'plain'")
         values, batch_shape = self.joint_values({} if q is None else q, batch_size)
         B = 1 if not batch_shape else batch_shape[0]
         T_world_root = None
         if self.floating_base:
             R, p = joint_motion(_FREE, values[self.floating_base])
             T_world_root = make_transform(R, p)
-        T = forward_kinematics(self._tree, values, T_world_root, B)
+        if method == "plain":
+            T = forward_kinematics(self._tree, values, T_world_root, B)
+        else:
+            T = self._compiled.forward_kinematics(values, T_world_root, B)
         return LinkPoses(T.reshape(batch_shape + T.shape[1:]), self.link_names, self.frame)
 
     maximal_coordinates = fk  # every link's pose: the maximal coordinates of a configuration
@@ -182,6 +191,10 @@ class Robot:
             for link in self.links
             if link.inertial_origin is not None
         }
+
+    @cached_property
+    def _compiled(self) -> CompiledTree:
+        return CompiledTree(self._tree)
 
     def generalized_coordinates(self, poses: Mapping[str, ArrayLike]) -> dict[str, np.ndarray]:
         """Recover the configuration from every link's pose (see `fkref.constraints`)."""

@@ -228,3 +228,27 @@ def test_random_configurations_are_within_limits(data, batch):
         if coord.limits.lower is not None:
             assert np.all(value >= coord.limits.lower) and np.all(value <= coord.limits.upper)
     robot.fk(q)  # a random configuration is a valid input
+
+
+@given(data=st.data(), batch=st.integers(1, 5))
+def test_fast_path_equals_plain_path(data, batch):
+    # fkref.fast reorganizes fkref.fk for speed; the plain formulation is the oracle.
+    model = data.draw(models)
+    robot = model.robot
+    if data.draw(st.booleans()):
+        robot = robot.reroot(data.draw(st.sampled_from(robot.link_names)))  # backwards joints
+    if data.draw(st.booleans()):
+        robot = robot.with_floating_base()
+    q = as_batch([data.draw(configurations(robot)) for _ in range(batch)])
+    fast = robot.fk(q, batch_size=batch, method="fast").array
+    plain = robot.fk(q, batch_size=batch, method="plain").array
+    close(fast, plain)
+
+
+def test_fast_path_chunks_large_batches(monkeypatch):
+    import fkref.fast
+
+    monkeypatch.setattr(fkref.fast, "CHUNK", 7)  # several chunks and a ragged last one
+    robot = fkref.load_urdf("robots/models/joint_types.urdf").with_floating_base()
+    q = robot.random_configuration(rng=3, batch_size=30)
+    close(robot.fk(q).array, robot.fk(q, method="plain").array)

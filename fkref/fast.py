@@ -1,0 +1,149 @@
+"""The fast path of the reference FK: the same formulation as `fkref.fk`, reorganized.
+
+For a joint with origin ``(R_o, p_o)`` and unit axis ``n``, the child's rotation is
+``R_c = R_p R_o Rot(n, q)``, and Rodrigues' formula makes ``R_o Rot(n, q)`` a constant
+combination ``A + cos(q) B + sin(q) C`` with ``A = R_o n n^T``, ``B = R_o - A`` and
+``C = R_o [n]x``. So each joint is one matrix product of all B parent rotations with a
+constant ``3 x k`` matrix (``[A B C p_o]`` for a revolute joint, ``[R_o p_o R_o n]`` for
+a prismatic one, ``[R_o p_o]`` for a fixed one), done as a single BLAS call, then a few
+element-wise operations: no per-pose Python, no batched 3x3 products. Planar, floating
+and walked-backwards (re-rooted) joints take the plain path's formulas. A revolute
+joint whose axis is a frame axis (+-x, y or z, as in most robots) is cheaper still:
+``R_p R_o`` by one product, then ``Rot(e_k, q)`` mixes two of its columns.
+
+It computes in a batch-last layout, ``(n_links, 4, 4, B)``, so every operation runs on
+contiguous vectors over the batch, and returns the ``(B, n_links, 4, 4)`` view of it
+(no copy). Large batches are processed in chunks of `CHUNK` poses, so temporaries stay
+small and memory grows only with the output (B x links x 16 floats).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from .fk import joint_transform
+from .model import Joint, JointType
+from .spatial import rpy_to_matrix
+from .tree import Tree
+
+__all__ = ["CompiledTree", "CHUNK"]
+
+CHUNK = 4096  # poses per chunk: temporaries of a few MB
+
+
+@dataclass(frozen=True)
+class _Step:
+    kind: str  # "fixed", "revolute", "revolute_axis", "prismatic", "generic"
+    parent: int
+    child: int
+    K: np.ndarray | None  # (3, k) constant, see the module docstring
+    joint: Joint
+    reversed: bool
+    # For "revolute_axis" (axis along +-x, y or z): the two columns the rotation mixes
+    # and the sign of the angle.
+    columns: tuple[int, int] = (0, 1)
+    sign: float = 1.0
+
+
+# Rot(e_k, q) on the right mixes two columns (a, b) of R: a' = c a + s b, b' = c b - s a.
+_MIXED_COLUMNS = {0: (1, 2), 1: (2, 0), 2: (0, 1)}
+
+
+def _skew(n: np.ndarray) -> np.ndarray:
+    return np.array([[0.0, -n[2], n[1]], [n[2], 0.0, -n[0]], [-n[1], n[0], 0.0]])
+
+
+class CompiledTree:
+    """A tree prepared once for fast batched FK (see the module docstring)."""
+
+    def __init__(self, tree: Tree) -> None:
+        index = {name: i for i, name in enumerate(tree.link_order)}
+        self.n_links = len(tree.link_order)
+        self.root = index[tree.root]
+        steps = []
+        for edge in tree.edges:
+            joint = edge.joint
+            R_o = rpy_to_matrix(np.array(joint.origin.rpy))
+            p_o = np.array(joint.origin.xyz)[:, None]
+            n = np.array(joint.axis)
+            kind, K = "generic", None
+            if not edge.reversed:
+                if joint.type is JointType.FIXED:
+                    kind, K = "fixed", np.hstack([R_o, p_o])
+                elif joint.type in (JointType.REVOLUTE, JointType.CONTINUOUS):
+                    k = int(np.argmax(np.abs(n)))
+                    if np.count_nonzero(n) == 1:  # exactly along a frame axis, as in most robots
+                        steps.append(
+                            _Step("revolute_axis", index[edge.parent], index[edge.child], np.hstack([R_o, p_o]),
+                                  joint, False, _MIXED_COLUMNS[k], float(n[k]))
+                        )
+                        continue
+                    A = R_o @ np.outer(n, n)
+                    kind, K = "revolute", np.hstack([A, R_o - A, R_o @ _skew(n), p_o])
+                elif joint.type is JointType.PRISMATIC:
+                    kind, K = "prismatic", np.hstack([R_o, p_o, (R_o @ n)[:, None]])
+            steps.append(_Step(kind, index[edge.parent], index[edge.child], K, joint, edge.reversed))
+        self.steps = tuple(steps)
+
+    def forward_kinematics(
+        self, values: dict[str, np.ndarray], T_world_root: np.ndarray | None, batch: int
+    ) -> np.ndarray:
+        """Same contract as `fkref.fk.forward_kinematics`: ``(B, n_links, 4, 4)``.
+
+        The result is a view of a batch-last array ``(n_links, 4, 4, B)``, the layout the
+        arithmetic runs in: every quantity is a contiguous vector over the batch.
+        """
+        T = np.empty((self.n_links, 4, 4, batch))
+        T[:, 3, :3, :] = 0.0
+        T[:, 3, 3, :] = 1.0
+        for start in range(0, batch, CHUNK):
+            stop = min(batch, start + CHUNK)
+            chunk = {name: v[start:stop] for name, v in values.items()}
+            base = None if T_world_root is None else T_world_root[start:stop]
+            self._chunk(chunk, base, stop - start, T[..., start:stop])
+        return T.transpose(3, 0, 1, 2)
+
+    def _chunk(self, values: dict[str, np.ndarray], T_world_root: np.ndarray | None, B: int, T: np.ndarray) -> None:
+        """Fill ``T`` ``(n_links, 4, 4, B)``; rotations are ``T[l, :3, :3]`` ``(3, 3, B)``."""
+        root = T[self.root]
+        if T_world_root is None:
+            root[:3, :4] = np.eye(3, 4)[:, :, None]
+        else:
+            root[:3, :4] = T_world_root[:, :3, :4].transpose(1, 2, 0)
+        for step in self.steps:
+            parent, child = T[step.parent], T[step.child]
+            if step.kind == "generic":
+                R_j, p_j = joint_transform(step.joint, values.get(step.joint.name, np.zeros((B, 0))))
+                if step.reversed:
+                    R_j = np.swapaxes(R_j, -1, -2)
+                    p_j = -np.einsum("bij,bj->bi", R_j, p_j)
+                child[:3, :3] = np.einsum("ijb,bjk->ikb", parent[:3, :3], R_j)
+                child[:3, 3] = parent[:3, 3] + np.einsum("ijb,bj->ib", parent[:3, :3], p_j)
+                continue
+            assert step.K is not None
+            # X[i, k, b] = sum_j R_p[i, j, b] K[j, k]: three BLAS products for the batch.
+            X = np.matmul(step.K.T, parent[:3, :3])
+            if step.kind == "fixed":
+                child[:3, :3] = X[:, 0:3]
+                child[:3, 3] = parent[:3, 3] + X[:, 3]
+            elif step.kind == "revolute_axis":
+                # X[:, :3] = R_p R_o; the joint's rotation then mixes two of its columns.
+                q = values[step.joint.name][:, 0]
+                c, s = np.cos(q), step.sign * np.sin(q)
+                a, b = step.columns
+                third = 3 - a - b
+                child[:3, a] = c * X[:, a] + s * X[:, b]
+                child[:3, b] = c * X[:, b] - s * X[:, a]
+                child[:3, third] = X[:, third]
+                child[:3, 3] = parent[:3, 3] + X[:, 3]
+            elif step.kind == "revolute":
+                q = values[step.joint.name][:, 0]
+                c, s = np.cos(q), np.sin(q)
+                child[:3, :3] = X[:, 0:3] + c * X[:, 3:6] + s * X[:, 6:9]
+                child[:3, 3] = parent[:3, 3] + X[:, 9]
+            else:  # prismatic
+                q = values[step.joint.name][:, 0]
+                child[:3, :3] = X[:, 0:3]
+                child[:3, 3] = parent[:3, 3] + X[:, 3] + q * X[:, 4]
