@@ -137,7 +137,7 @@ def finding_for(engine: str, robot: str) -> Finding | None:
 # yourdfpy's scene graph is trimesh's EnforcedForest, whose add_edge keeps the old edge
 # when the new matrix is allclose (atol 1e-8) to it. A joint moved by less than ~1e-8
 # rad or m keeps its previous pose, so get_transform depends on the previous pose. The
-# adapter forces every update (see adapters/yourdfpy.py); tests/test_adapters.py
+# adapter bypasses the scene graph (see adapters/yourdfpy.py); tests/test_adapters.py
 # reproduces the finding through yourdfpy's public API on a fresh model.
 YOURDFPY_STALE_UPDATE = Finding(
     "yourdfpy", "edge/joint_types", "stale_update",

@@ -1,16 +1,16 @@
-"""yourdfpy: its own URDF parser, FK through ``update_cfg`` and its scene graph.
+"""yourdfpy: its own URDF parser and its own joint kinematics.
 
 How it is driven, and why:
 - loaded with ``load_meshes=False`` and no collision scene graph (FK needs no geometry);
-- ``update_cfg`` takes the actuated joints (yourdfpy follows mimic joints itself);
-- querying ``get_transform`` per link walks the scene graph each time (about 1.5 ms per
-  pose for Panda): instead the adapter reads, once per pose, the per-joint transforms
-  that ``update_cfg`` wrote into the scene graph's edges and composes them down the
-  tree: the same products yourdfpy's graph would form, done once;
-- the scene graph (trimesh's ``EnforcedForest.add_edge``) silently keeps an edge's old
-  transform when the new one is within 1e-8 of it, so results would depend on the
-  previous pose: before each pose the adapter marks the edges ``update_cfg`` writes as
-  stale (NaN), so every update lands. The dropped updates are a finding of their own
+- its public way, ``update_cfg`` then ``get_transform`` per link, costs about 1 ms per
+  pose for Panda and 10 ms for Talos, mostly in the trimesh scene graph. The adapter
+  computes what ``update_cfg`` computes, with yourdfpy's own
+  ``URDF._forward_kinematics_joint`` for each moving joint (mimic joints included, which
+  it resolves from the configuration just as ``update_cfg`` does), and composes the
+  joint transforms down the tree once per pose;
+- that also bypasses a flaw of the scene graph: trimesh's ``EnforcedForest.add_edge``
+  keeps an edge's old transform when the new one is within 1e-8 of it, so results
+  through ``get_transform`` depend on the previous pose. It is a finding of its own
   (``YOURDFPY_STALE_UPDATE`` in adapters/findings.py, with a reproducer test);
 - it has no floating base: the adapter composes the base pose onto its link poses.
 Not adapted, so measured: it ignores the values of floating and planar joints, scales
@@ -24,6 +24,7 @@ import io
 import logging
 from collections.abc import Mapping
 from dataclasses import dataclass, field
+from typing import Any
 
 import numpy as np
 import yourdfpy
@@ -43,28 +44,37 @@ logging.getLogger("yourdfpy").setLevel(logging.ERROR)
 @dataclass
 class YourdfpyModel(EngineModel):
     urdf: yourdfpy.URDF = None
-    actuated: list[str] = field(default_factory=list)
-    scalar: set[str] = field(default_factory=set)
-    # (child link, parent link) in an order where every parent comes first.
-    edges: list[tuple[str, str]] = field(default_factory=list)
-    # (parent, child) scene-graph edges that update_cfg writes: actuated and mimic joints.
-    moving_edges: list[tuple[str, str]] = field(default_factory=list)
+    actuated: list[str] = field(default_factory=list)  # yourdfpy's actuated joints, its order
+    scalar: set[str] = field(default_factory=set)  # those that take a value (not planar/floating)
+    dof_indices: list[Any] = field(default_factory=list)  # each actuated joint's entries of _cfg
+    # Per pose, in update_cfg's order: actuated joints, then mimic joints.
+    moving: list[Any] = field(default_factory=list)
+    fixed: dict[str, np.ndarray] = field(default_factory=dict)  # child -> constant transform
+    joint_of_child: dict[str, Any] = field(default_factory=dict)
+    edges: list[tuple[str, str]] = field(default_factory=list)  # (child, parent), parents first
     root: str = ""
 
     def link_poses(self, values: Mapping[str, np.ndarray], batch_size: int) -> dict[str, np.ndarray]:
         out = {self.root: np.broadcast_to(np.eye(4), (batch_size, 4, 4)).copy()}
         out.update({child: np.empty((batch_size, 4, 4)) for child, _ in self.edges})
-        edge_data = self.urdf.scene.graph.transforms.edge_data
-        stale = np.full((4, 4), np.nan)
-        # yourdfpy keeps one scalar per actuated joint and ignores it for floating and
-        # planar joints; they get 0 (their values are lost either way: measured).
-        columns = [values[n][:, 0] if n in self.scalar else np.zeros(batch_size) for n in self.actuated]
+        # One scalar per actuated joint; floating and planar joints get 0, which yourdfpy
+        # ignores anyway (their values are lost either way: measured).
+        columns = np.column_stack(
+            [values[n][:, 0] if n in self.scalar else np.zeros(batch_size) for n in self.actuated]
+            or [np.zeros(batch_size)]
+        )
+        urdf = self.urdf
+        n_actuated = len(self.actuated)
+        cfg = urdf._cfg
         for b in range(batch_size):
-            for key in self.moving_edges:
-                edge_data[key]["matrix"] = stale
-            self.urdf.update_cfg(np.array([c[b] for c in columns]))
+            for k, dofs in enumerate(self.dof_indices):  # what update_cfg stores, for mimics to read
+                cfg[dofs] = columns[b, k]
+            matrices = dict(self.fixed)
+            for k, joint in enumerate(self.moving):
+                q = float(columns[b, k]) if k < n_actuated else 0.0  # update_cfg passes 0.0 to mimics
+                matrices[joint.child] = urdf._forward_kinematics_joint(joint, q=q)[0]
             for child, parent in self.edges:
-                out[child][b] = out[parent][b] @ edge_data[(parent, child)]["matrix"]
+                out[child][b] = out[parent][b] @ matrices[child]
         base = self.robot.floating_base
         if base:
             v = values[base]
@@ -91,28 +101,34 @@ class YourdfpyEngine(Engine):
         except Exception as exc:  # noqa: BLE001 - its parser raises many kinds
             raise LoadFailed(one_line(f"{type(exc).__name__}: {exc}")) from None
         types = {j.name: j.type for j in robot.joints}
-        for name in model.actuated_joint_names:
-            if name not in types:
-                raise LoadFailed(f"yourdfpy has an actuated joint fkref does not know: {name!r}")
+        unknown = [n for n in model.actuated_joint_names if n not in types]
+        if unknown:
+            raise LoadFailed(f"yourdfpy has actuated joints fkref does not know: {unknown[:5]}")
         actuated = list(model.actuated_joint_names)
-        scalar = {n for n in actuated if types[n] not in (JointType.FLOATING, JointType.PLANAR)}
+        by_name = {j.name: j for j in model.robot.joints}
+        moving = [by_name[n] for n in actuated] + [j for j in model.robot.joints if j.mimic is not None]
+        moving_children = {j.child for j in moving}
+        fixed = {j.child: model._forward_kinematics_joint(j)[0] for j in model.robot.joints if j.child not in moving_children}
+        by_child = {j.child: j.parent for j in robot.joints}
         adaptations = [
-            Adaptation("poses_composed_once", "link poses composed once per pose from yourdfpy's joint transforms"),
-            Adaptation("scene_graph_updates_forced", "scene-graph edges marked stale before each pose, so no update is dropped"),
+            Adaptation(
+                "joint_kinematics_direct",
+                "yourdfpy's own joint transforms (as update_cfg computes them) composed once per pose, "
+                "bypassing its scene graph",
+            ),
         ]
         if robot.floating_base:
             adaptations.append(Adaptation("floating_base_composed", "floating base pose composed by the adapter"))
-        by_child = {j.child: j.parent for j in robot.joints}
-        edges = [(link, by_child[link]) for link in robot.link_names if link in by_child]
-        moving_edges = [(j.parent, j.child) for j in model.robot.joints if j.name in scalar or j.mimic is not None]
         return YourdfpyModel(
             robot=robot,
             adaptations=adaptations,
             missing_links={},
             urdf=model,
             actuated=actuated,
-            scalar=scalar,
-            edges=edges,
-            moving_edges=moving_edges,
+            scalar={n for n in actuated if types[n] not in (JointType.FLOATING, JointType.PLANAR)},
+            dof_indices=list(model.actuated_dof_indices),
+            moving=moving,
+            fixed=fixed,
+            edges=[(link, by_child[link]) for link in robot.link_names if link in by_child],
             root=robot.root_link,
         )

@@ -91,7 +91,7 @@ def test_yourdfpy_drops_small_updates_finding():
     # YOURDFPY_STALE_UPDATE, through yourdfpy's public API on a fresh model: moving a
     # joint from 0 to 5e-9 rad leaves the link where it was (trimesh's add_edge treats
     # matrices within 1e-8 as unchanged). When this fails, yourdfpy or trimesh fixed it:
-    # remove the finding and the adapter's forced updates.
+    # remove the finding.
     yourdfpy = pytest.importorskip("yourdfpy")
     finding = YOURDFPY_STALE_UPDATE
     model = robots.get(finding.robot)
@@ -103,7 +103,7 @@ def test_yourdfpy_drops_small_updates_finding():
     error = fkref.rotation_error(stale, expected)
     assert abs(error - angle) < 1e-15, f"{finding.summary}: error {error}, the finding has changed"
 
-    # The adapter forces the update, so it agrees with the reference.
+    # The adapter computes the joint transforms without the scene graph: it agrees.
     engine_model = adapters.get_engine("yourdfpy").load(model.load(), model.urdf)
     engine_model.fk({"rev_joint": 0.0})
     got = engine_model.fk({"rev_joint": angle})["rev"]

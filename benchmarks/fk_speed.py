@@ -1,0 +1,188 @@
+"""FK speed: fkref against every engine, on the same poses, in one run.
+
+    python -m benchmarks.fk_speed                 # the README's table
+    python -m benchmarks.fk_speed --json out.json
+    python -m benchmarks.fk_speed --corpus        # also time a whole `fkref corpus` run
+
+Microseconds per pose, every link frame, for panda, talos_reduced, tiago_dual and a
+generated 241-link chain (robots/models/deep_chain.urdf), at B = 1, 100 and 10 000:
+- fkref: ``robot.fk(q)``, batched (returns every link's (B, 4, 4) pose);
+- Pinocchio: ``framesForwardKinematics`` per pose from Python (poses stay in ``data``);
+- MuJoCo: ``qpos`` set and ``mj_kinematics`` per pose;
+- pytorch-kinematics: ``forward_kinematics`` batched, float64 and float32, CPU;
+- yourdfpy: the fkref adapter (all link transforms once per pose), and for reference
+  the naive way (``update_cfg`` then ``get_transform`` per link), timed on few poses.
+The ratio column is engine time / fkref time at the same B (above 1: fkref is faster).
+Each figure is the best of 3 repeats, each repeat at least ``--min-time`` seconds.
+"""
+
+from __future__ import annotations
+
+import argparse
+import io
+import json
+import platform
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+from typing import Any, Callable
+
+import numpy as np
+
+import adapters
+import fkref
+import robots
+
+ROBOTS = ("panda", "talos_reduced", "tiago_dual", "edge/deep_chain")
+BATCHES = (1, 100, 10_000)
+SLOW_POSES = 20  # per-pose engines that take milliseconds are timed on this many poses
+
+
+def best_time(fn: Callable[[], Any], min_time: float, repeats: int = 3) -> float:
+    """Best seconds per call over ``repeats`` runs of at least ``min_time`` each."""
+    fn()  # warm up (imports, caches, first-touch allocations)
+    best = float("inf")
+    for _ in range(repeats):
+        n, start = 0, time.perf_counter()
+        while True:
+            fn()
+            n += 1
+            elapsed = time.perf_counter() - start
+            if elapsed >= min_time:
+                break
+        best = min(best, elapsed / n)
+    return best
+
+
+def bench_robot(name: str, batches: tuple[int, ...], min_time: float) -> list[dict[str, Any]]:
+    import mujoco
+    import pinocchio as pin
+    import torch
+    import yourdfpy
+
+    model_entry = robots.get(name)
+    robot = model_entry.load()
+    urdf = model_entry.urdf
+    pin_model = adapters.get_engine("pinocchio").load(robot, urdf)
+    mj_model = adapters.get_engine("mujoco").load(robot, urdf)
+    pk_model = adapters.get_engine("pytorch-kinematics").load(robot, urdf)
+    yd_model = adapters.get_engine("yourdfpy").load(robot, urdf)
+    chain32 = __import__("pytorch_kinematics").build_chain_from_urdf(urdf.encode()).to(dtype=torch.float32)
+    naive = yourdfpy.URDF.load(io.BytesIO(urdf.encode()), load_meshes=False, build_collision_scene_graph=False)
+    rows = []
+    for B in batches:
+        q = robot.random_configuration(rng=0, batch_size=B)
+        values, _ = robot.joint_values(q)
+        times: dict[str, float] = {}
+        times["fkref"] = best_time(lambda: robot.fk(q), min_time) / B
+
+        q_pin = pin_model.to_engine(values, B)
+        m, d = pin_model.model, pin_model.data
+
+        def pin_loop() -> None:
+            for b in range(B):
+                pin.framesForwardKinematics(m, d, q_pin[b])
+
+        times["pinocchio"] = best_time(pin_loop, min_time) / B
+
+        qpos = mj_model.to_engine(values, B)
+        mm, md = mj_model.model, mj_model.data
+
+        def mj_loop() -> None:
+            for b in range(B):
+                md.qpos[:] = qpos[b]
+                mujoco.mj_kinematics(mm, md)
+
+        times["mujoco"] = best_time(mj_loop, min_time) / B
+
+        th = np.zeros((B, len(pk_model.joint_order)))
+        for i, joint in enumerate(pk_model.joint_order):
+            th[:, i] = values[joint][:, 0]
+        th64, th32 = torch.from_numpy(th), torch.from_numpy(th).to(torch.float32)
+        with torch.no_grad():
+            times["pytorch-kinematics float64"] = best_time(lambda: pk_model.chain.forward_kinematics(th64), min_time) / B
+            times["pytorch-kinematics float32"] = best_time(lambda: chain32.forward_kinematics(th32), min_time) / B
+
+        n_slow = min(B, SLOW_POSES)
+        slow_values = {k: v[:n_slow] for k, v in values.items()}
+        times["yourdfpy adapter"] = best_time(lambda: yd_model.link_poses(slow_values, n_slow), min_time) / n_slow
+        cfgs = [np.array([slow_values[j][b, 0] for j in yd_model.actuated]) for b in range(n_slow)]
+
+        def naive_loop() -> None:
+            for cfg in cfgs:
+                naive.update_cfg(cfg)
+                for link in robot.link_names:
+                    naive.get_transform(link)
+
+        times["yourdfpy per link"] = best_time(naive_loop, min_time, repeats=1) / n_slow
+        rows.append({"robot": name, "links": len(robot.link_names), "dof": robot.nq, "batch": B,
+                     "us_per_pose": {k: v * 1e6 for k, v in times.items()}})
+        print(f"  {name} B={B}: " + ", ".join(f"{k} {v * 1e6:.3g}" for k, v in times.items()), file=sys.stderr, flush=True)
+    return rows
+
+
+def bench_corpus(jobs: int) -> dict[str, Any]:
+    """Time `fkref corpus` (every robot, four engines, 256 poses), split engine/harness."""
+    with tempfile.TemporaryDirectory() as tmp:
+        out = Path(tmp) / "report.json"
+        start = time.perf_counter()
+        subprocess.run([sys.executable, "-m", "fkref", "corpus", "--jobs", str(jobs), "--json", str(out)],
+                       check=False, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+        wall = time.perf_counter() - start
+        report = json.loads(out.read_text())
+    cases = report["results"]
+    engine = sum(r.get("engine_time_s") or 0.0 for r in cases)
+    total = sum(r.get("total_time_s") or 0.0 for r in cases)
+    return {"jobs": jobs, "cases": len(cases), "wall_s": wall, "case_time_s": total, "engine_time_s": engine,
+            "harness_share_of_case_time": (total - engine) / total if total else 0.0,
+            "harness_share_of_wall_x_jobs": (wall * jobs - engine) / (wall * jobs)}
+
+
+def table(rows: list[dict[str, Any]]) -> str:
+    engines = [k for k in rows[0]["us_per_pose"] if k != "fkref"]
+    head = "| model | B | fkref | " + " | ".join(engines) + " |"
+    lines = [head, "|---|---|---|" + "---|" * len(engines)]
+    for r in rows:
+        t = r["us_per_pose"]
+        cells = [f"{t[e]:.3g} ({t[e] / t['fkref']:.2g}x)" for e in engines]
+        lines.append(f"| {r['robot']} ({r['dof']} dof, {r['links']} links) | {r['batch']:,} | {t['fkref']:.3g} | "
+                     + " | ".join(cells) + " |")
+    return "\n".join(lines)
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--robots", nargs="*", default=list(ROBOTS))
+    parser.add_argument("--batches", nargs="*", type=int, default=list(BATCHES))
+    parser.add_argument("--min-time", type=float, default=0.2, help="seconds per repeat (default 0.2)")
+    parser.add_argument("--corpus", action="store_true", help="also time a whole fkref corpus run")
+    parser.add_argument("--jobs", type=int, default=2, help="workers for the corpus run (default 2)")
+    parser.add_argument("--json", type=Path, help="write the figures here")
+    args = parser.parse_args(argv)
+    rows = []
+    for name in args.robots:
+        rows += bench_robot(name, tuple(args.batches), args.min_time)
+    result: dict[str, Any] = {
+        "machine": {"cpu_count": __import__("os").cpu_count(), "platform": platform.platform(),
+                    "python": platform.python_version(), "numpy": np.__version__},
+        "fkref": fkref.__version__,
+        "engines": {n: e.version() for n, e in adapters.available_engines().items() if not isinstance(e, str)},
+        "rows": rows,
+    }
+    print("Microseconds per pose (ratio: engine / fkref)\n")
+    print(table(rows))
+    if args.corpus:
+        result["corpus"] = c = bench_corpus(args.jobs)
+        print(f"\nfkref corpus --jobs {c['jobs']}: {c['cases']} cases in {c['wall_s']:.1f} s wall; "
+              f"inside engine calls {c['engine_time_s']:.1f} s of {c['case_time_s']:.1f} s case time "
+              f"(harness {100 * c['harness_share_of_case_time']:.0f}% of case time, "
+              f"{100 * c['harness_share_of_wall_x_jobs']:.0f}% of wall x jobs)")
+    if args.json:
+        args.json.write_text(json.dumps(result, indent=1) + "\n")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
