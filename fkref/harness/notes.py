@@ -61,7 +61,7 @@ def engine_notes(robot: Robot, urdf: str) -> dict[str, list[str]]:
 
     pin = notes["pinocchio"]
     if mimics:
-        pin.append(f"by default (mimic=False) treats the {len(mimics)} mimic joints as independent ({_names(mimics)})")
+        pin.append(f"by default (mimic=False) treats {len(mimics)} mimic joint(s) as independent ({_names(mimics)})")
     if chains:
         pin.append(f"mimic=True fails on chains of mimics ({_names(chains)}); the adapter drives them itself")
     if siblings_first:
@@ -77,7 +77,7 @@ def engine_notes(robot: Robot, urdf: str) -> dict[str, list[str]]:
         mj.append(f"would fuse {len(fixed_children)} fixed links into their parents by default (fusestatic); "
                   "the adapter keeps them")
     if mimics:
-        mj.append(f"makes the {len(mimics)} mimic joints independent degrees of freedom ({_names(mimics)})")
+        mj.append(f"makes {len(mimics)} mimic joint(s) independent degrees of freedom ({_names(mimics)})")
     if floating_inside:
         mj.append(f"cannot load floating joints below the top of the tree ({_names(floating_inside)})")
     if planar:
@@ -101,5 +101,6 @@ def engine_notes(robot: Robot, urdf: str) -> dict[str, list[str]]:
         yd.append(f"ignores the values of planar and floating joints ({_names(planar + floating_inside)})")
     if chains:
         yd.append(f"does not follow mimics of mimics ({_names(chains)}): they take 0 + offset")
-    yd.append("drops a joint motion smaller than 1e-8 from the previous pose (its scene graph); the adapter forces updates")
+    yd.append("through get_transform, drops a joint motion under 1e-8 from the previous pose (its scene graph); "
+              "the adapter bypasses the scene graph")
     return notes
