@@ -23,9 +23,10 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from . import compiled
 from .fk import joint_transform
 from .model import Joint, JointType
-from .spatial import rpy_to_matrix
+from .spatial import plane_basis, rpy_to_matrix
 from .tree import Tree
 
 __all__ = ["CompiledTree", "CHUNK"]
@@ -86,15 +87,71 @@ class CompiledTree:
                     kind, K = "prismatic", np.hstack([R_o, p_o, (R_o @ n)[:, None]])
             steps.append(_Step(kind, index[edge.parent], index[edge.child], K, joint, edge.reversed))
         self.steps = tuple(steps)
+        self._prepare_compiled(tree, index)
+
+    def _prepare_compiled(self, tree: Tree, index: dict[str, int]) -> None:
+        """The same steps as flat arrays, for `fkref.compiled.kernel`."""
+        n = len(tree.edges)
+        kinds = {JointType.FIXED: compiled.FIXED, JointType.REVOLUTE: compiled.REVOLUTE,
+                 JointType.CONTINUOUS: compiled.REVOLUTE, JointType.PRISMATIC: compiled.PRISMATIC,
+                 JointType.PLANAR: compiled.PLANAR, JointType.FLOATING: compiled.FLOATING}
+        self._kind = np.zeros(n, np.int64)
+        self._parent = np.zeros(n, np.int64)
+        self._child = np.zeros(n, np.int64)
+        self._reverse = np.zeros(n, np.bool_)
+        self._col = np.zeros(n, np.int64)
+        self._origin = np.zeros((n, 4, 4))
+        self._rod = np.zeros((n, 3, 3, 3))  # A, B, C of Rodrigues' formula, see the module docstring
+        self._axis = np.zeros((n, 3))
+        self._e1 = np.zeros((n, 3))
+        self._e2 = np.zeros((n, 3))
+        self._columns: list[tuple[str, int]] = []  # (joint, nq) in q-matrix order
+        width = 0
+        for s, edge in enumerate(tree.edges):
+            joint = edge.joint
+            self._kind[s] = kinds[joint.type]
+            self._parent[s], self._child[s] = index[edge.parent], index[edge.child]
+            self._reverse[s] = edge.reversed
+            self._origin[s] = joint.origin.matrix
+            self._axis[s] = joint.axis
+            R_o, axis = self._origin[s, :3, :3], np.array(joint.axis)
+            A = R_o @ np.outer(axis, axis)
+            self._rod[s] = (A, R_o - A, R_o @ _skew(axis))
+            if joint.type is JointType.PLANAR:
+                self._e1[s], self._e2[s] = plane_basis(np.array(joint.axis))
+            if joint.type.nq:
+                self._col[s] = width
+                self._columns.append((joint.name, joint.type.nq))
+                width += joint.type.nq
+        self._width = width
 
     def forward_kinematics(
-        self, values: dict[str, np.ndarray], T_world_root: np.ndarray | None, batch: int
+        self, values: dict[str, np.ndarray], T_world_root: np.ndarray | None, batch: int, use_compiled: bool = True
     ) -> np.ndarray:
         """Same contract as `fkref.fk.forward_kinematics`: ``(B, n_links, 4, 4)``.
 
-        The result is a view of a batch-last array ``(n_links, 4, 4, B)``, the layout the
-        arithmetic runs in: every quantity is a contiguous vector over the batch.
+        With numba (`fkref.compiled`) and ``use_compiled``, the compiled kernel; else the
+        NumPy formulation below, whose result is a view of a batch-last array
+        ``(n_links, 4, 4, B)``, the layout its arithmetic runs in.
         """
+        if use_compiled and compiled.AVAILABLE:
+            return self._compiled_fk(values, T_world_root, batch)
+        return self._numpy_fk(values, T_world_root, batch)
+
+    def _compiled_fk(self, values: dict[str, np.ndarray], T_world_root: np.ndarray | None, batch: int) -> np.ndarray:
+        q = np.empty((batch, max(self._width, 1)))
+        start = 0
+        for name, nq in self._columns:
+            q[:, start : start + nq] = values[name]
+            start += nq
+        base = np.broadcast_to(np.eye(4), (batch, 4, 4)) if T_world_root is None else T_world_root
+        base = np.ascontiguousarray(base, dtype=np.float64)
+        out = np.empty((batch, self.n_links, 4, 4))
+        compiled.kernel(self._kind, self._parent, self._child, self._reverse, self._col, self._origin,
+                        self._rod, self._axis, self._e1, self._e2, q, base, out)
+        return out
+
+    def _numpy_fk(self, values: dict[str, np.ndarray], T_world_root: np.ndarray | None, batch: int) -> np.ndarray:
         T = np.empty((self.n_links, 4, 4, batch))
         T[:, 3, :3, :] = 0.0
         T[:, 3, 3, :] = 1.0
@@ -123,22 +180,22 @@ class CompiledTree:
                 child[:3, 3] = parent[:3, 3] + np.einsum("ijb,bj->ib", parent[:3, :3], p_j)
                 continue
             assert step.K is not None
+            if step.kind in ("fixed", "revolute_axis"):
+                # child[:3, :4] = R_p [R_o p_o], written in place by one BLAS product per
+                # row (out= has the same (3, 4, B) layout), then p_c = p_p + R_p p_o.
+                np.matmul(step.K.T, parent[:3, :3], out=child[:3, :4])
+                child[:3, 3] += parent[:3, 3]
+                if step.kind == "revolute_axis":  # Rot(e_k, q) mixes two columns of R_p R_o
+                    q = values[step.joint.name][:, 0]
+                    c, s = np.cos(q), step.sign * np.sin(q)
+                    a, b = step.columns
+                    col_a = child[:3, a].copy()
+                    child[:3, a] = c * col_a + s * child[:3, b]
+                    child[:3, b] = c * child[:3, b] - s * col_a
+                continue
             # X[i, k, b] = sum_j R_p[i, j, b] K[j, k]: three BLAS products for the batch.
             X = np.matmul(step.K.T, parent[:3, :3])
-            if step.kind == "fixed":
-                child[:3, :3] = X[:, 0:3]
-                child[:3, 3] = parent[:3, 3] + X[:, 3]
-            elif step.kind == "revolute_axis":
-                # X[:, :3] = R_p R_o; the joint's rotation then mixes two of its columns.
-                q = values[step.joint.name][:, 0]
-                c, s = np.cos(q), step.sign * np.sin(q)
-                a, b = step.columns
-                third = 3 - a - b
-                child[:3, a] = c * X[:, a] + s * X[:, b]
-                child[:3, b] = c * X[:, b] - s * X[:, a]
-                child[:3, third] = X[:, third]
-                child[:3, 3] = parent[:3, 3] + X[:, 3]
-            elif step.kind == "revolute":
+            if step.kind == "revolute":
                 q = values[step.joint.name][:, 0]
                 c, s = np.cos(q), np.sin(q)
                 child[:3, :3] = X[:, 0:3] + c * X[:, 3:6] + s * X[:, 6:9]

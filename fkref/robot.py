@@ -164,11 +164,12 @@ class Robot:
         Unbatched values give ``poses[link]`` of shape ``(4, 4)``; batched values of
         batch size B (or ``batch_size=B``, which broadcasts unbatched values) give
         ``(B, 4, 4)``; ``poses.array`` stacks all links. ``method="plain"`` runs the
-        plain formulation (`fkref.fk`), ``"fast"`` (default) the same maths reorganized
-        for speed (`fkref.fast`); the tests hold them equal.
+        plain formulation (`fkref.fk`); ``"fast"`` (default) the same maths compiled
+        (`fkref.compiled`, with numba), or ``"numpy"`` reorganized for NumPy
+        (`fkref.fast`, also the fallback without numba); the tests hold them equal.
         """
-        if method not in ("fast", "plain"):
-            raise ConfigurationError(f"{self.source}: method {method!r}, expected 'fast' or 'plain'")
+        if method not in ("fast", "numpy", "plain"):
+            raise ConfigurationError(f"{self.source}: method {method!r}, expected 'fast', 'numpy' or 'plain'")
         values, batch_shape = self.joint_values({} if q is None else q, batch_size)
         B = 1 if not batch_shape else batch_shape[0]
         T_world_root = None
@@ -178,7 +179,7 @@ class Robot:
         if method == "plain":
             T = forward_kinematics(self._tree, values, T_world_root, B)
         else:
-            T = self._compiled.forward_kinematics(values, T_world_root, B)
+            T = self._compiled.forward_kinematics(values, T_world_root, B, use_compiled=method == "fast")
         return LinkPoses(T.reshape(batch_shape + T.shape[1:]), self.link_names, self.frame)
 
     maximal_coordinates = fk  # every link's pose: the maximal coordinates of a configuration

@@ -232,7 +232,7 @@ def test_random_configurations_are_within_limits(data, batch):
 
 @given(data=st.data(), batch=st.integers(1, 5))
 def test_fast_path_equals_plain_path(data, batch):
-    # fkref.fast reorganizes fkref.fk for speed; the plain formulation is the oracle.
+    # fkref.compiled and fkref.fast reorganize fkref.fk for speed; the plain one is the oracle.
     model = data.draw(models)
     robot = model.robot
     if data.draw(st.booleans()):
@@ -240,9 +240,9 @@ def test_fast_path_equals_plain_path(data, batch):
     if data.draw(st.booleans()):
         robot = robot.with_floating_base()
     q = as_batch([data.draw(configurations(robot)) for _ in range(batch)])
-    fast = robot.fk(q, batch_size=batch, method="fast").array
     plain = robot.fk(q, batch_size=batch, method="plain").array
-    close(fast, plain)
+    close(robot.fk(q, batch_size=batch, method="fast").array, plain)  # compiled (numba)
+    close(robot.fk(q, batch_size=batch, method="numpy").array, plain)
 
 
 def test_fast_path_chunks_large_batches(monkeypatch):
@@ -251,4 +251,10 @@ def test_fast_path_chunks_large_batches(monkeypatch):
     monkeypatch.setattr(fkref.fast, "CHUNK", 7)  # several chunks and a ragged last one
     robot = fkref.load_urdf("robots/models/joint_types.urdf").with_floating_base()
     q = robot.random_configuration(rng=3, batch_size=30)
-    close(robot.fk(q).array, robot.fk(q, method="plain").array)
+    close(robot.fk(q, method="numpy").array, robot.fk(q, method="plain").array)
+
+
+def test_compiled_path_is_in_use():
+    from fkref import compiled
+
+    assert compiled.AVAILABLE, "numba is a dependency: without it fk falls back to the NumPy path"

@@ -67,6 +67,12 @@ def _serve(conn: Connection) -> None:
     devnull = os.open(os.devnull, os.O_WRONLY)
     os.dup2(devnull, 2)
     signal.signal(signal.SIGINT, signal.SIG_IGN)  # Ctrl-C is the parent's to handle
+    try:  # the workers already use every core: one thread each for the reference FK
+        import numba
+
+        numba.set_num_threads(1)
+    except ImportError:
+        pass
     while True:
         spec = conn.recv()
         if spec is None:

@@ -1,0 +1,134 @@
+"""The compiled path of the reference FK: `fkref.fk`'s formulation, one pose at a time
+in machine code (numba), every link of a pose written while it is in cache, blocks of
+poses spread over the cores (``numba.prange``; ``NUMBA_NUM_THREADS`` caps them).
+
+Per joint, from constants prepared once (`fkref.fast.CompiledTree` holds the tree):
+``T_parent_child = T_parent_joint @ M(q)`` with the motion by kind (fixed, revolute
+or continuous by Rodrigues' formula, prismatic, planar, floating), inverted for a joint
+walked backwards after re-rooting, then ``T_root_child = T_root_parent @ T_parent_child``.
+Used by ``Robot.fk`` when numba is installed; `fkref.fast` is the NumPy fallback and
+`fkref.fk` the plain oracle, and property tests hold all three equal.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+try:
+    import numba
+except ImportError:  # pragma: no cover - numba is a dependency; this keeps fkref importable
+    numba = None
+
+AVAILABLE = numba is not None
+
+FIXED, REVOLUTE, PRISMATIC, PLANAR, FLOATING = 0, 1, 2, 3, 4
+
+
+def _kernel(kind, parent, child, reverse, col, origin, rod, axis, e1, e2, q, T_base, out):  # pragma: no cover - compiled
+    """Fill ``out`` (B, n_links, 4, 4); the poses are split into blocks run in parallel.
+
+    ``rod[s]`` holds ``A, B, C`` with ``R_o Rot(n, t) = A + cos(t) B + sin(t) C``.
+    """
+    B = q.shape[0]
+    n_blocks = min(B, 64)
+    for block in numba.prange(n_blocks):
+        _poses(kind, parent, child, reverse, col, origin, rod, axis, e1, e2, q, T_base, out,
+               block * B // n_blocks, (block + 1) * B // n_blocks)
+
+
+def _poses(kind, parent, child, reverse, col, origin, rod, axis, e1, e2, q, T_base, out, start, stop):  # pragma: no cover
+    n_steps = kind.shape[0]
+    M = np.empty((4, 4))
+    J = np.empty((4, 4))
+    for b in range(start, stop):
+        T = out[b]
+        for i in range(4):
+            for j in range(4):
+                T[0, i, j] = T_base[b, i, j]  # the root: the base pose, or the identity
+        for s in range(n_steps):
+            k = kind[s]
+            c0 = col[s]
+            if k == FIXED:  # T_parent_child = T_parent_joint
+                for i in range(3):
+                    for j in range(4):
+                        J[i, j] = origin[s, i, j]
+            elif k == REVOLUTE:  # Rodrigues, folded into the origin's rotation
+                c = np.cos(q[b, c0])
+                sn = np.sin(q[b, c0])
+                for i in range(3):
+                    for j in range(3):
+                        J[i, j] = rod[s, 0, i, j] + c * rod[s, 1, i, j] + sn * rod[s, 2, i, j]
+                    J[i, 3] = origin[s, i, 3]
+            else:
+                # M = M(q), then J = T_parent_joint @ M.
+                for i in range(4):
+                    for j in range(4):
+                        M[i, j] = 1.0 if i == j else 0.0
+                if k == PRISMATIC:
+                    for i in range(3):
+                        M[i, 3] = q[b, c0] * axis[s, i]
+                elif k == PLANAR:
+                    x, y, z = axis[s, 0], axis[s, 1], axis[s, 2]
+                    c = np.cos(q[b, c0 + 2])
+                    sn = np.sin(q[b, c0 + 2])
+                    v = 1.0 - c
+                    M[0, 0] = c + x * x * v
+                    M[0, 1] = x * y * v - z * sn
+                    M[0, 2] = x * z * v + y * sn
+                    M[1, 0] = y * x * v + z * sn
+                    M[1, 1] = c + y * y * v
+                    M[1, 2] = y * z * v - x * sn
+                    M[2, 0] = z * x * v - y * sn
+                    M[2, 1] = z * y * v + x * sn
+                    M[2, 2] = c + z * z * v
+                    for i in range(3):
+                        M[i, 3] = q[b, c0] * e1[s, i] + q[b, c0 + 1] * e2[s, i]
+                else:  # FLOATING: (x, y, z, qw, qx, qy, qz), quaternion normalized
+                    w, x, y, z = q[b, c0 + 3], q[b, c0 + 4], q[b, c0 + 5], q[b, c0 + 6]
+                    norm = np.sqrt(w * w + x * x + y * y + z * z)
+                    w, x, y, z = w / norm, x / norm, y / norm, z / norm
+                    M[0, 0] = 1 - 2 * (y * y + z * z)
+                    M[0, 1] = 2 * (x * y - z * w)
+                    M[0, 2] = 2 * (x * z + y * w)
+                    M[1, 0] = 2 * (x * y + z * w)
+                    M[1, 1] = 1 - 2 * (x * x + z * z)
+                    M[1, 2] = 2 * (y * z - x * w)
+                    M[2, 0] = 2 * (x * z - y * w)
+                    M[2, 1] = 2 * (y * z + x * w)
+                    M[2, 2] = 1 - 2 * (x * x + y * y)
+                    for i in range(3):
+                        M[i, 3] = q[b, c0 + i]
+                for i in range(3):
+                    for j in range(4):
+                        acc = origin[s, i, 3] if j == 3 else 0.0
+                        for m in range(3):
+                            acc += origin[s, i, m] * M[m, j]
+                        J[i, j] = acc
+            if reverse[s]:  # walked from the URDF child to its parent: the inverse
+                for i in range(3):
+                    for j in range(3):
+                        M[i, j] = J[j, i]
+                for i in range(3):
+                    M[i, 3] = -(M[i, 0] * J[0, 3] + M[i, 1] * J[1, 3] + M[i, 2] * J[2, 3])
+                for i in range(3):
+                    for j in range(4):
+                        J[i, j] = M[i, j]
+            # T_root_child = T_root_parent @ J
+            p, ch = parent[s], child[s]
+            for i in range(3):
+                for j in range(4):
+                    acc = T[p, i, 3] if j == 3 else 0.0
+                    for m in range(3):
+                        acc += T[p, i, m] * J[m, j]
+                    T[ch, i, j] = acc
+            T[ch, 3, 0] = 0.0
+            T[ch, 3, 1] = 0.0
+            T[ch, 3, 2] = 0.0
+            T[ch, 3, 3] = 1.0
+
+
+if AVAILABLE:
+    _poses = numba.njit(cache=True, nogil=True)(_poses)
+    kernel = numba.njit(cache=True, nogil=True, parallel=True)(_kernel)
+else:  # pragma: no cover
+    kernel = None
