@@ -3,10 +3,12 @@
     python -m benchmarks.fk_speed                 # the README's table
     python -m benchmarks.fk_speed --json out.json
     python -m benchmarks.fk_speed --corpus        # also time a whole `fkref corpus` run
+    python -m benchmarks.fk_speed --scaling       # also fkref at B = 1 000 000 (memory, time)
 
 Microseconds per pose, every link frame, for panda, talos_reduced, tiago_dual and a
 generated 241-link chain (robots/models/deep_chain.urdf), at B = 1, 100 and 10 000:
-- fkref: ``robot.fk(q)``, batched (returns every link's (B, 4, 4) pose);
+- fkref: ``robot.fk(q)``, batched (returns every link's (B, 4, 4) pose; the compiled
+  path runs on every core: ``NUMBA_NUM_THREADS=1`` for one);
 - Pinocchio: ``framesForwardKinematics`` per pose from Python (poses stay in ``data``);
 - MuJoCo: ``qpos`` set and ``mj_kinematics`` per pose;
 - pytorch-kinematics: ``forward_kinematics`` batched, float64 and float32, CPU;
@@ -123,6 +125,26 @@ def bench_robot(name: str, batches: tuple[int, ...], min_time: float) -> list[di
     return rows
 
 
+def bench_scaling(name: str, batches: tuple[int, ...], min_time: float) -> list[dict[str, Any]]:
+    """fkref alone at large B: time per pose, and peak memory per pose and link."""
+    import tracemalloc
+
+    robot = robots.get(name).load()
+    rows = []
+    for B in batches:
+        q = robot.random_configuration(rng=0, batch_size=B)
+        seconds = best_time(lambda: robot.fk(q), min_time, repeats=2) / B
+        tracemalloc.start()
+        robot.fk(q)
+        peak = tracemalloc.get_traced_memory()[1]
+        tracemalloc.stop()
+        rows.append({"robot": name, "batch": B, "us_per_pose": seconds * 1e6,
+                     "peak_bytes_per_pose_link": peak / (B * len(robot.link_names))})
+        print(f"  {name} B={B}: fkref {seconds * 1e6:.3g} us/pose, {peak / (B * len(robot.link_names)):.0f} B/(pose link)",
+              file=sys.stderr, flush=True)
+    return rows
+
+
 def bench_corpus(jobs: int) -> dict[str, Any]:
     """Time `fkref corpus` (every robot, four engines, 256 poses), split engine/harness."""
     with tempfile.TemporaryDirectory() as tmp:
@@ -158,6 +180,7 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--batches", nargs="*", type=int, default=list(BATCHES))
     parser.add_argument("--min-time", type=float, default=0.2, help="seconds per repeat (default 0.2)")
     parser.add_argument("--corpus", action="store_true", help="also time a whole fkref corpus run")
+    parser.add_argument("--scaling", action="store_true", help="also time fkref on panda at B = 10 000 and 1 000 000")
     parser.add_argument("--jobs", type=int, default=2, help="workers for the corpus run (default 2)")
     parser.add_argument("--json", type=Path, help="write the figures here")
     args = parser.parse_args(argv)
@@ -173,6 +196,11 @@ def main(argv: list[str] | None = None) -> int:
     }
     print("Microseconds per pose (ratio: engine / fkref)\n")
     print(table(rows))
+    if args.scaling:
+        result["scaling"] = scaling = bench_scaling("panda", (10_000, 1_000_000), args.min_time)
+        print("\nfkref alone, panda: " + "; ".join(
+            f"B = {r['batch']:,}: {r['us_per_pose']:.3g} us/pose, peak {r['peak_bytes_per_pose_link']:.0f} bytes per pose and link"
+            for r in scaling))
     if args.corpus:
         result["corpus"] = c = bench_corpus(args.jobs)
         print(f"\nfkref corpus --jobs {c['jobs']}: {c['cases']} cases in {c['wall_s']:.1f} s wall; "

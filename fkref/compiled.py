@@ -42,9 +42,10 @@ def _poses(kind, parent, child, reverse, col, origin, rod, axis, e1, e2, q, T_ba
     J = np.empty((4, 4))
     for b in range(start, stop):
         T = out[b]
+        base = b if T_base.shape[0] > 1 else 0  # one identity base serves every pose
         for i in range(4):
             for j in range(4):
-                T[0, i, j] = T_base[b, i, j]  # the root: the base pose, or the identity
+                T[0, i, j] = T_base[base, i, j]  # the root: the base pose, or the identity
         for s in range(n_steps):
             k = kind[s]
             c0 = col[s]

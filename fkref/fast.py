@@ -144,8 +144,7 @@ class CompiledTree:
         for name, nq in self._columns:
             q[:, start : start + nq] = values[name]
             start += nq
-        base = np.broadcast_to(np.eye(4), (batch, 4, 4)) if T_world_root is None else T_world_root
-        base = np.ascontiguousarray(base, dtype=np.float64)
+        base = np.eye(4)[None] if T_world_root is None else np.ascontiguousarray(T_world_root, dtype=np.float64)
         out = np.empty((batch, self.n_links, 4, 4))
         compiled.kernel(self._kind, self._parent, self._child, self._reverse, self._col, self._origin,
                         self._rod, self._axis, self._e1, self._e2, q, base, out)
