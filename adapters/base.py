@@ -21,6 +21,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 import fkref
+from fkref.spatial import make_transform, quat_wxyz_to_matrix
 
 __all__ = [
     "Adaptation",
@@ -31,6 +32,8 @@ __all__ = [
     "LoadFailed",
     "Unsupported",
     "one_line",
+    "compose_floating_base",
+    "FLOATING_BASE_COMPOSED",
 ]
 
 
@@ -59,6 +62,21 @@ class LoadFailed(EngineError):
 
 class Unsupported(EngineError):
     """The model uses a feature the engine lacks (e.g. a planar joint)."""
+
+
+# For engines without a floating base: the adapter moves every link by the base pose.
+FLOATING_BASE_COMPOSED = Adaptation("floating_base_composed", "floating base pose composed by the adapter")
+
+
+def compose_floating_base(
+    robot: fkref.Robot, values: Mapping[str, np.ndarray], poses: dict[str, np.ndarray]
+) -> dict[str, np.ndarray]:
+    """``T_world_link = T_world_root @ T_root_link`` when ``robot`` has a floating base."""
+    if not robot.floating_base:
+        return poses
+    v = values[robot.floating_base]
+    T_world_root = make_transform(quat_wxyz_to_matrix(v[:, 3:7]), v[:, :3])
+    return {name: T_world_root @ T for name, T in poses.items()}
 
 
 def one_line(message: object, limit: int = 300) -> str:

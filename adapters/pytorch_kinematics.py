@@ -23,9 +23,17 @@ import torch
 
 import fkref
 from fkref.model import JointType
-from fkref.spatial import make_transform, quat_wxyz_to_matrix
 
-from .base import Adaptation, Engine, EngineModel, LoadFailed, Unsupported, one_line
+from .base import (
+    FLOATING_BASE_COMPOSED,
+    Adaptation,
+    Engine,
+    EngineModel,
+    LoadFailed,
+    Unsupported,
+    compose_floating_base,
+    one_line,
+)
 
 __all__ = ["PytorchKinematicsEngine"]
 
@@ -45,12 +53,7 @@ class PytorchKinematicsModel(EngineModel):
         with torch.no_grad():
             out = self.chain.forward_kinematics(torch.from_numpy(th), frame_indices=None)
         poses = {name: out[name].get_matrix().numpy().astype(np.float64) for name in self.frame_names}
-        base = self.robot.floating_base
-        if base:
-            v = values[base]
-            T_world_root = make_transform(quat_wxyz_to_matrix(v[:, 3:7]), v[:, :3])
-            poses = {name: T_world_root @ T for name, T in poses.items()}
-        return poses
+        return compose_floating_base(self.robot, values, poses)
 
 
 class PytorchKinematicsEngine(Engine):
@@ -73,7 +76,7 @@ class PytorchKinematicsEngine(Engine):
         if robot.mimics:
             adaptations.append(Adaptation("mimic_driven_by_adapter", "mimic joints driven by the adapter"))
         if robot.floating_base:
-            adaptations.append(Adaptation("floating_base_composed", "floating base pose composed by the adapter"))
+            adaptations.append(FLOATING_BASE_COMPOSED)
         unknown = [n for n in joint_order if n not in robot.joint_names and n not in robot.mimics]
         if unknown:
             raise LoadFailed(f"pytorch-kinematics chain has joints fkref does not know: {unknown[:5]}")

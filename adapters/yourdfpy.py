@@ -31,9 +31,8 @@ import yourdfpy
 
 import fkref
 from fkref.model import JointType
-from fkref.spatial import make_transform, quat_wxyz_to_matrix
 
-from .base import Adaptation, Engine, EngineModel, LoadFailed, one_line
+from .base import FLOATING_BASE_COMPOSED, Adaptation, Engine, EngineModel, LoadFailed, compose_floating_base, one_line
 
 __all__ = ["YourdfpyEngine"]
 
@@ -75,12 +74,7 @@ class YourdfpyModel(EngineModel):
                 matrices[joint.child] = urdf._forward_kinematics_joint(joint, q=q)[0]
             for child, parent in self.edges:
                 out[child][b] = out[parent][b] @ matrices[child]
-        base = self.robot.floating_base
-        if base:
-            v = values[base]
-            T_world_root = make_transform(quat_wxyz_to_matrix(v[:, 3:7]), v[:, :3])
-            out = {name: T_world_root @ T for name, T in out.items()}
-        return out
+        return compose_floating_base(self.robot, values, out)
 
 
 class YourdfpyEngine(Engine):
@@ -118,7 +112,7 @@ class YourdfpyEngine(Engine):
             ),
         ]
         if robot.floating_base:
-            adaptations.append(Adaptation("floating_base_composed", "floating base pose composed by the adapter"))
+            adaptations.append(FLOATING_BASE_COMPOSED)
         return YourdfpyModel(
             robot=robot,
             adaptations=adaptations,

@@ -13,7 +13,8 @@ generated 241-link chain (robots/models/deep_chain.urdf), at B = 1, 100 and 10 0
 - MuJoCo: ``qpos`` set and ``mj_kinematics`` per pose;
 - pytorch-kinematics: ``forward_kinematics`` batched, float64 and float32, CPU;
 - yourdfpy: the fkref adapter (all link transforms once per pose), and for reference
-  the naive way (``update_cfg`` then ``get_transform`` per link), timed on few poses.
+  the naive way (``update_cfg`` then ``get_transform`` per link), timed once per robot
+  on distinct poses (20, or 2 for the 241-link chain) and shown in every row.
 The ratio column is engine time / fkref time at the same B (above 1: fkref is faster).
 Each figure is the best of 3 repeats, each repeat at least ``--min-time`` seconds.
 """
@@ -73,6 +74,20 @@ def bench_robot(name: str, batches: tuple[int, ...], min_time: float) -> list[di
     yd_model = adapters.get_engine("yourdfpy").load(robot, urdf)
     chain32 = __import__("pytorch_kinematics").build_chain_from_urdf(urdf.encode()).to(dtype=torch.float32)
     naive = yourdfpy.URDF.load(io.BytesIO(urdf.encode()), load_meshes=False, build_collision_scene_graph=False)
+    # The naive yourdfpy way, once per robot, on distinct poses (the same pose repeated
+    # would hit trimesh's cache): per pose it does not depend on B, and on the 241-link
+    # chain it costs seconds per pose (a path walk per link), so few poses there.
+    n_naive = 2 if len(robot.link_names) > 100 else SLOW_POSES
+    naive_q, _ = robot.joint_values(robot.random_configuration(rng=1, batch_size=n_naive))
+    cfgs = [np.array([naive_q[j][b, 0] for j in yd_model.actuated]) for b in range(n_naive)]
+
+    def naive_loop() -> None:
+        for cfg in cfgs:
+            naive.update_cfg(cfg)
+            for link in robot.link_names:
+                naive.get_transform(link)
+
+    naive_per_pose = best_time(naive_loop, 0.0, repeats=1) / n_naive
     rows = []
     for B in batches:
         q = robot.random_configuration(rng=0, batch_size=B)
@@ -110,15 +125,7 @@ def bench_robot(name: str, batches: tuple[int, ...], min_time: float) -> list[di
         n_slow = min(B, SLOW_POSES)
         slow_values = {k: v[:n_slow] for k, v in values.items()}
         times["yourdfpy adapter"] = best_time(lambda: yd_model.link_poses(slow_values, n_slow), min_time) / n_slow
-        cfgs = [np.array([slow_values[j][b, 0] for j in yd_model.actuated]) for b in range(n_slow)]
-
-        def naive_loop() -> None:
-            for cfg in cfgs:
-                naive.update_cfg(cfg)
-                for link in robot.link_names:
-                    naive.get_transform(link)
-
-        times["yourdfpy per link"] = best_time(naive_loop, min_time, repeats=1) / n_slow
+        times["yourdfpy per link"] = naive_per_pose
         rows.append({"robot": name, "links": len(robot.link_names), "dof": robot.nq, "batch": B,
                      "us_per_pose": {k: v * 1e6 for k, v in times.items()}})
         print(f"  {name} B={B}: " + ", ".join(f"{k} {v * 1e6:.3g}" for k, v in times.items()), file=sys.stderr, flush=True)

@@ -113,7 +113,9 @@ class _Progress:
             print(f"fkref: {done}/{total} cases, {elapsed:.0f} s", file=sys.stderr, flush=True)
 
 
-def _run(specs: list[Any], args: argparse.Namespace, invalid: list[Any], command: str) -> dict[str, Any]:
+def _run(
+    specs: list[Any], args: argparse.Namespace, tols: dict[str, Any], invalid: list[Any], command: str
+) -> dict[str, Any]:
     from .harness.isolation import run_isolated
     from .harness.report import build_report
 
@@ -122,7 +124,6 @@ def _run(specs: list[Any], args: argparse.Namespace, invalid: list[Any], command
     results, complete = run_isolated(specs, jobs=args.jobs, timeout=args.timeout, on_result=progress)
     if not complete:
         print("fkref: interrupted; writing what was finished, marked incomplete", file=sys.stderr)
-    tols = _tolerances(args)
     return build_report(
         invalid + results,
         engines=_engines_info(args.engines),
@@ -215,7 +216,7 @@ def cmd_check(args: argparse.Namespace) -> int:
     tols = _tolerances(args)
     name = path.stem
     specs = [CaseSpec(str(path), name, e, args.floating_base, args.poses, args.seed, tols[e]) for e in args.engines]
-    report = _run(specs, args, [], "fkref check " + shlex.join(sys.argv[2:]))
+    report = _run(specs, args, tols, [], "fkref check " + shlex.join(sys.argv[2:]))
     _write_reports(report, args)
     print(f"fkref check {path}: robot {robot.name!r}, {len(robot.links)} links, {len(robot.joints)} joints, "
           f"nq = {robot.nq}; {report['random_poses']} random + 5 edge-case poses per engine")
@@ -284,7 +285,7 @@ def cmd_corpus(args: argparse.Namespace) -> int:
         for fb in variants:
             name = m.name + (FLOATING_BASE_SUFFIX if fb else "")
             specs += [CaseSpec(str(m.path), name, e, fb, args.poses, args.seed, tols[e]) for e in args.engines]
-    report = _run(specs, args, invalid, "fkref corpus " + shlex.join(sys.argv[2:]))
+    report = _run(specs, args, tols, invalid, "fkref corpus " + shlex.join(sys.argv[2:]))
     _write_reports(report, args)
     results = report["results"]
     by_status: dict[str, int] = report["summary"]["by_status"]

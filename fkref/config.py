@@ -32,6 +32,7 @@ __all__ = [
     "random",
     "edge_cases",
     "LARGE_ANGLES",
+    "N_EDGE_CASES",
     "to_vector",
     "from_vector",
 ]
@@ -130,6 +131,7 @@ def neutral(coords: tuple[Coordinate, ...], batch_size: int | None = None) -> di
 
 # Continuous joints are also driven far beyond +-pi, where angle wrapping goes wrong.
 LARGE_ANGLES = (10 * np.pi + 0.3, -1000.0)
+N_EDGE_CASES = 3 + len(LARGE_ANGLES)  # neutral, lower limits, upper limits, large angles
 
 
 def edge_cases(coords: tuple[Coordinate, ...]) -> dict[str, np.ndarray]:

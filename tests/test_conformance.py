@@ -12,7 +12,6 @@ from __future__ import annotations
 from dataclasses import dataclass
 from functools import cache
 
-import numpy as np
 import pytest
 from hypothesis import given
 from hypothesis import strategies as st
@@ -22,6 +21,7 @@ import robots
 from adapters.compare import compare_poses, describe, disagreeing_links
 from adapters.findings import FINDINGS, FLOATING_BASE, Finding, finding_for
 from adapters.tolerances import tolerance_for
+from fkref.harness.runner import poses_for
 from fkref.model import JointType
 from fkref.strategies import as_batch, configurations, urdf_models
 
@@ -74,13 +74,6 @@ def engine_model(case: Case):
         return ("load_failed", str(exc))
 
 
-def fixed_batch(robot) -> tuple[dict[str, np.ndarray], int]:
-    edge = robot.edge_configurations()
-    rand = robot.random_configuration(rng=0, batch_size=RANDOM_POSES)
-    q = {name: np.concatenate([edge[name], rand[name]]) for name in robot.joint_names}
-    return q, RANDOM_POSES + 5
-
-
 def check_poses(case: Case, model, q, batch: int, finding: Finding | None) -> set[str]:
     """Assert every link outside the finding agrees; return the links that disagree."""
     robot = reference(case.name)
@@ -116,7 +109,7 @@ def test_engine_matches_reference(case: Case):
     assert not model.missing_links, f"{case.engine} on {case.name} lacks links: {model.missing_links}"
     robot = reference(case.name)
 
-    q, batch = fixed_batch(robot)
+    q, batch = poses_for(robot, RANDOM_POSES, seed=0)  # the runner's batch: edge cases, then random
     disagreeing = check_poses(case, model, q, batch, finding)
     if finding is not None:
         assert disagreeing == set(finding.links), (
@@ -170,7 +163,7 @@ def test_random_models_match_reference(engine_name):
             known = finding_for(engine_name, "quadrotor_base")
             if not robot.joints and known is not None and known.message in str(exc):
                 return  # a model with no joint at all: the quadrotor_base finding
-            raise AssertionError(f"{engine_name} failed to load a generated model: {exc}\n{generated.urdf}")
+            raise AssertionError(f"{engine_name} failed to load a generated model: {exc}\n{generated.urdf}") from None
         configs = data.draw(st.lists(configurations(robot), min_size=1, max_size=4))
         q = as_batch(configs)
         ref = robot.fk(q, batch_size=len(configs))

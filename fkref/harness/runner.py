@@ -18,10 +18,10 @@ from typing import Any
 
 import numpy as np
 
+from ..config import N_EDGE_CASES
 from ..errors import FkrefError
 from ..robot import Robot
 
-STATUSES = ("agree", "disagree", "load_failed", "unsupported", "crashed", "invalid")
 BATCH = 256  # poses per engine call: bounded memory, and per-batch progress
 FLOATING_BASE_SUFFIX = "+floating_base"
 
@@ -82,9 +82,8 @@ def poses_for(robot: Robot, n_random: int, seed: int) -> tuple[dict[str, np.ndar
     """The edge-case poses (neutral, limits, large angles), then ``n_random`` uniform ones."""
     edge = robot.edge_configurations()
     rand = robot.random_configuration(rng=seed, batch_size=n_random)
-    n_edge = 5
     q = {name: np.concatenate([edge[name], rand[name]]) for name in robot.joint_names}
-    return q, n_edge + n_random
+    return q, N_EDGE_CASES + n_random
 
 
 def _slice(q: dict[str, np.ndarray], start: int, stop: int) -> dict[str, np.ndarray]:
