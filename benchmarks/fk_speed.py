@@ -14,7 +14,8 @@ generated 241-link chain (robots/models/deep_chain.urdf), at B = 1, 100 and 10 0
 - pytorch-kinematics: ``forward_kinematics`` batched, float64 and float32, CPU;
 - yourdfpy: the fkref adapter (all link transforms once per pose), and for reference
   the naive way (``update_cfg`` then ``get_transform`` per link), timed once per robot
-  on distinct poses (20, or 2 for the 241-link chain) and shown in every row.
+  on distinct poses (20, or 1 for the 241-link chain, where one pose takes ~50 s) and
+  shown in every row.
 The ratio column is engine time / fkref time at the same B (above 1: fkref is faster).
 Each figure is the best of 3 repeats, each repeat at least ``--min-time`` seconds.
 """
@@ -43,9 +44,10 @@ BATCHES = (1, 100, 10_000)
 SLOW_POSES = 20  # per-pose engines that take milliseconds are timed on this many poses
 
 
-def best_time(fn: Callable[[], Any], min_time: float, repeats: int = 3) -> float:
+def best_time(fn: Callable[[], Any], min_time: float, repeats: int = 3, warm_up: bool = True) -> float:
     """Best seconds per call over ``repeats`` runs of at least ``min_time`` each."""
-    fn()  # warm up (imports, caches, first-touch allocations)
+    if warm_up:
+        fn()  # imports, caches, first-touch allocations, JIT compilation
     best = float("inf")
     for _ in range(repeats):
         n, start = 0, time.perf_counter()
@@ -76,8 +78,8 @@ def bench_robot(name: str, batches: tuple[int, ...], min_time: float) -> list[di
     naive = yourdfpy.URDF.load(io.BytesIO(urdf.encode()), load_meshes=False, build_collision_scene_graph=False)
     # The naive yourdfpy way, once per robot, on distinct poses (the same pose repeated
     # would hit trimesh's cache): per pose it does not depend on B, and on the 241-link
-    # chain it costs seconds per pose (a path walk per link), so few poses there.
-    n_naive = 2 if len(robot.link_names) > 100 else SLOW_POSES
+    # chain it costs ~50 s per pose (a path walk per link), so one pose there.
+    n_naive = 1 if len(robot.link_names) > 200 else SLOW_POSES
     naive_q, _ = robot.joint_values(robot.random_configuration(rng=1, batch_size=n_naive))
     cfgs = [np.array([naive_q[j][b, 0] for j in yd_model.actuated]) for b in range(n_naive)]
 
@@ -87,7 +89,7 @@ def bench_robot(name: str, batches: tuple[int, ...], min_time: float) -> list[di
             for link in robot.link_names:
                 naive.get_transform(link)
 
-    naive_per_pose = best_time(naive_loop, 0.0, repeats=1) / n_naive
+    naive_per_pose = best_time(naive_loop, 0.0, repeats=1, warm_up=False) / n_naive
     rows = []
     for B in batches:
         q = robot.random_configuration(rng=0, batch_size=B)

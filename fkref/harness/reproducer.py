@@ -1,8 +1,10 @@
 """Shrink a disagreement to a minimal configuration: fewest joints away from neutral.
 
-Hypothesis searches configurations where each joint is neutral, at its value in the
-worst pose, or uniform in its limits, and shrinks towards neutral; a greedy pass then
-resets every joint it can. The result still disagrees, by construction.
+A greedy pass first resets, one by one, every joint of the worst pose that the
+disagreement does not need; if more than one joint is left, Hypothesis searches
+configurations where each joint is neutral, at its worst-pose value, or uniform in its
+limits, shrinking towards neutral, and the greedy pass runs again on what it finds.
+The result still disagrees, by construction.
 """
 
 from __future__ import annotations
@@ -42,27 +44,37 @@ def minimal_reproducer(robot: Robot, model: Any, tol: Any, worst: dict[str, Any]
 
     if failure(worst) is None:  # not reproducible on its own (e.g. engine state): no reproducer
         return None
-    strategy = st.fixed_dictionaries(
-        {
-            c.name: st.one_of(st.just(neutral[c.name]), st.just(worst[c.name]), joint_values(c, "uniform"))
-            for c in robot.coordinates
-        }
-    )
-    try:
-        q = find(strategy, lambda q: failure(q) is not None, settings=_SETTINGS)
-    except NoSuchExample:
-        q = dict(worst)
-    q = {name: (list(v) if isinstance(v, tuple) else v) for name, v in q.items()}
-    for name in robot.joint_names:  # greedy: reset whatever is not needed
-        if not _is_neutral(q[name], neutral[name]):
+
+    def moved(q: dict[str, Any]) -> list[str]:
+        return [name for name in robot.joint_names if not _is_neutral(q[name], neutral[name])]
+
+    def greedy(q: dict[str, Any]) -> dict[str, Any]:
+        q = {name: (list(v) if isinstance(v, tuple) else v) for name, v in q.items()}
+        for name in moved(q):  # reset whatever the disagreement does not need
             trial = {**q, name: neutral[name]}
             if failure(trial) is not None:
                 q = trial
+        return q
+
+    q = greedy(worst)
+    if len(moved(q)) > 1:  # one joint is already the fewest; otherwise search for fewer
+        strategy = st.fixed_dictionaries(
+            {
+                c.name: st.one_of(st.just(neutral[c.name]), st.just(worst[c.name]), joint_values(c, "uniform"))
+                for c in robot.coordinates
+            }
+        )
+        try:
+            found = greedy(find(strategy, lambda q: failure(q) is not None, settings=_SETTINGS))
+            if len(moved(found)) < len(moved(q)):
+                q = found
+        except NoSuchExample:
+            pass
     link, pos, rot = failure(q)  # type: ignore[misc]
-    moved = [name for name in robot.joint_names if not _is_neutral(q[name], neutral[name])]
+    joints = moved(q)
     return {
-        "configuration": {name: q[name] for name in moved},
-        "joints_moved": moved,
+        "configuration": {name: q[name] for name in joints},
+        "joints_moved": joints,
         "link": link,
         "position_error": pos,
         "rotation_error": rot,

@@ -22,7 +22,7 @@ from ..config import N_EDGE_CASES
 from ..errors import FkrefError
 from ..robot import Robot
 
-BATCH = 256  # poses per engine call: bounded memory, and per-batch progress
+BATCH = 1024  # poses per engine call: bounded memory on big robots
 FLOATING_BASE_SUFFIX = "+floating_base"
 
 
