@@ -38,6 +38,7 @@ _MUJOCO = "mujoco 4.0.1"
 
 FINDINGS: list[Finding] = [
     # pytorch-kinematics
+    Finding("pytorch-kinematics", "edge/floating_then_mimic", "unsupported", "floating joints are not supported", _PK, message="floating"),
     *_both(
         Finding(
             "pytorch-kinematics", "edge/axes", "disagree",
@@ -99,6 +100,12 @@ FINDINGS: list[Finding] = [
             "a mimic of a mimic is not followed: the joint takes 0 + offset", _YOURDFPY, links=("c",),
         )
     ),
+    Finding(
+        "yourdfpy", "edge/floating_then_mimic", "disagree",
+        "floating joint values are ignored; and a mimic reads its master's value at the master's index among the "
+        "actuated joints, not at its coordinate's index, so after a floating or planar joint it reads the wrong one",
+        _YOURDFPY, links=("free", "b"),
+    ),
     # Pinocchio
     *_both(
         Finding(
@@ -118,6 +125,10 @@ FINDINGS: list[Finding] = [
             "mujoco", "edge/floating_inside", "unsupported",
             "a free joint is only allowed at the top of the tree", _MUJOCO, message="free joint can only be used on top level",
         )
+    ),
+    Finding(
+        "mujoco", "edge/floating_then_mimic", "unsupported",
+        "a free joint is only allowed at the top of the tree", _MUJOCO, message="free joint can only be used on top level",
     ),
     Finding(
         "mujoco", "ur5_robot" + FLOATING_BASE, "unsupported",

@@ -57,6 +57,7 @@ def engine_notes(robot: Robot, urdf: str) -> dict[str, list[str]]:
         if joints[n].mimic.joint in joints and joints[joints[n].mimic.joint].parent == joints[n].parent  # type: ignore[union-attr]
         and n < joints[n].mimic.joint  # type: ignore[union-attr]
     ]
+    names_in_order = [j.name for j in robot.joints]  # document order, as yourdfpy keeps them
     notes: dict[str, list[str]] = {"pinocchio": [], "mujoco": [], "pytorch-kinematics": [], "yourdfpy": []}
 
     pin = notes["pinocchio"]
@@ -101,6 +102,13 @@ def engine_notes(robot: Robot, urdf: str) -> dict[str, list[str]]:
         yd.append(f"ignores the values of planar and floating joints ({_names(planar + floating_inside)})")
     if chains:
         yd.append(f"does not follow mimics of mimics ({_names(chains)}): they take 0 + offset")
+    multi = [j.name for j in robot.joints if j.type in (JointType.PLANAR, JointType.FLOATING)]
+    first_multi = min((names_in_order.index(n) for n in multi), default=None)
+    misread = [n for n in mimics if first_multi is not None
+               and names_in_order.index(robot.mimics[n].master) > first_multi]
+    if misread:
+        yd.append(f"reads the masters of {_names(misread)} from the wrong configuration entry "
+                  "(a floating or planar joint comes before them)")
     yd.append("through get_transform, drops a joint motion under 1e-8 from the previous pose (its scene graph); "
               "the adapter bypasses the scene graph")
     return notes
