@@ -23,6 +23,7 @@ from .errors import ConfigurationError
 from .fk import joint_transform
 from .metrics import position_error, rotation_error
 from .model import Joint, JointType
+from .tree import apply_mimics
 from .spatial import angle_about_axis, invert_transform, make_transform, matrix_to_quat_wxyz, plane_basis
 
 if TYPE_CHECKING:
@@ -109,7 +110,7 @@ def _unwrap(robot: "Robot", joint: Joint, angle: np.ndarray, T: dict[str, np.nda
         misfit += np.where(outside, 1.0, 0.0)
     for follower, m in followers:
         measured = _project(follower, _motion(follower, T))[:, :1]
-        diff = m.multiplier * candidates + m.offset - measured
+        diff = m.value(candidates) - measured
         if follower.type is not JointType.PRISMATIC:
             diff = _wrap(diff)
         misfit += diff**2
@@ -125,9 +126,7 @@ def _projected_values(robot: "Robot", T: dict[str, np.ndarray]) -> dict[str, np.
             if joint.type in (JointType.REVOLUTE, JointType.CONTINUOUS):
                 value = _unwrap(robot, joint, value[:, 0], T)[:, None]
             values[joint.name] = value
-    for name, m in robot.mimics.items():
-        values[name] = m.multiplier * values[m.master] + m.offset
-    return values
+    return apply_mimics(robot.mimics, values)
 
 
 def _unbatch(robot: "Robot", poses: Mapping[str, ArrayLike], value: np.ndarray) -> np.ndarray:

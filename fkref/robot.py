@@ -17,7 +17,7 @@ from .fk import forward_kinematics, joint_motion
 from .frames import LinkPoses
 from .model import Joint, JointType, Limits, Link
 from .spatial import make_transform
-from .tree import MimicSource, build_tree, resolve_mimics
+from .tree import MimicSource, apply_mimics, build_tree, resolve_mimics
 
 if TYPE_CHECKING:
     from .constraints import JointResidual
@@ -56,7 +56,7 @@ class Robot:
         self.links = tuple(links)
         self.joints = tuple(joints)
         self._tree = build_tree(self.links, self.joints, source, root)
-        self.mimics: Mapping[str, MimicSource] = resolve_mimics(self.joints, source)
+        self.mimics: dict[str, MimicSource] = resolve_mimics(self.joints, source)
         self.root_link = self._tree.root
         self.floating_base = floating_base
         if floating_base is not None and floating_base in {j.name for j in self.joints}:
@@ -153,9 +153,7 @@ class Robot:
     ) -> tuple[dict[str, np.ndarray], tuple[int, ...]]:
         """Values ``(B, nq)`` of every moving joint, mimic joints included, and the batch shape."""
         full, batch_shape = _config.normalize(self._coords, q, self.source, batch_size)
-        for name, m in self.mimics.items():
-            full[name] = m.multiplier * full[m.master] + m.offset
-        return full, batch_shape
+        return apply_mimics(self.mimics, full), batch_shape
 
     # -- kinematics -----------------------------------------------------------------
     def fk(self, q: Configuration | None = None, batch_size: int | None = None, method: str = "fast") -> LinkPoses:

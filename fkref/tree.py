@@ -9,10 +9,12 @@ from __future__ import annotations
 from collections import Counter
 from dataclasses import dataclass
 
+import numpy as np
+
 from .errors import URDFStructureError, format_choices
 from .model import Joint, JointType, Link
 
-__all__ = ["Edge", "Tree", "build_tree", "resolve_mimics", "MimicSource"]
+__all__ = ["Edge", "Tree", "build_tree", "resolve_mimics", "MimicSource", "apply_mimics"]
 
 # Mimic joints copy the value of a one-coordinate joint.
 _SCALAR_TYPES = (JointType.REVOLUTE, JointType.CONTINUOUS, JointType.PRISMATIC)
@@ -46,6 +48,16 @@ class MimicSource:
     master: str
     multiplier: float
     offset: float
+
+    def value(self, master_value: np.ndarray) -> np.ndarray:
+        return self.multiplier * master_value + self.offset
+
+
+def apply_mimics(mimics: dict[str, MimicSource], values: dict[str, np.ndarray]) -> dict[str, np.ndarray]:
+    """Add every mimic joint's value to ``values`` (which holds their masters')."""
+    for name, m in mimics.items():
+        values[name] = m.value(values[m.master])
+    return values
 
 
 def _fail(source: str, message: str) -> URDFStructureError:
