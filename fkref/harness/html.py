@@ -35,17 +35,17 @@ def _histogram_svg(title: str, values: list[float], width: int = 420, height: in
     return "".join(parts)
 
 
-def _worst_links_svg(title: str, items: list[tuple[str, float]], width: int = 420) -> str:
+def _worst_links_svg(title: str, items: list[tuple[str, float]], width: int = 640) -> str:
     """Horizontal bars of log10(error) for the worst links."""
     height = 18 * len(items) + 24
     parts = [f'<svg width="{width}" height="{height}" role="img"><title>{html.escape(title)}</title>',
              f'<text x="4" y="14" font-size="12">{html.escape(title)}</text>']
     for i, (label, v) in enumerate(items):
-        w = max(1.0, (math.log10(max(v, 1e-17)) + 17) / 18 * (width - 220))
+        w = max(1.0, (math.log10(max(v, 1e-17)) + 17) / 18 * (width - 380))
         y = 22 + 18 * i
-        parts.append(f'<text x="4" y="{y + 11}" font-size="10">{html.escape(label[:30])}</text>')
-        parts.append(f'<rect x="170" y="{y}" width="{w:.1f}" height="13" fill="#b74a4a"/>')
-        parts.append(f'<text x="{174 + w:.1f}" y="{y + 11}" font-size="10">{v:.2g}</text>')
+        parts.append(f'<text x="4" y="{y + 11}" font-size="10">{html.escape(label[:60])}</text>')
+        parts.append(f'<rect x="330" y="{y}" width="{w:.1f}" height="13" fill="#b74a4a"/>')
+        parts.append(f'<text x="{334 + w:.1f}" y="{y + 11}" font-size="10">{v:.2g}</text>')
     parts.append("</svg>")
     return "".join(parts)
 
@@ -62,7 +62,7 @@ def render(report: dict[str, Any]) -> str:
         rot = [s["max_rotation_error"] for r in results if r["engine"] == engine for s in r["links"].values()]
         plots.append(_histogram_svg(f"{engine}: rotation error per link [rad]", rot))
     worst = sorted(
-        ((f"{r['engine']} {r['robot']} {link}", max(s["max_position_error"], s["max_rotation_error"]))
+        ((f"{link} ({r['robot']}, {r['engine']})", max(s["max_position_error"], s["max_rotation_error"]))
          for r in results for link, s in r["links"].items()),
         key=lambda item: -item[1],
     )[:20]
