@@ -31,6 +31,7 @@ __all__ = [
     "neutral",
     "random",
     "edge_cases",
+    "scalar_range",
     "LARGE_ANGLES",
     "N_EDGE_CASES",
     "to_vector",
@@ -154,11 +155,12 @@ def edge_cases(coords: tuple[Coordinate, ...]) -> dict[str, np.ndarray]:
     return {c.name: np.stack([np.asarray(r[c.name], dtype=np.float64) for r in rows]) for c in coords}
 
 
-def _uniform_in_limits(coord: Coordinate, rng: np.random.Generator, n: int) -> np.ndarray:
+def scalar_range(coord: Coordinate) -> tuple[float, float]:
+    """Where a one-coordinate joint is sampled: its limits, or +-`CONTINUOUS_RANGE`."""
     lim = coord.limits
     if lim.lower is not None and lim.upper is not None:
-        return rng.uniform(lim.lower, lim.upper, n)
-    return rng.uniform(-CONTINUOUS_RANGE, CONTINUOUS_RANGE, n)
+        return lim.lower, lim.upper
+    return -CONTINUOUS_RANGE, CONTINUOUS_RANGE
 
 
 def random(
@@ -182,7 +184,7 @@ def random(
                 ]
             )
         else:
-            value = _uniform_in_limits(coord, rng, n)
+            value = rng.uniform(*scalar_range(coord), n)
         q[coord.name] = value if batch_size is not None else value[0]
     return q
 

@@ -20,7 +20,7 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from .errors import ConfigurationError
-from .fk import joint_transform
+from .fk import FREE_BASE, joint_transform
 from .metrics import position_error, rotation_error
 from .model import Joint, JointType
 from .tree import apply_mimics
@@ -145,9 +145,8 @@ def generalized_from_maximal(robot: "Robot", poses: Mapping[str, ArrayLike]) -> 
     values = _projected_values(robot, T)
     q: dict[str, np.ndarray] = {}
     for name in robot.joint_names:
-        if name == robot.floating_base:
-            T_root = T[robot.root_link]
-            value = np.concatenate([T_root[:, :3, 3], matrix_to_quat_wxyz(T_root[:, :3, :3])], axis=-1)
+        if name == robot.floating_base:  # the root's pose in the world, as a floating joint's value
+            value = _project(FREE_BASE, T[robot.root_link])
         else:
             value = values[name]
         if value.shape[-1] == 1:

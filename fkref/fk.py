@@ -14,7 +14,10 @@ from .model import Joint, JointType
 from .spatial import axis_angle_to_matrix, plane_basis, quat_wxyz_to_matrix, rpy_to_matrix
 from .tree import Tree
 
-__all__ = ["joint_motion", "joint_transform", "forward_kinematics"]
+__all__ = ["joint_motion", "joint_transform", "forward_kinematics", "FREE_BASE"]
+
+# The floating base as a joint: its motion is the root link's pose in the world.
+FREE_BASE = Joint("floating_base", JointType.FLOATING, "world", "root")
 
 
 def joint_motion(joint: Joint, q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:

@@ -13,7 +13,7 @@ from . import config as _config
 from .config import Configuration, Coordinate
 from .errors import ConfigurationError, URDFStructureError, UnknownNameError, format_choices
 from .fast import CompiledTree
-from .fk import forward_kinematics, joint_motion
+from .fk import FREE_BASE, forward_kinematics, joint_motion
 from .frames import LinkPoses
 from .model import Joint, JointType, Limits, Link
 from .spatial import make_transform
@@ -172,7 +172,7 @@ class Robot:
         B = 1 if not batch_shape else batch_shape[0]
         T_world_root = None
         if self.floating_base:
-            R, p = joint_motion(_FREE, values[self.floating_base])
+            R, p = joint_motion(FREE_BASE, values[self.floating_base])
             T_world_root = make_transform(R, p)
         if method == "plain":
             T = forward_kinematics(self._tree, values, T_world_root, B)
@@ -207,5 +207,3 @@ class Robot:
 
         return constraint_residuals(self, poses)
 
-
-_FREE = Joint("floating_base", JointType.FLOATING, "world", "root")

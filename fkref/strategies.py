@@ -21,7 +21,7 @@ from functools import lru_cache
 import numpy as np
 from hypothesis import strategies as st
 
-from .config import CONTINUOUS_RANGE, UNBOUNDED_TRANSLATION, Coordinate
+from .config import CONTINUOUS_RANGE, UNBOUNDED_TRANSLATION, Coordinate, scalar_range
 from .model import JointType
 from .robot import Robot
 from .urdf import parse_urdf
@@ -151,13 +151,6 @@ def urdf_models(
     return GeneratedModel(text, parse_urdf(text, source="<generated>"))
 
 
-def _scalar_bounds(coord: Coordinate) -> tuple[float, float]:
-    lim = coord.limits
-    if lim.lower is not None and lim.upper is not None:
-        return lim.lower, lim.upper
-    return -CONTINUOUS_RANGE, CONTINUOUS_RANGE
-
-
 MODES = ("zero", "uniform", "limits", "near_zero", "large")
 _TRANSLATION = _finite(-UNBOUNDED_TRANSLATION, UNBOUNDED_TRANSLATION)
 _QUATERNION = st.tuples(*[_finite(-1.0, 1.0)] * 4).filter(lambda v: math.sqrt(sum(c * c for c in v)) > 0.1)
@@ -174,7 +167,7 @@ def joint_values(coord: Coordinate, mode: str) -> st.SearchStrategy[object]:
             return st.just((0.0, 0.0, 0.0))
         angle = _finite(-100.0, 100.0) if mode == "large" else _finite(-CONTINUOUS_RANGE, CONTINUOUS_RANGE)
         return st.tuples(_TRANSLATION, _TRANSLATION, angle)
-    lo, hi = _scalar_bounds(coord)
+    lo, hi = scalar_range(coord)
     if mode == "zero":
         return st.just(0.0)
     if mode == "near_zero":
