@@ -11,15 +11,19 @@ from .constraints import JointResidual
 from .errors import (
     ConfigurationError,
     FkrefError,
+    LintError,
+    NonFiniteError,
     UnknownNameError,
     URDFError,
     URDFStructureError,
     URDFSyntaxError,
 )
 from .frames import LinkPoses
+from .lint import LintWarning
 from .metrics import position_error, rotation_error
 from .model import Joint, JointType, Limits, Link, Mimic, Origin
 from .robot import DEFAULT_FLOATING_BASE, Robot
+from .source import ModelSource, read_source
 from .urdf import load_urdf, parse_urdf
 
 __version__ = "0.1.0"
@@ -38,6 +42,10 @@ __all__ = [
     "Limits",
     "Link",
     "LinkPoses",
+    "LintError",
+    "LintWarning",
+    "ModelSource",
+    "NonFiniteError",
     "Mimic",
     "Origin",
     "Robot",
@@ -46,6 +54,7 @@ __all__ = [
     "URDFStructureError",
     "URDFSyntaxError",
     "load_urdf",
+    "read_source",
     "parse_urdf",
     "position_error",
     "rotation_error",

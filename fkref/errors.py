@@ -16,6 +16,8 @@ __all__ = [
     "URDFStructureError",
     "ConfigurationError",
     "UnknownNameError",
+    "NonFiniteError",
+    "LintError",
     "format_choices",
 ]
 
@@ -38,6 +40,15 @@ class URDFStructureError(URDFError):
 
 class ConfigurationError(FkrefError):
     """A joint configuration that does not fit the robot (names, shapes, values)."""
+
+
+class NonFiniteError(FkrefError):
+    """A model of finite numbers whose FK overflows (NaN or inf) on some pose: FK is
+    undefined there, so fkref rejects the model; the message names where it first overflows."""
+
+
+class LintError(URDFError):
+    """A specification violation that leaves FK defined (see `fkref.lint`), raised under ``--strict``."""
 
 
 class UnknownNameError(FkrefError, KeyError):

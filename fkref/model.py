@@ -94,6 +94,9 @@ class Joint:
     axis: tuple[float, float, float] = (1.0, 0.0, 0.0)
     limits: Limits = field(default_factory=Limits)
     mimic: Mimic | None = None
+    # The <axis xyz> as written, before normalization (None when the element is missing):
+    # engines differ exactly there (a missing axis, a non-unit one), so notes need it.
+    axis_written: tuple[float, float, float] | None = None
 
     @property
     def nq(self) -> int:
