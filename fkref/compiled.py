@@ -86,6 +86,10 @@ def _poses(kind, parent, child, reverse, col, origin, rod, axis, e1, e2, q, T_ba
                         M[i, 3] = q[b, c0] * e1[s, i] + q[b, c0 + 1] * e2[s, i]
                 else:  # FLOATING: (x, y, z, qw, qx, qy, qz), quaternion normalized
                     w, x, y, z = q[b, c0 + 3], q[b, c0 + 4], q[b, c0 + 5], q[b, c0 + 6]
+                    # As spatial.normalize_quaternion: scale by the largest component
+                    # first, so that squares of huge (tiny) components do not overflow.
+                    big = max(abs(w), abs(x), abs(y), abs(z))
+                    w, x, y, z = w / big, x / big, y / big, z / big
                     norm = np.sqrt(w * w + x * x + y * y + z * z)
                     w, x, y, z = w / norm, x / norm, y / norm, z / norm
                     M[0, 0] = 1 - 2 * (y * y + z * z)

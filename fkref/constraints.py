@@ -19,11 +19,12 @@ from typing import TYPE_CHECKING
 import numpy as np
 from numpy.typing import ArrayLike
 
+from .config import as_real_array
 from .errors import ConfigurationError
 from .fk import FREE_BASE, joint_transform
 from .metrics import position_error, rotation_error
 from .model import Joint, JointType
-from .tree import apply_mimics
+from .tree import MimicSource, apply_mimics
 from .spatial import angle_about_axis, invert_transform, make_transform, matrix_to_quat_wxyz, plane_basis
 
 if TYPE_CHECKING:
@@ -41,14 +42,32 @@ class JointResidual:
 
 
 def _stacked(robot: "Robot", poses: Mapping[str, ArrayLike]) -> dict[str, np.ndarray]:
+    if not isinstance(poses, Mapping):
+        raise ConfigurationError(
+            f"{robot.source}: poses must map every link name to its (4, 4) or (B, 4, 4) pose "
+            f"(as robot.fk returns), got {type(poses).__name__}"
+        )
     missing = [name for name in robot.link_names if name not in poses]
     if missing:
         raise ConfigurationError(f"{robot.source}: poses lack links {missing[:6]!r} (every link's pose is needed)")
     out = {}
+    first: tuple[str, tuple[int, ...]] | None = None
     for name in robot.link_names:
-        T = np.asarray(poses[name], dtype=np.float64)
+        T = as_real_array(poses[name], f"{robot.source}: pose of link {name!r}")
         if T.shape[-2:] != (4, 4) or T.ndim not in (2, 3):
             raise ConfigurationError(f"{robot.source}: pose of link {name!r} has shape {T.shape}, expected (4, 4) or (B, 4, 4)")
+        if first is None:
+            first = (name, T.shape)
+        elif T.shape != first[1]:  # mixed shapes would broadcast, or unbatch, silently
+            raise ConfigurationError(
+                f"{robot.source}: pose of link {name!r} has shape {T.shape} but link {first[0]!r} {first[1]}: "
+                "give every link's pose with the same batch shape"
+            )
+        if not np.all(np.isfinite(T)):
+            raise ConfigurationError(
+                f"{robot.source}: pose of link {name!r} is not finite (NaN or inf): "
+                "only finite poses have joint coordinates (see fkref.finite.check_finite for FK that overflows)"
+            )
         out[name] = T.reshape((-1, 4, 4))
     return out
 
@@ -87,14 +106,15 @@ def _wrap(angle: np.ndarray) -> np.ndarray:
     return np.arctan2(np.sin(angle), np.cos(angle))
 
 
-def _unwrap(robot: "Robot", joint: Joint, angle: np.ndarray, T: dict[str, np.ndarray]) -> np.ndarray:
+def _unwrap(
+    joint: Joint, angle: np.ndarray, T: dict[str, np.ndarray], followers: list[tuple[Joint, MimicSource]]
+) -> np.ndarray:
     """Choose the turn count ``k`` of a rotational joint's angle ``angle + 2 pi k``.
 
     The poses fix the angle only modulo 2 pi. Two things pin ``k`` down: a revolute
     joint's limits (UR arms go to +-2 pi), and the joint's mimic followers, whose poses
     see ``multiplier * (angle + 2 pi k) + offset``. Fewest turns break ties.
     """
-    followers = [(robot.joint(n), m) for n, m in robot.mimics.items() if m.master == joint.name]
     lim = joint.limits
     if joint.type is JointType.REVOLUTE and lim.lower is not None and lim.upper is not None:
         turns = int(np.ceil(max(abs(lim.lower), abs(lim.upper)) / (2 * np.pi))) + 1
@@ -119,12 +139,16 @@ def _unwrap(robot: "Robot", joint: Joint, angle: np.ndarray, T: dict[str, np.nda
 
 
 def _projected_values(robot: "Robot", T: dict[str, np.ndarray]) -> dict[str, np.ndarray]:
+    # Followers grouped once: looking them up per joint is quadratic on long mimic chains.
+    followers: dict[str, list[tuple[Joint, MimicSource]]] = {}
+    for name, m in robot.mimics.items():
+        followers.setdefault(m.master, []).append((robot.joint(name), m))
     values = {}
     for joint in robot.joints:
         if joint.mimic is None:
             value = _project(joint, _motion(joint, T))
             if joint.type in (JointType.REVOLUTE, JointType.CONTINUOUS):
-                value = _unwrap(robot, joint, value[:, 0], T)[:, None]
+                value = _unwrap(joint, value[:, 0], T, followers.get(joint.name, []))[:, None]
             values[joint.name] = value
     return apply_mimics(robot.mimics, values)
 

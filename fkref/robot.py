@@ -21,6 +21,7 @@ from .tree import MimicSource, apply_mimics, build_tree, resolve_mimics
 
 if TYPE_CHECKING:
     from .constraints import JointResidual
+    from .lint import LintWarning
 
 __all__ = ["Robot", "DEFAULT_FLOATING_BASE"]
 
@@ -50,9 +51,12 @@ class Robot:
         source: str = "<string>",
         root: str | None = None,
         floating_base: str | None = None,
+        warnings: tuple["LintWarning", ...] = (),
     ) -> None:
         self.name = name
         self.source = source
+        # Specification violations that leave FK defined (see `fkref.lint`), in file order.
+        self.warnings: tuple[LintWarning, ...] = tuple(warnings)
         self.links = tuple(links)
         self.joints = tuple(joints)
         self._tree = build_tree(self.links, self.joints, source, root)
@@ -114,7 +118,8 @@ class Robot:
 
         The joint's value is ``(x, y, z, qw, qx, qy, qz)``, the root's pose in the world.
         """
-        return Robot(self.name, self.links, self.joints, source=self.source, root=self.root_link, floating_base=joint_name)
+        return Robot(self.name, self.links, self.joints, source=self.source, root=self.root_link,
+                     floating_base=joint_name, warnings=self.warnings)
 
     def reroot(self, link: str) -> "Robot":
         """The same robot with ``link`` as the root of the tree.
@@ -123,22 +128,24 @@ class Robot:
         its name and its value, so every relative link pose is unchanged.
         """
         self.link(link)
-        return Robot(self.name, self.links, self.joints, source=self.source, root=link, floating_base=self.floating_base)
+        return Robot(self.name, self.links, self.joints, source=self.source, root=link,
+                     floating_base=self.floating_base, warnings=self.warnings)
 
     # -- configurations -------------------------------------------------------------
     def neutral_configuration(self, batch_size: int | None = None) -> dict[str, np.ndarray]:
         """Every joint at 0 (floating joints at the identity pose)."""
-        return _config.neutral(self._coords, batch_size)
+        return _config.neutral(self._coords, batch_size, self.source)
 
     def random_configuration(
         self, rng: np.random.Generator | int | None = None, batch_size: int | None = None
     ) -> dict[str, np.ndarray]:
         """Uniform within limits; see `fkref.config.random` for unlimited joints."""
-        return _config.random(self._coords, rng, batch_size)
+        return _config.random(self._coords, rng, batch_size, self.source)
 
     def edge_configurations(self) -> dict[str, np.ndarray]:
         """A batch of 5 edge-case poses: neutral, all at lower limits, all at upper
-        limits, continuous joints at 10 pi + 0.3 and at -1000 rad."""
+        limits, continuous joints at 10 pi + 0.3 and at -1000 rad. Huge or inverted
+        limits: the ends of the sampling window instead (`fkref.config.edge_cases`)."""
         return _config.edge_cases(self._coords)
 
     def configuration_to_vector(self, q: Configuration) -> np.ndarray:
@@ -165,19 +172,26 @@ class Robot:
         plain formulation (`fkref.fk`); ``"fast"`` (default) the same maths compiled
         (`fkref.compiled`, with numba), or ``"numpy"`` reorganized for NumPy
         (`fkref.fast`, also the fallback without numba); the tests hold them equal.
+
+        Values must be finite; FK of a model of finite numbers may still overflow to
+        inf or NaN (`fkref.finite.check_finite` says where).
         """
         if method not in ("fast", "numpy", "plain"):
             raise ConfigurationError(f"{self.source}: method {method!r}, expected 'fast', 'numpy' or 'plain'")
-        values, batch_shape = self.joint_values({} if q is None else q, batch_size)
-        B = 1 if not batch_shape else batch_shape[0]
-        T_world_root = None
-        if self.floating_base:
-            R, p = joint_motion(FREE_BASE, values[self.floating_base])
-            T_world_root = make_transform(R, p)
-        if method == "plain":
-            T = forward_kinematics(self._tree, values, T_world_root, B)
-        else:
-            T = self._compiled.forward_kinematics(values, T_world_root, B, use_compiled=method == "fast")
+        # A model of finite numbers can still overflow (huge origins, mimic multipliers):
+        # that shows as inf or NaN in the poses, which `fkref.finite.check_finite` names
+        # by joint; NumPy's warnings would only name a line of fkref.
+        with np.errstate(over="ignore", invalid="ignore"):
+            values, batch_shape = self.joint_values({} if q is None else q, batch_size)
+            B = 1 if not batch_shape else batch_shape[0]
+            T_world_root = None
+            if self.floating_base:
+                R, p = joint_motion(FREE_BASE, values[self.floating_base])
+                T_world_root = make_transform(R, p)
+            if method == "plain":
+                T = forward_kinematics(self._tree, values, T_world_root, B)
+            else:
+                T = self._compiled.forward_kinematics(values, T_world_root, B, use_compiled=method == "fast")
         return LinkPoses(T.reshape(batch_shape + T.shape[1:]), self.link_names, self.frame)
 
     maximal_coordinates = fk  # every link's pose: the maximal coordinates of a configuration

@@ -11,10 +11,13 @@ from __future__ import annotations
 
 import numpy as np
 
+from .errors import ConfigurationError
+
 __all__ = [
     "rpy_to_matrix",
     "axis_angle_to_matrix",
     "quat_wxyz_to_matrix",
+    "normalize_quaternion",
     "matrix_to_quat_wxyz",
     "rotation_angle",
     "angle_about_axis",
@@ -62,10 +65,34 @@ def axis_angle_to_matrix(axis: np.ndarray, angle: np.ndarray) -> np.ndarray:
     return R
 
 
-def quat_wxyz_to_matrix(q_wxyz: np.ndarray) -> np.ndarray:
-    """``(..., 4)`` quaternion, scalar first, to ``(..., 3, 3)``; normalized first."""
+def _unit(q: np.ndarray) -> np.ndarray:
+    """``q / |q|`` over the last axis, scaled by the largest ``|component|`` first: the
+    squares of components beyond ~1e154 overflow (and below ~1e-154 underflow)."""
+    scale = np.max(np.abs(q), axis=-1, keepdims=True)
+    q = q / scale
+    return q / np.linalg.norm(q, axis=-1, keepdims=True)
+
+
+def normalize_quaternion(q_wxyz: np.ndarray) -> np.ndarray:
+    """Unit quaternions ``(..., 4)`` from any nonzero finite ones, scalar first.
+
+    Scaled before the norm, so components of any magnitude (1e-300 or 1e300) work. Raises
+    `ConfigurationError` for a zero or non-finite quaternion, which has no rotation.
+    """
     q = np.asarray(q_wxyz, dtype=np.float64)
-    q = q / np.linalg.norm(q, axis=-1, keepdims=True)
+    if q.shape[-1:] != (4,):
+        raise ConfigurationError(f"quaternion of shape {q.shape}, expected (..., 4) as (qw, qx, qy, qz)")
+    if not np.all(np.isfinite(q)):
+        raise ConfigurationError("quaternion (qw, qx, qy, qz) is not finite: pass finite numbers")
+    if np.any(np.all(q == 0.0, axis=-1)):
+        raise ConfigurationError("quaternion (qw, qx, qy, qz) is zero: it has no rotation (identity is 1, 0, 0, 0)")
+    return _unit(q)
+
+
+def quat_wxyz_to_matrix(q_wxyz: np.ndarray) -> np.ndarray:
+    """``(..., 4)`` quaternion, scalar first, to ``(..., 3, 3)``; normalized first
+    (`normalize_quaternion`, so zero or non-finite ones raise `ConfigurationError`)."""
+    q = normalize_quaternion(q_wxyz)
     w, x, y, z = q[..., 0], q[..., 1], q[..., 2], q[..., 3]
     R = np.empty(q.shape[:-1] + (3, 3))
     R[..., 0, 0] = 1 - 2 * (y * y + z * z)
@@ -110,8 +137,7 @@ def matrix_to_quat_wxyz(R: np.ndarray) -> np.ndarray:
         ],
         axis=-2,
     )
-    q = np.take_along_axis(candidates, k[..., None, None], -2)[..., 0, :]
-    q = q / np.linalg.norm(q, axis=-1, keepdims=True)
+    q = _unit(np.take_along_axis(candidates, k[..., None, None], -2)[..., 0, :])
     return np.where(q[..., :1] < 0, -q, q)
 
 

@@ -6,6 +6,7 @@ link's children taken in the document order of their joints.
 
 from __future__ import annotations
 
+import math
 from collections import Counter
 from dataclasses import dataclass
 
@@ -153,21 +154,36 @@ def resolve_mimics(joints: tuple[Joint, ...], source: str) -> dict[str, MimicSou
         if master.type not in _SCALAR_TYPES:
             raise _fail(source, f"{where}: cannot follow a {master.type.value} joint (only revolute, continuous, prismatic)")
         direct[joint.name] = joint
+    # Memoized and iterative: each joint is resolved once, from the end of its chain
+    # back, so chains of any length load in linear time and without recursion.
     resolved: dict[str, MimicSource] = {}
     for name in direct:
-        chain = [name]
-        multiplier, offset = 1.0, 0.0
-        current = name
-        while current in direct:
-            mimic = direct[current].mimic
-            assert mimic is not None
-            # value(current) = m * value(next) + o, composed onto what we have so far.
-            offset += multiplier * mimic.offset
-            multiplier *= mimic.multiplier
-            current = mimic.joint
-            if current in chain:
-                cycle = " -> ".join(chain[chain.index(current):] + [current])
+        if name in resolved:
+            continue
+        chain = [name]  # unresolved mimics from ``name`` towards its master
+        on_chain = {name: 0}
+        current = direct[name].mimic.joint  # type: ignore[union-attr]
+        while current in direct and current not in resolved:
+            if current in on_chain:
+                cycle = " -> ".join(chain[on_chain[current]:] + [current])
                 raise _fail(source, f"mimic cycle {cycle} (a mimic must end at an independent joint)")
+            on_chain[current] = len(chain)
             chain.append(current)
-        resolved[name] = MimicSource(current, multiplier, offset)
-    return resolved
+            current = direct[current].mimic.joint  # type: ignore[union-attr]
+        end = resolved.get(current) or MimicSource(current, 1.0, 0.0)
+        master, multiplier, offset = end.master, end.multiplier, end.offset
+        for joint_name in reversed(chain):
+            mimic = direct[joint_name].mimic
+            assert mimic is not None
+            # value(joint) = m * value(next) + o, and value(next) = multiplier * q + offset.
+            multiplier, offset = mimic.multiplier * multiplier, mimic.multiplier * offset + mimic.offset
+            if not (math.isfinite(multiplier) and math.isfinite(offset)):
+                raise _fail(
+                    source,
+                    f"<joint name={joint_name!r}> <mimic joint={mimic.joint!r}>: the mimic chain from {master!r} "
+                    f"overflows float64 here (multiplier {multiplier}, offset {offset}), so FK is undefined "
+                    "(use smaller multipliers or offsets)",
+                )
+            resolved[joint_name] = MimicSource(master, multiplier, offset)
+    # Document order, as before memoization (apply_mimics and messages iterate it).
+    return {name: resolved[name] for name in direct}

@@ -111,9 +111,11 @@ def test_floating_base_moves_the_whole_tree():
     assert_pose(T["l1"], Rz(math.pi / 2) @ Ry(q1), [1, 2, 4])
 
 
-def test_floating_quaternion_is_normalized():
+@pytest.mark.parametrize("scale", [2.0, 1e200, 1e-200])  # squares of 1e+-200 over/underflow
+@pytest.mark.parametrize("method", ["plain", "numpy", "fast"])
+def test_floating_quaternion_is_normalized(scale, method):
     robot = chain([], 1).with_floating_base()
-    T = robot.fk({"root_joint": [0, 0, 0, 2.0, 0, 0, 2.0]})  # (1, 0, 0, 1)/sqrt2 scaled
+    T = robot.fk({"root_joint": [0, 0, 0, scale, 0, 0, scale]}, method=method)  # (1, 0, 0, 1)/sqrt2 scaled
     assert_pose(T["l0"], Rz(math.pi / 2), [0, 0, 0])
 
 

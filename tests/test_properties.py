@@ -15,6 +15,8 @@ from hypothesis import strategies as st
 from scipy.spatial.transform import Rotation
 
 import fkref
+from fkref import config as fkref_config
+from fkref.config import CONTINUOUS_RANGE, HUGE_LIMIT, UNBOUNDED_TRANSLATION, Coordinate, scalar_range
 from fkref.model import JointType
 from fkref.spatial import plane_basis
 from fkref.strategies import as_batch, configurations, urdf_models
@@ -226,8 +228,66 @@ def test_random_configurations_are_within_limits(data, batch):
         value = q[coord.name]
         assert value.shape == (batch,) + ((coord.nq,) if coord.nq > 1 else ())
         if coord.limits.lower is not None:
+            # Generated limits are ordinary ones, so the sampling window is exactly them.
+            assert scalar_range(coord) == (coord.limits.lower, coord.limits.upper)
             assert np.all(value >= coord.limits.lower) and np.all(value <= coord.limits.upper)
     robot.fk(q)  # a random configuration is a valid input
+
+
+_bound = st.one_of(
+    st.none(),
+    st.floats(allow_nan=True, allow_infinity=True),
+    st.floats(-2 * HUGE_LIMIT, 2 * HUGE_LIMIT),
+    st.sampled_from([HUGE_LIMIT, -HUGE_LIMIT, 1e308, -1e308, 0.0]),
+)
+
+
+@given(
+    kind=st.sampled_from([JointType.REVOLUTE, JointType.CONTINUOUS, JointType.PRISMATIC]),
+    lower=_bound,
+    upper=_bound,
+    seed=st.integers(0, 2**32 - 1),
+)
+def test_sampling_window_is_finite_and_within_usable_limits(kind, lower, upper, seed):
+    coord = Coordinate("j", kind, fkref.Limits(lower, upper))
+    lo, hi = scalar_range(coord)
+    assert math.isfinite(lo) and math.isfinite(hi) and lo <= hi
+    w = UNBOUNDED_TRANSLATION if kind is JointType.PRISMATIC else CONTINUOUS_RANGE
+    if lower is not None and upper is not None and lower > upper:
+        lower, upper = upper, lower
+    low_ok, up_ok = (b is not None and abs(b) <= HUGE_LIMIT for b in (lower, upper))
+    if low_ok and up_ok:
+        assert (lo, hi) == (lower, upper)
+    elif low_ok or up_ok:
+        # Within the usable bound, holding the allowed value nearest 0, w to 2 w wide.
+        nearest = max(lower, 0.0) if low_ok else min(upper, 0.0)
+        assert (lo >= lower) if low_ok else (hi <= upper)
+        assert lo <= nearest <= hi and w * (1 - 1e-12) <= hi - lo <= 2 * w  # (rounding of L + w)
+    else:
+        assert (lo, hi) == (-w, w)
+    values = fkref_config.random((coord,), seed, batch_size=8)["j"]
+    assert np.all((values >= lo) & (values <= hi))
+    edge = fkref_config.edge_cases((coord,))["j"]
+    if lower is not None or upper is not None:
+        assert (edge[1], edge[2]) == (lo, hi)
+
+
+@given(data=st.data(), exponent=st.integers(-300, 300), batch=st.integers(1, 3))
+def test_quaternion_scale_does_not_change_fk(data, exponent, batch):
+    # Every path normalizes by scaling first: 1e-300 and 1e300 times a quaternion agree.
+    model = data.draw(models)
+    robot = model.robot.with_floating_base()
+    q = as_batch([data.draw(configurations(robot)) for _ in range(batch)])
+    scaled = dict(q)
+    scaled["root_joint"] = q["root_joint"].copy()
+    scaled["root_joint"][:, 3:] *= 10.0**exponent
+    for name, c in zip(robot.joint_names, robot.coordinates):
+        if c.type is JointType.FLOATING and name != "root_joint":
+            scaled[name] = q[name].copy()
+            scaled[name][:, 3:] *= 10.0**exponent
+    reference = robot.fk(q, batch_size=batch, method="plain").array
+    for method in ("plain", "numpy", "fast"):
+        close(robot.fk(scaled, batch_size=batch, method=method).array, reference)
 
 
 @given(data=st.data(), batch=st.integers(1, 5))
