@@ -1,28 +1,79 @@
-"""A self-contained HTML report: the matrix, plots as inline SVG, the findings."""
+"""A self-contained HTML report: verdict, matrix, plots as inline SVG, findings, lint
+warnings, adaptations. No scripts, no external resources; every name escaped.
+
+It renders whatever the report holds: None and NaN errors, no results, unavailable
+engines, interrupted runs.
+"""
 
 from __future__ import annotations
 
-import html
+import html as _html
 import math
+from collections.abc import Mapping
 from typing import Any
 
-from . import markdown
+from ..config import N_EDGE_CASES
+from .markdown import (
+    STATUS_LABELS, cell_text, failing, fmt, incomplete_line, match_note, matrix_engines, one_line, verdict_line,
+)
+from .report import NONFINITE_SUFFIX, number
+from .verdict import Status, failure_reason, is_failure
+
+__all__ = ["esc", "render"]
 
 _COLORS = {"agree": "#d8f0d8", "disagree": "#f6c8c8", "load_failed": "#eee", "unsupported": "#eee",
-           "crashed": "#f09090", "invalid": "#ddd"}
+           "crashed": "#f09090", "invalid": "#ddd", "fkref_error": "#f0c070"}
 _BINS = list(range(-17, 2))  # log10 of the error, from 1e-17 to 10
 
+_STYLE = """
+body{font-family:sans-serif;margin:2em;max-width:100%}
+table{border-collapse:separate;border-spacing:0;font-size:12px}
+td,th{border:1px solid #ccc;padding:2px 6px;text-align:left;white-space:nowrap}
+.matrix{overflow-x:auto;max-width:100%;border:1px solid #ccc}
+.matrix th:first-child{position:sticky;left:0;background:#fff;z-index:1}
+.matrix thead th{background:#f4f4f4}
+.matrix thead th:first-child{z-index:2}
+td.fail{font-weight:bold;outline:2px solid #b00;outline-offset:-2px}
+.banner{padding:.5em 1em;border-radius:4px;font-weight:bold}
+.ok{background:#d8f0d8}.bad{background:#f6c8c8}.warn{background:#fde9b0}
+.plots svg{margin:6px}
+code{background:#f4f4f4;padding:0 2px;white-space:pre-wrap}
+li{margin:.2em 0}
+""".strip()
 
-def _histogram_svg(title: str, values: list[float], width: int = 420, height: int = 150) -> str:
-    """Distribution of log10(errors) (per case and link), one bar per decade."""
+
+def esc(value: Any) -> str:
+    """Text for HTML content or a quoted attribute: ``& < > " '`` escaped, control
+    characters (which HTML forbids) as spaces."""
+    return _html.escape(one_line(value), quote=True)
+
+
+def _code(value: Any) -> str:
+    return f"<code>{esc(value)}</code>"
+
+
+def _finite(values: list[float | None]) -> tuple[list[float], int]:
+    """The finite values, and how many were not finite (None are dropped)."""
+    kept = [v for v in values if v is not None and math.isfinite(v)]
+    return kept, sum(1 for v in values if v is not None and not math.isfinite(v))
+
+
+def _log10(v: float) -> float:
+    return math.log10(max(v, 1e-17))
+
+
+def _histogram_svg(title: str, values: list[float | None], width: int = 420, height: int = 150) -> str:
+    """Distribution of log10(errors) (per case and link), one bar per decade; NaN and
+    inf counted apart."""
+    finite, nonfinite = _finite(values)
     counts = [0] * len(_BINS)
-    for v in values:
-        k = int(math.floor(math.log10(max(v, 1e-17))))
+    for v in finite:
+        k = int(math.floor(_log10(v)))
         counts[min(max(k, _BINS[0]), _BINS[-1]) - _BINS[0]] += 1
     top = max(counts) or 1
     bar = (width - 40) / len(_BINS)
-    parts = [f'<svg width="{width}" height="{height + 40}" role="img"><title>{html.escape(title)}</title>',
-             f'<text x="4" y="14" font-size="12">{html.escape(title)}</text>']
+    parts = [f'<svg width="{width}" height="{height + 40}" role="img"><title>{esc(title)}</title>',
+             f'<text x="4" y="14" font-size="12">{esc(title)}</text>']
     for i, c in enumerate(counts):
         h = (height - 30) * c / top
         x = 30 + i * bar
@@ -31,67 +82,186 @@ def _histogram_svg(title: str, values: list[float], width: int = 420, height: in
             parts.append(f'<text x="{x:.1f}" y="{height - h - 2:.1f}" font-size="9">{c}</text>')
         if i % 3 == 0:
             parts.append(f'<text x="{x:.1f}" y="{height + 14}" font-size="9">1e{_BINS[i]}</text>')
-    parts.append(f'<text x="30" y="{height + 30}" font-size="10">link error (max over poses), log scale</text></svg>')
+    caption = "link error (max over poses), log scale"
+    if nonfinite:
+        caption += f"; {nonfinite} not finite (NaN or inf)"
+    parts.append(f'<text x="30" y="{height + 30}" font-size="10">{esc(caption)}</text></svg>')
     return "".join(parts)
 
 
 def _worst_links_svg(title: str, items: list[tuple[str, float]], width: int = 640) -> str:
-    """Horizontal bars of log10(error) for the worst links."""
+    """Horizontal bars of log10(error) for the worst links (NaN and inf at full length)."""
     height = 18 * len(items) + 24
-    parts = [f'<svg width="{width}" height="{height}" role="img"><title>{html.escape(title)}</title>',
-             f'<text x="4" y="14" font-size="12">{html.escape(title)}</text>']
+    parts = [f'<svg width="{width}" height="{height}" role="img"><title>{esc(title)}</title>',
+             f'<text x="4" y="14" font-size="12">{esc(title)}</text>']
     for i, (label, v) in enumerate(items):
-        w = max(1.0, (math.log10(max(v, 1e-17)) + 17) / 18 * (width - 380))
+        full = width - 380
+        w = full if not math.isfinite(v) else max(1.0, min(full, (_log10(v) + 17) / 18 * full))
         y = 22 + 18 * i
-        parts.append(f'<text x="4" y="{y + 11}" font-size="10">{html.escape(label[:60])}</text>')
+        shown = label if len(label) <= 60 else label[:59] + "\u2026"
+        parts.append(f'<text x="4" y="{y + 11}" font-size="10"><title>{esc(label)}</title>{esc(shown)}</text>')
         parts.append(f'<rect x="330" y="{y}" width="{w:.1f}" height="13" fill="#b74a4a"/>')
-        parts.append(f'<text x="{334 + w:.1f}" y="{y + 11}" font-size="10">{v:.2g}</text>')
+        parts.append(f'<text x="{334 + w:.1f}" y="{y + 11}" font-size="10">{esc(fmt(v, ".2g"))}</text>')
+    if not items:
+        parts.append(f'<text x="4" y="{height - 4}" font-size="10">no link errors recorded</text>')
     parts.append("</svg>")
     return "".join(parts)
 
 
-def render(report: dict[str, Any]) -> str:
-    results = report["results"]
-    engines = [e for e in report["engines"] if "version" in report["engines"][e]]
-    by_key = {(r["robot"], r["engine"]): r for r in results}
-    robots = sorted({r["robot"] for r in results})
+def _link_errors(r: Mapping[str, Any]) -> list[tuple[str, float | None, float | None]]:
+    links = r.get("links") or {}
+    return [(str(link), number(s, "max_position_error"), number(s, "max_rotation_error"))
+            for link, s in links.items() if isinstance(s, Mapping)]
+
+
+def _score(pos: float | None, rot: float | None) -> float | None:
+    values = [v for v in (pos, rot) if v is not None]
+    if not values:
+        return None
+    if any(math.isnan(v) for v in values):
+        return math.nan  # the worst there is: sorted first
+    return max(values)
+
+
+def _cell(r: Mapping[str, Any] | None, strict: bool) -> str:
+    if r is None:
+        return "<td></td>"
+    label, errors, note = cell_text(r)
+    fails = is_failure(r, strict)
+    text = " ".join(p for p in (label, errors, note) if p)
+    title = failure_reason(r, strict) if fails else (r.get("reason") or STATUS_LABELS.get(str(r["status"]), ""))
+    color = _COLORS.get(str(r["status"]), "#fff")
+    cls = ' class="fail"' if fails else ""
+    return f'<td{cls} style="background:{color}" title="{esc(title)}">{esc(text)}</td>'
+
+
+def _finding_item(r: Mapping[str, Any], strict: bool) -> str:
+    status = str(r["status"])
+    head = f"<b>{esc(r['engine'])}</b> on {_code(r['robot'])}: {esc(STATUS_LABELS.get(status, status))}"
+    note = match_note(r)
+    if note:
+        head += " " + esc(note)
+    if r.get("reason"):
+        head += ": " + esc(r["reason"])
+    sub = []
+    finding = r.get("finding")
+    if isinstance(finding, Mapping):
+        text = "Finding: " + esc(finding.get("summary", ""))
+        if finding.get("seen_with"):
+            text += f" (seen with {esc(finding['seen_with'])})"
+        text += "; " + esc(finding.get("match", ""))
+        if finding.get("detail"):
+            text += ": " + esc(finding["detail"])
+        sub.append(text)
+    elif r.get("known_finding"):
+        sub.append("Finding: " + esc(r["known_finding"]))
+    if is_failure(r, strict):
+        sub.append("<b>Fails the run</b>: " + esc(failure_reason(r, strict)))
+    if r.get("disagreeing_links"):
+        sub.append("Links: " + ", ".join(_code(link) for link in r["disagreeing_links"]))
+    if r.get("missing_links"):
+        sub.append("Missing links: " + "; ".join(f"{_code(k)}: {esc(v)}" for k, v in r["missing_links"].items()))
+    rep = r.get("reproducer")
+    if isinstance(rep, Mapping):
+        config = rep.get("configuration") or {}
+        shown = []
+        for k, v in config.items():
+            if str(k).endswith(NONFINITE_SUFFIX) and str(k)[: -len(NONFINITE_SUFFIX)] in config:
+                continue
+            if isinstance(v, (list, tuple)):
+                value = ",".join("null" if x is None else fmt(float(x), "") for x in v)
+            else:
+                value = fmt(number(config, k), "") if v is None or isinstance(v, (int, float)) else str(v)
+            shown.append(f"{_code(k)}={esc(value)}")
+        sub.append(
+            f"Minimal reproducer: {', '.join(shown) or 'the neutral configuration'} (other joints neutral): "
+            f"{_code(rep.get('link', ''))} off by {esc(fmt(number(rep, 'position_error'), '.3g'))} m, "
+            f"{esc(fmt(number(rep, 'rotation_error'), '.3g'))} rad"
+        )
+        if rep.get("command"):
+            sub.append("Reproduce: " + _code(rep["command"]))
+    items = "".join(f"<li>{s}</li>" for s in sub)
+    return f"<li>{head}" + (f"<ul>{items}</ul>" if items else "") + "</li>"
+
+
+def render(report: Mapping[str, Any]) -> str:
+    results = list(report.get("results", []))
+    strict = bool(report.get("strict", False))
+    engines = matrix_engines(report)
+    by_key = {(str(r["robot"]), str(r["engine"])): r for r in results}
+    robots = sorted({str(r["robot"]) for r in results})
+
     plots = []
     for engine in engines:
-        pos = [s["max_position_error"] for r in results if r["engine"] == engine for s in r["links"].values()]
-        plots.append(_histogram_svg(f"{engine}: position error per link [m]", pos))
-        rot = [s["max_rotation_error"] for r in results if r["engine"] == engine for s in r["links"].values()]
-        plots.append(_histogram_svg(f"{engine}: rotation error per link [rad]", rot))
-    worst = sorted(
-        ((f"{link} ({r['robot']}, {r['engine']})", max(s["max_position_error"], s["max_rotation_error"]))
-         for r in results for link, s in r["links"].items()),
-        key=lambda item: -item[1],
-    )[:20]
+        mine = [r for r in results if r["engine"] == engine]
+        plots.append(_histogram_svg(f"{engine}: position error per link [m]",
+                                    [p for r in mine for _, p, _ in _link_errors(r)]))
+        plots.append(_histogram_svg(f"{engine}: rotation error per link [rad]",
+                                    [q for r in mine for _, _, q in _link_errors(r)]))
+    scored = [(f"{link} ({r['robot']}, {r['engine']})", _score(p, q)) for r in results for link, p, q in _link_errors(r)]
+    worst = sorted(((label, s) for label, s in scored if s is not None),
+                   key=lambda item: (-(math.inf if math.isnan(item[1]) else item[1]), item[0]))[:20]
+
     rows = []
     for robot in robots:
-        cells = []
-        for engine in engines:
-            r = by_key.get((robot, engine)) or by_key.get((robot, "fkref"))
-            if r is None:
-                cells.append("<td></td>")
-                continue
-            text = "invalid URDF" if r["engine"] == "fkref" else markdown.cell(r).replace("**", "")
-            cells.append(f'<td style="background:{_COLORS[r["status"]]}" title="{html.escape(r["reason"])}">'
-                         f"{html.escape(text)}</td>")
-        rows.append(f"<tr><th>{html.escape(robot)}</th>{''.join(cells)}</tr>")
-    findings_md = markdown.render(report).split("## Findings", 1)[1]
-    findings = "".join(f"<p>{html.escape(line.strip())}</p>" for line in findings_md.splitlines() if line.strip())
+        invalid = by_key.get((robot, "fkref"))
+        cells = "".join(_cell(invalid if invalid is not None else by_key.get((robot, e)), strict) for e in engines)
+        rows.append(f"<tr><th>{esc(robot)}</th>{cells}</tr>")
+    header = "".join(f"<th>{esc(e)}</th>" for e in engines)
+    if results:
+        matrix = (f'<div class="matrix"><table><thead><tr><th>robot</th>{header}</tr></thead>'
+                  f'<tbody>{"".join(rows)}</tbody></table></div>')
+    else:
+        matrix = "<p>No case ran.</p>"
+
+    notable = sorted((r for r in results if r["status"] != Status.AGREE or r.get("finding") or is_failure(r, strict)),
+                     key=lambda r: (str(r["engine"]), str(r["robot"])))
+    if notable:
+        findings = "<ul>" + "".join(_finding_item(r, strict) for r in notable) + "</ul>"
+    else:
+        findings = "<p>None: every engine agrees with the reference on every robot.</p>" if results else "<p>None.</p>"
+
+    warnings = report.get("warnings") or {}
+    if any(warnings.values()):
+        lint = "<p>Specification violations that leave FK defined.</p><ul>" + "".join(
+            f"<li>{_code(name)}<ul>"
+            + "".join(f"<li>{_code(w.get('code', ''))}: {esc(w.get('message', ''))}</li>" for w in warnings[name])
+            + "</ul></li>"
+            for name in sorted(warnings) if warnings[name]
+        ) + "</ul>"
+    else:
+        lint = "<p>None.</p>"
+
+    adapted = sorted({(str(r["engine"]), str(a.get("description", ""))) for r in results for a in r.get("adaptations") or []})
+    adaptations = ("<ul>" + "".join(f"<li>{esc(e)}: {esc(t)}</li>" for e, t in adapted) + "</ul>") if adapted else "<p>None.</p>"
+
+    n_failing = len(failing(report))
+    banners = [f'<p class="banner {"bad" if n_failing else "ok"}">Verdict: {esc(verdict_line(report))}.</p>']
+    incomplete = incomplete_line(report)
+    if incomplete:
+        banners.append(f'<p class="banner warn">{esc(incomplete)}</p>')
+
+    engine_texts = ", ".join(
+        f"{esc(e)} {esc(v['version'])}" if "version" in v else f"{esc(e)} (unavailable: {esc(v.get('unavailable', ''))})"
+        for e, v in (report.get("engines") or {}).items()
+    ) or "none"
     return f"""<!DOCTYPE html>
 <html lang="en"><head><meta charset="utf-8"><title>fkref conformance report</title>
-<style>body{{font-family:sans-serif;margin:2em}} table{{border-collapse:collapse;font-size:12px}}
-td,th{{border:1px solid #ccc;padding:2px 6px;text-align:left}} .plots svg{{margin:6px}}</style></head>
+<style>{_STYLE}</style></head>
 <body><h1>fkref conformance report</h1>
-<p>fkref {html.escape(report['fkref_version'])}, seed {report['seed']}, {report['random_poses']} random poses
-per case plus 5 edge-case poses{'' if report['complete'] else ', <b>incomplete</b>'}. Engines:
-{html.escape(', '.join(f"{e} {v.get('version', '(unavailable)')}" for e, v in report['engines'].items()))}.</p>
+{"".join(banners)}
+<p>Generated by {_code(report.get('command', ''))} with fkref {esc(report.get('fkref_version', '?'))},
+seed {esc(report.get('seed'))}, {esc(report.get('random_poses'))} random poses per case plus {N_EDGE_CASES} edge-case
+poses{", --strict" if strict else ""}. Created {esc(report.get('created', ''))}.</p>
+<p>Engines: {engine_texts}.</p>
+<h2>Conformance matrix</h2>
+<p>Each cell: the largest position and rotation error over every link and pose; (known): a recorded finding
+explains the result; outlined cells fail the run.</p>
+{matrix}
+<h2>Findings</h2>{findings}
+<h2>Lint warnings</h2>{lint}
 <h2>Error distributions</h2><div class="plots">{''.join(plots)}</div>
 <h2>Worst links</h2><div class="plots">{_worst_links_svg('largest link errors (m or rad)', worst)}</div>
-<h2>Conformance matrix</h2>
-<table><tr><th>robot</th>{''.join(f'<th>{html.escape(e)}</th>' for e in engines)}</tr>{''.join(rows)}</table>
-<h2>Findings</h2>{findings}
+<h2>Adaptations applied</h2>{adaptations}
 </body></html>
 """
