@@ -23,9 +23,18 @@ class LinkError:
     rotation: np.ndarray
     distance: np.ndarray
 
-    def exceeds(self, tol: Tolerance) -> np.ndarray:
+    def ratio(self, tol: Tolerance) -> np.ndarray:
+        """How far outside tolerance, per pose: the larger of position error / allowed
+        position error (relative term included) and rotation error / allowed rotation
+        error; above 1 is outside. NaN (an engine returning NaN) counts as infinitely far:
+        NaN never agrees. The one score every part of fkref ranks and judges by."""
         allowed = tol.position + tol.position_relative * self.distance
-        return (self.position > allowed) | (self.rotation > tol.rotation)
+        with np.errstate(invalid="ignore", divide="ignore"):
+            ratio = np.maximum(self.position / allowed, self.rotation / tol.rotation)
+        return np.where(np.isnan(ratio), np.inf, ratio)
+
+    def exceeds(self, tol: Tolerance) -> np.ndarray:
+        return self.ratio(tol) > 1.0
 
 
 def compare_poses(reference: fkref.LinkPoses, engine: Mapping[str, np.ndarray]) -> dict[str, LinkError]:
@@ -46,7 +55,7 @@ def disagreeing_links(errors: Mapping[str, LinkError], tol: Tolerance) -> set[st
 
 def describe(link: str, error: LinkError, reference: np.ndarray, engine: np.ndarray, tol: Tolerance) -> str:
     """The worst pose of one link, in words, with both poses."""
-    b = int(np.argmax(np.maximum(error.position / tol.position, error.rotation / tol.rotation)))
+    b = int(np.argmax(error.ratio(tol)))
     with np.printoptions(precision=6, suppress=True):
         return (
             f"link {link!r} off by {error.position[b]:.3g} m and {error.rotation[b]:.3g} rad at pose {b} "

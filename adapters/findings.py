@@ -8,9 +8,12 @@ must still agree. ``seen_with`` is the engine version where it was observed.
 
 from __future__ import annotations
 
+from collections.abc import Iterable
 from dataclasses import dataclass
 
-__all__ = ["Finding", "FINDINGS", "finding_for", "YOURDFPY_STALE_UPDATE"]
+from fkref.harness.verdict import Match, Status
+
+__all__ = ["Finding", "FINDINGS", "finding_for", "match_finding", "YOURDFPY_STALE_UPDATE"]
 
 FLOATING_BASE = "+floating_base"  # suffix of a case whose robot has a floating base
 
@@ -23,7 +26,43 @@ class Finding:
     summary: str
     seen_with: str
     links: tuple[str, ...] = ()  # for "disagree": exactly the links that disagree
-    message: str = ""  # for load_failed / unsupported: a fragment of the engine's message
+    message: str = ""  # for load_failed / unsupported / invalid: a fragment of the message
+
+    @property
+    def version(self) -> str:
+        """The engine version of ``seen_with`` ("pin 4.1.0" -> "4.1.0")."""
+        return self.seen_with.rsplit(" ", 1)[-1]
+
+
+def match_finding(
+    finding: Finding, status: str, links: Iterable[str], message: str, engine_version: str
+) -> tuple[Match, str]:
+    """How a case's result relates to ``finding``: the one matcher for the corpus,
+    ``check`` and the tests. Explained only by the same status and, for a disagreement,
+    exactly the same links, else the message fragment; a result that no longer shows
+    the finding at all (the engine now agrees) is resolved, with the same engine
+    version (the findings are out of date) or another one (the engine may be fixed)."""
+    links = set(links)
+    if status == finding.status:
+        if status == Status.DISAGREE:
+            if links == set(finding.links):
+                return Match.EXPLAINED, f"links {sorted(links)} as recorded with {finding.seen_with}"
+            extra, gone = sorted(links - set(finding.links)), sorted(set(finding.links) - links)
+            return Match.UNEXPLAINED, (
+                f"links disagreeing now {sorted(links)}, recorded {sorted(finding.links)} with {finding.seen_with}"
+                + (f"; new: {extra}" if extra else "") + (f"; no longer: {gone}" if gone else "")
+            )
+        if finding.message in message:
+            return Match.EXPLAINED, f"message contains {finding.message!r}, as recorded with {finding.seen_with}"
+        return Match.UNEXPLAINED, f"message no longer contains {finding.message!r} (recorded with {finding.seen_with})"
+    if status == Status.AGREE:
+        if engine_version == finding.version:
+            return Match.RESOLVED, (
+                f"recorded as {finding.status} with {finding.seen_with}, agrees now with the same version: "
+                "the findings are out of date"
+            )
+        return Match.RESOLVED_IN_NEWER, f"resolved in {engine_version} (recorded as {finding.status} with {finding.seen_with})"
+    return Match.UNEXPLAINED, f"now {status}, recorded as {finding.status} with {finding.seen_with}"
 
 
 def _both(finding: Finding) -> list[Finding]:
@@ -35,8 +74,15 @@ _PK = "pytorch-kinematics 0.10.0"
 _YOURDFPY = "yourdfpy 0.0.60"
 _PIN = "pin 4.1.0"
 _MUJOCO = "mujoco 4.0.1"
+_ERD = "example-robot-data 6.0.0"
 
 FINDINGS: list[Finding] = [
+    # fkref itself rejects these files of the corpus (engine "fkref"): broken upstream.
+    Finding("fkref", "ur3", "invalid", "an empty <robot/> without a name", _ERD, message="<robot>: missing attribute 'name'"),
+    Finding(
+        "fkref", "alex_psyonic_hands", "invalid", "its mimics name a joint, index_q1, that does not exist", _ERD,
+        message="<mimic joint='index_q1'>: no such joint",
+    ),
     # pytorch-kinematics
     Finding("pytorch-kinematics", "edge/floating_then_mimic", "unsupported", "floating joints are not supported", _PK, message="floating"),
     *_both(

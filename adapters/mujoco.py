@@ -27,6 +27,7 @@ import numpy as np
 
 import fkref
 from fkref.model import JointType
+from fkref.spatial import normalize_quaternion
 
 from .base import Adaptation, Engine, EngineModel, LoadFailed, Unsupported, one_line
 
@@ -74,7 +75,7 @@ class MujocoModel(EngineModel):
             v = values[name]
             if kind is JointType.FLOATING:
                 qpos[:, adr[0] : adr[0] + 3] = v[:, :3]
-                qpos[:, adr[0] + 3 : adr[0] + 7] = v[:, 3:7] / np.linalg.norm(v[:, 3:7], axis=-1, keepdims=True)
+                qpos[:, adr[0] + 3 : adr[0] + 7] = normalize_quaternion(v[:, 3:7])
             else:  # one qpos per coordinate: scalar joints, and planar's TX, TY, RZ
                 for k, a in enumerate(adr):
                     qpos[:, a] = v[:, k]

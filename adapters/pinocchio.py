@@ -22,6 +22,7 @@ import pinocchio as pin
 
 import fkref
 from fkref.model import JointType
+from fkref.spatial import normalize_quaternion
 
 from .base import Adaptation, Engine, EngineModel, LoadFailed, one_line
 
@@ -29,7 +30,7 @@ __all__ = ["PinocchioEngine"]
 
 
 def _xyzw(wxyz: np.ndarray) -> np.ndarray:
-    q = wxyz / np.linalg.norm(wxyz, axis=-1, keepdims=True)  # Pinocchio needs unit quaternions
+    q = normalize_quaternion(wxyz)  # Pinocchio needs unit quaternions
     return q[:, [1, 2, 3, 0]]
 
 

@@ -1,23 +1,40 @@
 """The ``fkref`` command line: ``check``, ``corpus``, ``fk``, ``engines``.
 
-Exit status: 0 when everything is within tolerance, 1 when a discrepancy or a
-regression is found, 2 for bad input or usage (a one-line message, no traceback).
+Exit status: 0 when everything is within tolerance (``unsupported`` is said plainly and
+exits 0), 1 when a discrepancy, a load failure, a crash, an fkref error or a regression
+is found (or a known finding no longer reproduces), 2 for bad input or usage (a
+one-line message, no traceback, checked before any case runs), 130 / 143 when
+interrupted by SIGINT / SIGTERM (the reports are still written, marked incomplete).
 """
 
 from __future__ import annotations
 
 import argparse
+import math
+import re
 import shlex
 import sys
 import time
+from collections.abc import Sequence
 from pathlib import Path
-from typing import Any, NoReturn, Sequence
+from typing import TYPE_CHECKING, Any, NoReturn
 
-import numpy as np
+from .errors import FkrefError, LintError, format_choices
 
-from .errors import FkrefError, format_choices
+if TYPE_CHECKING:
+    from adapters.tolerances import Tolerance
+
+    from .harness.isolation import CaseSpec, RunOutcome
+    from .harness.runner import CaseResult
+    from .robot import Robot
+    from .source import ModelSource
 
 EXIT_OK, EXIT_FOUND, EXIT_USAGE = 0, 1, 2
+EXIT_SIGNAL = {"SIGINT": 130, "SIGTERM": 143}  # 128 + the signal's number, as shells report it
+MAX_JOBS = 64
+MAX_SEED = 2**63 - 1
+# An ASCII decimal literal, as the URDF parser reads them (no 1_0, nan, inf or hex).
+_NUMBER = re.compile(r"[+-]?(?:[0-9]+\.?[0-9]*|\.[0-9]+)(?:[eE][+-]?[0-9]+)?", re.ASCII)
 
 
 class UsageError(Exception):
@@ -29,11 +46,37 @@ class _Parser(argparse.ArgumentParser):
         raise UsageError(f"{self.prog}: {message} (see {self.prog} --help)")
 
 
-# -- shared options ------------------------------------------------------------------
+# -- option values, all checked before any case runs --------------------------------
+def _int_in(lo: int, hi: int) -> Any:
+    def parse(text: str) -> int:
+        if not re.fullmatch(r"[+-]?[0-9]+", text.strip(), re.ASCII):
+            raise argparse.ArgumentTypeError(f"{text!r} is not an integer")
+        value = int(text)
+        if not lo <= value <= hi:
+            raise argparse.ArgumentTypeError(f"{value} is out of range [{lo}, {hi}]")
+        return value
+
+    return parse
+
+
+def _float_above(lo: float, what: str) -> Any:
+    def parse(text: str) -> float:
+        if not _NUMBER.fullmatch(text.strip()):
+            raise argparse.ArgumentTypeError(f"{text!r} is not a number")
+        value = float(text)
+        if not (math.isfinite(value) and value > lo):
+            raise argparse.ArgumentTypeError(f"{text!r}: {what}")
+        return value
+
+    return parse
+
+
 def _engine_list(text: str) -> list[str]:
     import adapters
 
-    names = [n.strip() for n in text.split(",") if n.strip()]
+    names = list(dict.fromkeys(n.strip() for n in text.split(",") if n.strip()))
+    if not names:
+        raise argparse.ArgumentTypeError(f"{text!r} names no engine ({', '.join(adapters.ENGINES)})")
     for name in names:
         if name not in adapters.ENGINES:
             raise argparse.ArgumentTypeError(f"unknown engine {name!r} ({format_choices(name, adapters.ENGINES)})")
@@ -43,34 +86,54 @@ def _engine_list(text: str) -> list[str]:
 def _tolerance_override(text: str) -> tuple[str, float, float]:
     try:
         engine, values = text.split("=", 1)
-        pos, rot = (float(v) for v in values.split(","))
+        pos_text, rot_text = values.split(",")
     except ValueError:
         raise argparse.ArgumentTypeError(f"{text!r}: expected ENGINE=POSITION_M,ROTATION_RAD") from None
-    if not (pos > 0 and rot > 0):
-        raise argparse.ArgumentTypeError(f"{text!r}: tolerances must be positive")
-    return engine, pos, rot
+    positive = _float_above(0.0, "tolerances must be positive and finite")
+    return engine, positive(pos_text), positive(rot_text)
 
 
 def _add_run_options(p: argparse.ArgumentParser) -> None:
-    import adapters
+    from .harness.runner import MAX_POSES
 
-    p.add_argument("--engines", type=_engine_list, default=list(adapters.ENGINES),
-                   help="comma-separated engines (default: all)")
-    p.add_argument("--poses", type=int, default=256, help="random poses per case, on top of 5 edge cases (default 256)")
-    p.add_argument("--seed", type=int, default=0, help="seed of the random poses (default 0)")
+    p.add_argument("--engines", type=_engine_list, default=None,
+                   help="comma-separated engines (default: every installed one)")
+    p.add_argument("--poses", type=_int_in(1, MAX_POSES), default=256,
+                   help=f"random poses per case, on top of 5 edge cases (default 256, at most {MAX_POSES})")
+    p.add_argument("--seed", type=_int_in(0, MAX_SEED), default=0, help="seed of the random poses (default 0)")
     p.add_argument("--tolerance", type=_tolerance_override, action="append", default=[], metavar="ENGINE=POS,ROT",
                    help="override an engine's tolerance, [m] and [rad]")
-    p.add_argument("--jobs", type=int, default=1, help="worker processes (default 1)")
-    p.add_argument("--timeout", type=float, default=600.0, help="seconds before a case's worker is killed (default 600)")
-    p.add_argument("--out", type=Path, help="write report.json, report.md, report.html, junit.xml into this folder")
+    p.add_argument("--jobs", type=_int_in(1, MAX_JOBS), default=1, help="worker processes (default 1)")
+    p.add_argument("--timeout", type=_float_above(0.0, "the timeout must be a positive number of seconds"),
+                   default=600.0, help="seconds before a case's worker is killed (default 600)")
+    p.add_argument("--out", type=Path, help="write report.json, report.md, report.html, junit.xml, timings.json here")
     p.add_argument("--json", type=Path, help="write the JSON report here")
     p.add_argument("--markdown", type=Path, help="write the Markdown report here")
     p.add_argument("--html", type=Path, help="write the HTML report here")
     p.add_argument("--junit", type=Path, help="write JUnit XML here")
-    p.add_argument("--strict", action="store_true", help="known findings fail the run too")
+    p.add_argument("--strict", action="store_true", help="known findings and lint warnings fail the run too")
 
 
-def _tolerances(args: argparse.Namespace) -> dict[str, Any]:
+def _select_engines(args: argparse.Namespace) -> dict[str, dict[str, str]]:
+    """The engines to run, each with its version; an explicitly named engine that is
+    not installed is a usage error, and the default is every installed engine."""
+    import adapters
+
+    info: dict[str, dict[str, str]] = {}
+    for name in args.engines or list(adapters.ENGINES):
+        try:
+            info[name] = {"version": adapters.get_engine(name).version()}
+        except adapters.EngineUnavailable as exc:
+            if args.engines:
+                raise UsageError(f"fkref: --engines: {exc}") from None
+            info[name] = {"unavailable": str(exc)}
+    args.engines = [n for n, v in info.items() if "version" in v]
+    if not args.engines:
+        raise UsageError("fkref: no engine is installed (pip install fkref[engines])")
+    return info
+
+
+def _tolerances(args: argparse.Namespace) -> dict[str, Tolerance]:
     from adapters.tolerances import Tolerance, tolerance_for
 
     tols = {e: tolerance_for(e) for e in args.engines}
@@ -81,16 +144,34 @@ def _tolerances(args: argparse.Namespace) -> dict[str, Any]:
     return tols
 
 
-def _engines_info(engines: list[str]) -> dict[str, dict[str, str]]:
-    import adapters
+def _targets(args: argparse.Namespace) -> dict[str, Path]:
+    """Report files by kind, checked up front (exit 2 before any case runs)."""
+    from .harness.report import ReportWriteError, check_out_dir, check_targets
 
-    info = {}
-    for name in engines:
-        try:
-            info[name] = {"version": adapters.get_engine(name).version()}
-        except adapters.EngineUnavailable as exc:
-            info[name] = {"unavailable": str(exc)}
-    return info
+    targets = {"json": args.json, "markdown": args.markdown, "html": args.html, "junit": args.junit}
+    try:
+        if args.out is not None:
+            check_out_dir(args.out)
+            defaults = {"json": "report.json", "markdown": "report.md", "html": "report.html",
+                        "junit": "junit.xml", "timings": "timings.json"}
+            targets = {k: targets.get(k) or args.out / name for k, name in defaults.items()}
+        targets = {k: v for k, v in targets.items() if v is not None}
+        check_targets(targets)
+    except ReportWriteError as exc:
+        raise UsageError(f"fkref: {exc}") from None
+    return targets
+
+
+def _preflight(robot: Robot, n_poses: int, seed: int) -> None:
+    """fkref's part before any engine runs: the poses sample and their reference FK is
+    finite (else `NonFiniteError` naming where it overflows)."""
+    from .finite import check_finite
+    from .harness.runner import BATCH, _slice, poses_for
+
+    q, n = poses_for(robot, n_poses, seed)
+    for start in range(0, n, BATCH):
+        stop = min(n, start + BATCH)
+        check_finite(robot, robot.fk(_slice(q, start, stop), batch_size=stop - start))
 
 
 class _Progress:
@@ -101,67 +182,100 @@ class _Progress:
         self.tty = sys.stderr.isatty()
         self.started = time.monotonic()
 
-    def __call__(self, result: Any, done: int, total: int) -> None:
+    def __call__(self, result: CaseResult, done: int, total: int) -> None:
         elapsed = time.monotonic() - self.started
         if self.tty:
             width = 30
             filled = int(width * done / max(total, 1))
-            line = f"\r[{'#' * filled}{'.' * (width - filled)}] {done}/{total} {elapsed:5.0f}s {result.robot[:28]:<28} {result.engine:<18}"
+            line = (f"\r[{'#' * filled}{'.' * (width - filled)}] {done}/{total} {elapsed:5.0f}s "
+                    f"{result.robot[:28]:<28} {result.engine:<18}")
             sys.stderr.write(line + ("\n" if done == total else ""))
             sys.stderr.flush()
         elif done == total or done % 25 == 0:
             print(f"fkref: {done}/{total} cases, {elapsed:.0f} s", file=sys.stderr, flush=True)
 
 
-def _run(
-    specs: list[Any], args: argparse.Namespace, tols: dict[str, Any], invalid: list[Any], command: str
+def _run(specs: list[CaseSpec], args: argparse.Namespace) -> RunOutcome:
+    from .harness.isolation import interrupts_raise, run_isolated
+
+    with interrupts_raise():
+        outcome = run_isolated(specs, jobs=args.jobs, timeout=args.timeout, on_result=_Progress(len(specs)))
+    if not outcome.complete:
+        print(f"fkref: interrupted ({outcome.interrupted}); writing what was finished, marked incomplete",
+              file=sys.stderr)
+    return outcome
+
+
+def _value_text(value: Any) -> str:
+    return ",".join(repr(float(v)) for v in value) if isinstance(value, list) else repr(float(value))
+
+
+def _reproducer_command(model_arg: str, floating_base: bool, configuration: dict[str, Any]) -> str:
+    """A command a user can paste: every argument shell-quoted (names are data)."""
+    argv = ["fkref", "fk", model_arg] + [f"{k}={_value_text(v)}" for k, v in configuration.items()]
+    return shlex.join(argv + (["--floating-base"] if floating_base else []))
+
+
+def _report(
+    results: list[CaseResult], outcome: RunOutcome, args: argparse.Namespace, engines: dict[str, dict[str, str]],
+    tols: dict[str, Tolerance], warnings: dict[str, list[dict[str, str]]], planned: int, started: float,
+    model_args: dict[str, str],
 ) -> dict[str, Any]:
-    from .harness.isolation import run_isolated
     from .harness.report import build_report
 
-    started = time.monotonic()
-    progress = _Progress(len(specs))
-    results, complete = run_isolated(specs, jobs=args.jobs, timeout=args.timeout, on_result=progress)
-    if not complete:
-        print("fkref: interrupted; writing what was finished, marked incomplete", file=sys.stderr)
+    for r in results:
+        if r.reproducer is not None and r.robot in model_args:
+            r.reproducer["command"] = _reproducer_command(model_args[r.robot], r.floating_base,
+                                                          r.reproducer["configuration"])
     return build_report(
-        invalid + results,
-        engines=_engines_info(args.engines),
+        results,
+        engines=engines,
         tolerances={e: {"position": t.position, "position_relative": t.position_relative, "rotation": t.rotation,
                         "reason": t.reason} for e, t in tols.items()},
         seed=args.seed,
         poses=args.poses,
-        complete=complete,
-        command=command,
+        complete=outcome.complete,
+        interrupted=outcome.interrupted,
+        strict=args.strict,
+        warnings=warnings,
+        planned=planned,
+        command=args.command_line,
         wall_time_s=round(time.monotonic() - started, 2),
     )
 
 
-def _write_reports(report: dict[str, Any], args: argparse.Namespace) -> None:
-    from .harness import html, junit, markdown
-    from .harness.report import write_json
+def _write(report: dict[str, Any], targets: dict[str, Path], strict: bool) -> None:
+    from .harness.report import ReportWriteError, write_reports
 
-    targets = {"json": args.json, "markdown": args.markdown, "html": args.html, "junit": args.junit}
-    if args.out is not None:
-        defaults = {"json": "report.json", "markdown": "report.md", "html": "report.html", "junit": "junit.xml"}
-        targets = {k: v or args.out / defaults[k] for k, v in targets.items()}
-    for kind, path in targets.items():
-        if path is None:
-            continue
-        path.parent.mkdir(parents=True, exist_ok=True)
-        if kind == "json":
-            write_json(report, path)
-        elif kind == "markdown":
-            path.write_text(markdown.render(report), encoding="utf-8")
-        elif kind == "html":
-            path.write_text(html.render(report), encoding="utf-8")
-        else:
-            path.write_text(junit.render(report, args.strict), encoding="utf-8")
-        print(f"fkref: wrote {path}", file=sys.stderr)
+    try:
+        for path in write_reports(report, targets, strict):
+            print(f"fkref: wrote {path}", file=sys.stderr)
+    except ReportWriteError as exc:
+        raise UsageError(f"fkref: {exc}") from None
 
 
 def _fmt(x: float | None) -> str:
     return "-" if x is None else f"{x:.1e}"
+
+
+def _warnings_json(robot: Robot) -> list[dict[str, str]]:
+    return [{"code": w.code, "message": w.message} for w in robot.warnings]
+
+
+def _strict_lint(robot: Robot) -> None:
+    if robot.warnings:
+        first = robot.warnings[0]
+        more = f" (and {len(robot.warnings) - 1} more)" if len(robot.warnings) > 1 else ""
+        raise LintError(f"{first.message} [{first.code}]{more}; --strict makes lint warnings errors")
+
+
+def _exit_code(report: dict[str, Any], strict: bool, extra_failure: bool = False) -> int:
+    from .harness.verdict import is_failure
+
+    if not report["complete"]:
+        return EXIT_SIGNAL.get(report.get("interrupted") or "", 130)
+    failed = extra_failure or any(is_failure(r, strict) for r in report["results"])
+    return EXIT_FOUND if failed else EXIT_OK
 
 
 # -- commands --------------------------------------------------------------------------
@@ -173,24 +287,40 @@ def cmd_engines(args: argparse.Namespace) -> int:
     return EXIT_OK
 
 
-def cmd_fk(args: argparse.Namespace) -> int:
-    from .spatial import matrix_to_quat_wxyz
-    from .urdf import load_urdf
+def _parse_value(robot: Robot, item: str, seen: set[str]) -> tuple[str, Any]:
+    """``joint=value`` for `fkref fk`: exactly the joint's number of coordinates."""
+    name, sep, text = item.partition("=")
+    if not sep:
+        raise UsageError(f"fkref fk: {item!r} is not joint=value")
+    if name in seen:
+        raise UsageError(f"fkref fk: joint {name!r} is given twice")
+    seen.add(name)
+    parts = text.split(",")
+    if not all(_NUMBER.fullmatch(p.strip()) for p in parts):
+        raise UsageError(f"fkref fk: {item!r}: value is not a number (planar: x,y,theta; floating: x,y,z,qw,qx,qy,qz)")
+    values = [float(p) for p in parts]
+    coord = {c.name: c for c in robot.coordinates}.get(name)
+    if coord is None:
+        robot.fk({name: 0.0})  # raises the ConfigurationError listing the joints that exist
+    assert coord is not None
+    if len(values) != coord.nq:
+        raise UsageError(f"fkref fk: {item!r}: a {coord.type.value} joint takes {coord.nq} number(s), "
+                         f"got {len(values)}")
+    return name, values[0] if coord.nq == 1 else values
 
-    robot = load_urdf(args.urdf)
+
+def cmd_fk(args: argparse.Namespace) -> int:
+    from .finite import check_finite
+    from .source import read_source
+    from .spatial import matrix_to_quat_wxyz
+
+    robot = read_source(args.urdf).load()
     if args.floating_base:
         robot = robot.with_floating_base()
-    q: dict[str, Any] = {}
-    for item in args.values:
-        name, sep, text = item.partition("=")
-        if not sep:
-            raise UsageError(f"fkref fk: {item!r} is not joint=value")
-        try:
-            values = [float(v) for v in text.split(",")]
-        except ValueError:
-            raise UsageError(f"fkref fk: {item!r}: value is not a number (planar: x,y,theta; floating: x,y,z,qw,qx,qy,qz)") from None
-        q[name] = values[0] if len(values) == 1 else values
+    seen: set[str] = set()
+    q = dict(_parse_value(robot, item, seen) for item in args.values)
     poses = robot.fk(q)
+    check_finite(robot, poses)
     links = args.link or list(robot.link_names)
     print(f"# link poses in the {poses.frame!r} frame: x y z [m], qw qx qy qz")
     for link in links:
@@ -199,71 +329,108 @@ def cmd_fk(args: argparse.Namespace) -> int:
         w, a, b, c = matrix_to_quat_wxyz(T[:3, :3])
         print(f"{link:<32} {x: .9f} {y: .9f} {z: .9f}   {w: .9f} {a: .9f} {b: .9f} {c: .9f}")
         if args.matrix:
+            import numpy as np
+
             with np.printoptions(precision=12, suppress=True):
                 print(T)
     return EXIT_OK
 
 
-def cmd_check(args: argparse.Namespace) -> int:
-    from .harness.isolation import CaseSpec
+def _print_check(report: dict[str, Any], robot: Robot, source: ModelSource, args: argparse.Namespace) -> None:
     from .harness.notes import engine_notes
-    from .urdf import load_urdf
+    from .harness.verdict import is_failure
 
-    path = Path(args.urdf)
-    robot = load_urdf(path)  # bad input stops here, exit 2
-    if args.floating_base:
-        robot = robot.with_floating_base()
-    tols = _tolerances(args)
-    name = path.stem
-    specs = [CaseSpec(str(path), name, e, args.floating_base, args.poses, args.seed, tols[e]) for e in args.engines]
-    report = _run(specs, args, tols, [], "fkref check " + shlex.join(sys.argv[2:]))
-    _write_reports(report, args)
-    print(f"fkref check {path}: robot {robot.name!r}, {len(robot.links)} links, {len(robot.joints)} joints, "
+    print(f"fkref check {source.name}: robot {robot.name!r}, {len(robot.links)} links, {len(robot.joints)} joints, "
           f"nq = {robot.nq}; {report['random_poses']} random + 5 edge-case poses per engine")
     print()
     print(f"{'engine':<20} {'version':<10} {'status':<12} {'max pos [m]':>12} {'max rot [rad]':>14}  note")
-    failed = False
     for r in report["results"]:
-        version = report["engines"][r["engine"]].get("version", "-")
+        version = report["engines"].get(r["engine"], {}).get("version", "-")
         note = r["reason"] if r["status"] != "agree" else ""
         print(f"{r['engine']:<20} {version:<10} {r['status']:<12} {_fmt(r['max_position_error']):>12} "
               f"{_fmt(r['max_rotation_error']):>14}  {note}")
-        failed |= r["status"] in ("disagree", "crashed")
     print()
     print("Worst links:")
     for r in report["results"]:
-        worst = sorted(r["links"].items(), key=lambda kv: -max(kv[1]["max_position_error"], kv[1]["max_rotation_error"]))[:3]
+        worst = sorted(r["links"].items(), key=lambda kv: -max(kv[1]["max_position_error"],
+                                                               kv[1]["max_rotation_error"]))[:3]
         if worst:
-            text = ", ".join(f"{link} ({s['max_position_error']:.1e} m, {s['max_rotation_error']:.1e} rad)" for link, s in worst)
+            text = ", ".join(f"{link} ({s['max_position_error']:.1e} m, {s['max_rotation_error']:.1e} rad)"
+                             for link, s in worst)
             print(f"  {r['engine']}: {text}")
-        if r.get("reproducer"):
-            rep = r["reproducer"]
-            config = " ".join(
-                f"{k}={','.join(map(str, v)) if isinstance(v, list) else v}" for k, v in rep["configuration"].items()
-            ) or "(neutral)"
-            print(f"    minimal reproducer: fkref fk {path} {config}  -> {rep['link']} off by "
+        rep = r.get("reproducer")
+        if rep:
+            print(f"    minimal reproducer: {rep.get('command', '')}  -> {rep['link']} off by "
                   f"{rep['position_error']:.3g} m, {rep['rotation_error']:.3g} rad")
+    if robot.warnings:
+        print()
+        print("Lint warnings (the URDF specification's rules that leave FK defined; errors under --strict):")
+        for w in robot.warnings:
+            print(f"  [{w.code}] {w.message}")
     print()
     print("What each engine does differently with this file:")
-    for engine, notes in engine_notes(robot, path.read_text(encoding="utf-8")).items():
+    for engine, notes in engine_notes(robot).items():
         if engine in args.engines:
             for note in notes:
                 print(f"  {engine}: {note}")
     print()
-    verdict = "some engines disagree with the URDF specification on this model" if failed else \
-        "every engine that loads this model agrees with the reference within its tolerance"
+    results = report["results"]
+    if not report["complete"]:
+        verdict = (f"interrupted ({report['interrupted']}) after {len(results)} of {len(args.engines)} engines; "
+                   "no verdict")
+    else:
+        failing = [r for r in results if is_failure(r, args.strict)]
+        unsupported = [r["engine"] for r in results if r["status"] == "unsupported"]
+        if failing:
+            words = {"disagree": "disagrees with the reference", "load_failed": "fails to load it",
+                     "crashed": "crashed", "fkref_error": "could not be checked (an fkref error)"}
+            verdict = "; ".join(f"{r['engine']} {words.get(r['status'], r['status'])}" for r in failing) + \
+                " on this model: act on it before trusting these engines"
+        else:
+            verdict = "every engine that loads this model agrees with the reference within its tolerance"
+        if unsupported:
+            verb = "does" if len(unsupported) == 1 else "do"
+            verdict += f" (not checked: {' and '.join(unsupported)} {verb} not support this model)"
     print(f"Verdict: {verdict}.")
-    return EXIT_FOUND if failed else EXIT_OK
+
+
+def cmd_check(args: argparse.Namespace) -> int:
+    from .harness.isolation import CaseSpec
+    from .source import read_source
+
+    source = read_source(args.urdf)  # bad input stops here, exit 2
+    robot = source.load()
+    if args.floating_base:
+        robot = robot.with_floating_base()
+    if args.strict:
+        _strict_lint(robot)
+    engines = _select_engines(args)
+    tols = _tolerances(args)
+    targets = _targets(args)
+    _preflight(robot, args.poses, args.seed)  # an overflowing reference: invalid, exit 2
+    started = time.monotonic()
+    name = Path(source.name).stem if source.name != "<stdin>" else "stdin"
+    specs = [CaseSpec(source, name, e, args.floating_base, args.poses, args.seed, tols[e], use_findings=False)
+             for e in args.engines]
+    outcome = _run(specs, args)
+    model_arg = "-" if source.name == "<stdin>" else source.name
+    report = _report(outcome.results, outcome, args, engines, tols, {name: _warnings_json(robot)}, len(specs),
+                     started, {name: model_arg})
+    _write(report, targets, args.strict)
+    _print_check(report, robot, source, args)
+    return _exit_code(report, args.strict)
 
 
 def cmd_corpus(args: argparse.Namespace) -> int:
     import robots
+    from adapters.findings import finding_for
 
     from .harness import baseline as _baseline
-    from .harness import junit
     from .harness.isolation import CaseSpec
     from .harness.report import ReportError, load_report
-    from .harness.runner import FLOATING_BASE_SUFFIX, invalid_result
+    from .harness.runner import FLOATING_BASE_SUFFIX, CaseResult, apply_finding, invalid_result
+    from .harness.verdict import Status, is_failure
+    from .source import read_source
 
     old = None
     if args.baseline is not None:
@@ -275,38 +442,69 @@ def cmd_corpus(args: argparse.Namespace) -> int:
     if not models:
         raise UsageError(f"fkref corpus: no robot matches {args.filter!r} "
                          f"({format_choices(args.filter or '', [m.name for m in robots.registry()])})")
+    engines = _select_engines(args)
     tols = _tolerances(args)
-    invalid, specs = [], []
+    targets = _targets(args)
+    started = time.monotonic()
+    fkref_results: list[CaseResult] = []
+    specs: list[CaseSpec] = []
+    warnings: dict[str, list[dict[str, str]]] = {}
+    model_args: dict[str, str] = {}
     for m in models:
+        known = finding_for("fkref", m.name)
         if m.invalid:
-            invalid.append(invalid_result(m.name, FkrefError(m.invalid)))
+            fkref_results.append(invalid_result(m.name, m.invalid, known))
             continue
+        if known is not None:  # fkref rejected this file before: the finding no longer holds
+            resolved = CaseResult(m.name, "fkref", Status.AGREE, engine_version=m.source.rsplit(" ", 1)[-1])
+            apply_finding(resolved, known)
+            fkref_results.append(resolved)
+        source = read_source(m.path)
         variants = [False, True] if (m.name in robots.FLOATING_BASE_VARIANTS and not args.no_floating_base) else [False]
         for fb in variants:
             name = m.name + (FLOATING_BASE_SUFFIX if fb else "")
-            specs += [CaseSpec(str(m.path), name, e, fb, args.poses, args.seed, tols[e]) for e in args.engines]
-    report = _run(specs, args, tols, invalid, "fkref corpus " + shlex.join(sys.argv[2:]))
-    _write_reports(report, args)
+            robot = source.load()
+            robot = robot.with_floating_base() if fb else robot
+            if robot.warnings and not fb:
+                warnings[m.name] = _warnings_json(robot)
+            try:
+                _preflight(robot, args.poses, args.seed)
+            except FkrefError as exc:
+                fkref_results.append(invalid_result(name, exc, finding_for("fkref", name)))
+                continue
+            model_args[name] = str(m.path)
+            specs += [CaseSpec(source, name, e, fb, args.poses, args.seed, tols[e]) for e in args.engines]
+    outcome = _run(specs, args)
+    report = _report(fkref_results + outcome.results, outcome, args, engines, tols, warnings,
+                     len(fkref_results) + len(specs), started, model_args)
+    _write(report, targets, args.strict)
     results = report["results"]
     by_status: dict[str, int] = report["summary"]["by_status"]
-    print(f"fkref corpus: {len(models)} robots, {len(results)} cases in {report['summary']['wall_time_s']:.0f} s: "
+    print(f"fkref corpus: {len(models)} robots, {len(results)} cases in {time.monotonic() - started:.0f} s: "
           + ", ".join(f"{n} {s}" for s, n in sorted(by_status.items())))
-    failures = [r for r in results if junit.is_failure(r, args.strict)]
     for r in results:
-        if r["status"] != "agree":
-            known = " (known finding)" if r.get("known_finding") else ""
-            print(f"  {r['status']:<12} {r['engine']:<19} {r['robot']}{known}: {r['reason']}")
-    code = EXIT_FOUND if failures or not report["complete"] else EXIT_OK
+        if r["status"] != "agree" or r.get("finding"):
+            match = (r.get("finding") or {}).get("match")
+            mark = {"explained": " (known finding)", None: ""}.get(match, f" (finding {match})")
+            fails = " FAILS" if is_failure(r, args.strict) else ""
+            print(f"  {r['status']:<12} {r['engine']:<19} {r['robot']}{mark}{fails}: {r['reason']}")
+            if match not in (None, "explained"):
+                print(f"    {r['finding']['detail']}")
+    lint_failure = bool(args.strict and warnings)
+    if lint_failure:
+        print(f"fkref corpus: {len(warnings)} robots have lint warnings, which fail the run under --strict")
+    regression = False
     if old is not None:
         changes = _baseline.compare(old, report, args.regression_factor)
         for change in changes:
             print(f"  {change}")
-        if any(c.kind == "regression" for c in changes):
-            code = EXIT_FOUND
+        regression = any(c.kind == "regression" for c in changes)
         print(f"fkref corpus: against {args.baseline}: "
               f"{sum(c.kind == 'regression' for c in changes)} regressions, "
               f"{sum(c.kind == 'improvement' for c in changes)} improvements")
-    return code
+    if not report["complete"]:
+        print(f"fkref corpus: interrupted ({report['interrupted']}): incomplete, no verdict")
+    return _exit_code(report, args.strict, extra_failure=regression or lint_failure)
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -316,7 +514,7 @@ def build_parser() -> argparse.ArgumentParser:
     sub = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
 
     p = sub.add_parser("check", help="is my new model safe? every engine on one URDF")
-    p.add_argument("urdf", help="the URDF file")
+    p.add_argument("urdf", help="the URDF file, or - for standard input")
     p.add_argument("--floating-base", action="store_true", help="attach the root to the world by a free joint")
     _add_run_options(p)
     p.set_defaults(func=cmd_check)
@@ -324,14 +522,15 @@ def build_parser() -> argparse.ArgumentParser:
     p = sub.add_parser("corpus", help="every registered robot (or those matching FILTER) x every engine")
     p.add_argument("filter", nargs="?", help="only robots whose name contains this")
     p.add_argument("--baseline", type=Path, help="an earlier report.json: report regressions and improvements")
-    p.add_argument("--regression-factor", type=float, default=DEFAULT_FACTOR,
+    p.add_argument("--regression-factor", type=_float_above(1.0, "the factor must be a finite number above 1"),
+                   default=DEFAULT_FACTOR,
                    help=f"an error this many times the baseline's is a regression (default {DEFAULT_FACTOR:g})")
     p.add_argument("--no-floating-base", action="store_true", help="skip the floating-base variants")
     _add_run_options(p)
     p.set_defaults(func=cmd_corpus)
 
     p = sub.add_parser("fk", help="link poses from the reference")
-    p.add_argument("urdf")
+    p.add_argument("urdf", help="the URDF file, or - for standard input")
     p.add_argument("values", nargs="*", metavar="joint=value", help="planar: x,y,theta; floating: x,y,z,qw,qx,qy,qz")
     p.add_argument("--link", action="append", help="only this link (repeatable)")
     p.add_argument("--matrix", action="store_true", help="also print each 4x4 matrix")
@@ -344,17 +543,26 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def main(argv: Sequence[str] | None = None) -> int:
+    from .harness.isolation import Interrupted
+
+    argv = list(sys.argv[1:] if argv is None else argv)
+    for stream in (sys.stdout, sys.stderr):  # names are data: never an encoding error on output
+        reconfigure = getattr(stream, "reconfigure", None)
+        if reconfigure is not None:
+            reconfigure(errors="backslashreplace")
     try:
         args = build_parser().parse_args(argv)
-        if getattr(args, "jobs", 1) < 1 or getattr(args, "poses", 1) < 0:
-            raise UsageError("fkref: --jobs must be at least 1 and --poses at least 0")
-        return args.func(args)
+        args.command_line = "fkref " + shlex.join(argv)
+        return int(args.func(args))
     except (UsageError, FkrefError) as exc:
         print(str(exc).splitlines()[0] if str(exc) else type(exc).__name__, file=sys.stderr)
         return EXIT_USAGE
     except KeyboardInterrupt:
-        print("fkref: interrupted", file=sys.stderr)
-        return EXIT_FOUND
+        print("fkref: interrupted (SIGINT)", file=sys.stderr)
+        return EXIT_SIGNAL["SIGINT"]
+    except Interrupted as exc:
+        print(f"fkref: interrupted ({exc.name})", file=sys.stderr)
+        return EXIT_SIGNAL.get(exc.name, 130)
 
 
 if __name__ == "__main__":

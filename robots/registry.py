@@ -19,6 +19,7 @@ from pathlib import Path
 
 import fkref
 from fkref.errors import UnknownNameError, format_choices
+from fkref.source import read_source
 
 __all__ = ["RobotModel", "registry", "get", "select", "EDGE_CASES_DIR", "FLOATING_BASE_VARIANTS"]
 
@@ -64,7 +65,8 @@ class RobotModel:
 
     @property
     def urdf(self) -> str:
-        return self.path.read_text(encoding="utf-8")
+        """The model's text as every engine reads it (decoded by its XML declaration)."""
+        return read_source(self.path).text
 
     def load(self) -> fkref.Robot:
         return fkref.load_urdf(self.path)

@@ -1,6 +1,6 @@
 """Engines that misbehave on purpose, to test that the harness survives them.
 
-Used only by tests/test_harness.py, which registers them in adapters.ENGINES.
+Used only by the harness tests, which register them in adapters.ENGINES (`TEST_ENGINES`).
 """
 
 from __future__ import annotations
@@ -9,7 +9,9 @@ import os
 import signal
 import time
 
-from adapters.base import Engine
+import numpy as np
+
+from adapters.base import Engine, EngineModel, LoadFailed, Unsupported
 
 
 class SelfKillingEngine(Engine):
@@ -34,3 +36,108 @@ class HangingEngine(Engine):
 
     def load(self, robot, urdf):
         time.sleep(3600)
+
+
+class SpinningEngine(Engine):
+    """Computes forever at 100% CPU (writing its pid to $FKREF_TEST_PIDFILE first), as a
+    runaway engine would: its worker must still die with the parent."""
+
+    name = "spinning"
+
+    def version(self) -> str:
+        return "0"
+
+    def load(self, robot, urdf):
+        pidfile = os.environ.get("FKREF_TEST_PIDFILE")
+        if pidfile:
+            with open(pidfile, "w") as f:
+                f.write(str(os.getpid()))
+        while True:
+            pass
+
+
+class _IdentityModel(EngineModel):
+    """Every link at the identity, or NaN: a wrong engine, for verdict tests."""
+
+    fill: float = 0.0
+
+    def link_poses(self, values, batch_size):
+        T = np.broadcast_to(np.eye(4), (batch_size, 4, 4)).copy()
+        if np.isnan(self.fill):
+            T[:] = np.nan
+        return {link: T.copy() for link in self.robot.link_names}
+
+
+class NanEngine(Engine):
+    """Returns NaN for every pose: NaN must never agree."""
+
+    name = "nan"
+
+    def version(self) -> str:
+        return "0"
+
+    def load(self, robot, urdf):
+        model = _IdentityModel(robot)
+        model.fill = float("nan")
+        return model
+
+
+class RefusingEngine(Engine):
+    """Fails to load every model, as an engine whose parser rejects a file does."""
+
+    name = "refusing"
+
+    def version(self) -> str:
+        return "0"
+
+    def load(self, robot, urdf):
+        raise LoadFailed("refusing engine: cannot load anything")
+
+
+class UnsupportingEngine(Engine):
+    """Supports no model, as an engine lacking a joint type does."""
+
+    name = "unsupporting"
+
+    def version(self) -> str:
+        return "0"
+
+    def load(self, robot, urdf):
+        raise Unsupported("unsupporting engine: no joint type is supported")
+
+
+class PartialEngine(Engine):
+    """Agrees exactly, but leaves one link out: a verdict needs every link compared."""
+
+    name = "partial"
+
+    def version(self) -> str:
+        return "0"
+
+    def load(self, robot, urdf):
+        return _ReferenceModel(robot, drop=robot.link_names[-1])
+
+
+class _ReferenceModel(EngineModel):
+    drop: str = ""
+
+    def __init__(self, robot, drop=""):
+        super().__init__(robot)
+        self.drop = drop
+
+    def link_poses(self, values, batch_size):
+        q = {c.name: values[c.name][:, 0] if c.nq == 1 else values[c.name] for c in self.robot.coordinates}
+        poses = self.robot.fk(q, batch_size=batch_size)
+        return {link: poses[link] for link in self.robot.link_names if link != self.drop}
+
+
+# Name -> (module, class), for tests that register them in adapters.ENGINES.
+TEST_ENGINES = {
+    "self-killing": (__name__, "SelfKillingEngine"),
+    "hanging": (__name__, "HangingEngine"),
+    "spinning": (__name__, "SpinningEngine"),
+    "nan": (__name__, "NanEngine"),
+    "refusing": (__name__, "RefusingEngine"),
+    "unsupporting": (__name__, "UnsupportingEngine"),
+    "partial": (__name__, "PartialEngine"),
+}

@@ -19,7 +19,7 @@ from hypothesis import strategies as st
 import adapters
 import robots
 from adapters.compare import compare_poses, describe, disagreeing_links
-from adapters.findings import FINDINGS, FLOATING_BASE, Finding, finding_for
+from adapters.findings import FINDINGS, FLOATING_BASE, Finding, finding_for, match_finding
 from adapters.tolerances import tolerance_for
 from fkref.harness.runner import poses_for
 from fkref.model import JointType
@@ -90,8 +90,18 @@ def check_poses(case: Case, model, q, batch: int, finding: Finding | None) -> se
 
 def test_every_finding_has_a_case():
     names = {(c.name, c.engine) for c in CASES}
-    orphans = [(f.robot, f.engine) for f in FINDINGS if (f.robot, f.engine) not in names]
+    orphans = [(f.robot, f.engine) for f in FINDINGS if f.engine != "fkref" and (f.robot, f.engine) not in names]
     assert not orphans, f"findings for cases that do not exist: {orphans}"
+
+
+def assert_explained(case: Case, finding: Finding | None, status: str, links=(), message: str = "") -> None:
+    """The one matcher (adapters.findings.match_finding) the corpus and check use too."""
+    if finding is None:
+        assert status == "agree", f"{case.engine} on {case.name}: unexpected {status}: {message} {sorted(links)}"
+        return
+    version = adapters.get_engine(case.engine).version()
+    match, detail = match_finding(finding, status, links, message, version)
+    assert match == "explained", f"{case.engine} on {case.name}: {match}: {detail} ({finding.summary})"
 
 
 @pytest.mark.parametrize("case", CASES, ids=lambda c: c.id)
@@ -102,8 +112,7 @@ def test_engine_matches_reference(case: Case):
         status, message = model
         if status == "unavailable":
             pytest.skip(message)
-        assert finding is not None, f"{case.engine} on {case.name}: unexpected {status}: {message}"
-        assert (finding.status, True) == (status, finding.message in message), (finding, message)
+        assert_explained(case, finding, status, message=message)
         return
     assert finding is None or finding.status == "disagree", f"{case.engine} on {case.name} now loads: {finding}"
     assert not model.missing_links, f"{case.engine} on {case.name} lacks links: {model.missing_links}"
@@ -111,11 +120,7 @@ def test_engine_matches_reference(case: Case):
 
     q, batch = poses_for(robot, RANDOM_POSES, seed=0)  # the runner's batch: edge cases, then random
     disagreeing = check_poses(case, model, q, batch, finding)
-    if finding is not None:
-        assert disagreeing == set(finding.links), (
-            f"known finding changed ({finding.summary}, seen with {finding.seen_with}): "
-            f"links now disagreeing {sorted(disagreeing)}, expected {sorted(finding.links)}"
-        )
+    assert_explained(case, finding, "disagree" if disagreeing else "agree", disagreeing)
 
     @given(st.lists(configurations(robot), min_size=1, max_size=4))
     def search(configs):

@@ -6,14 +6,12 @@ import numpy as np
 import pytest
 
 import robots
+from adapters.findings import FINDINGS
 from robots import generate
 
-# Files of example-robot-data that are not valid URDF, and why (checked strictly: a
-# file that starts loading, or fails differently, fails this test).
-EXPECTED_INVALID = {
-    "ur3": "<robot>: missing attribute 'name'",  # an empty <robot/>
-    "alex_psyonic_hands": "<mimic joint='index_q1'>: no such joint",  # mimics name no joint
-}
+# Files of example-robot-data that are not valid URDF, and why: the findings of engine
+# "fkref" (checked strictly: a file that starts loading, or fails differently, fails).
+EXPECTED_INVALID = {f.robot: f.message for f in FINDINGS if f.engine == "fkref"}
 
 
 def test_registry_is_sorted_and_unique():

@@ -17,6 +17,8 @@ from fkref.cli import main
 from fkref.harness import baseline
 from fkref.harness.isolation import CaseSpec, run_isolated
 from fkref.harness.report import SCHEMA_PATH, load_report
+from fkref.source import read_source
+from tests.crashing_engine import TEST_ENGINES
 
 EDGE = robots.EDGE_CASES_DIR
 REPORTS = Path(__file__).parent.parent / "reports"
@@ -32,19 +34,20 @@ def run_cli(capsys, *argv: str) -> tuple[int, str, str]:
 # -- isolation -------------------------------------------------------------------------
 @pytest.fixture
 def misbehaving_engines(monkeypatch):
-    monkeypatch.setitem(adapters.ENGINES, "self-killing", ("tests.crashing_engine", "SelfKillingEngine"))
-    monkeypatch.setitem(adapters.ENGINES, "hanging", ("tests.crashing_engine", "HangingEngine"))
+    for name, entry in TEST_ENGINES.items():
+        monkeypatch.setitem(adapters.ENGINES, name, entry)
 
 
 def test_a_worker_that_kills_itself_is_recorded_and_the_run_goes_on(misbehaving_engines):
-    path = str(EDGE / "joint_types.urdf")
+    source = read_source(EDGE / "joint_types.urdf")
     specs = [
-        CaseSpec(path, "edge/joint_types", "self-killing", n_poses=4),
-        CaseSpec(path, "edge/joint_types", "hanging", n_poses=4),
-        CaseSpec(path, "edge/joint_types", "mujoco", n_poses=4),
+        CaseSpec(source, "edge/joint_types", "self-killing", n_poses=4),
+        CaseSpec(source, "edge/joint_types", "hanging", n_poses=4),
+        CaseSpec(source, "edge/joint_types", "mujoco", n_poses=4),
     ]
-    results, complete = run_isolated(specs, jobs=2, timeout=3.0)
-    assert complete
+    outcome = run_isolated(specs, jobs=2, timeout=3.0)
+    results = outcome.results
+    assert outcome.complete
     assert [(r.engine, r.status) for r in results] == [
         ("self-killing", "crashed"), ("hanging", "crashed"), ("mujoco", "agree")
     ]
@@ -53,15 +56,15 @@ def test_a_worker_that_kills_itself_is_recorded_and_the_run_goes_on(misbehaving_
 
 
 def test_interrupted_run_returns_what_it_has():
-    path = str(EDGE / "joint_types.urdf")
-    specs = [CaseSpec(path, "edge/joint_types", e, n_poses=4) for e in ("pinocchio", "mujoco", "yourdfpy")]
+    source = read_source(EDGE / "joint_types.urdf")
+    specs = [CaseSpec(source, "edge/joint_types", e, n_poses=4) for e in ("pinocchio", "mujoco", "yourdfpy")]
 
     def interrupt(result, done, total):
         raise KeyboardInterrupt
 
-    results, complete = run_isolated(specs, jobs=1, on_result=interrupt)
-    assert not complete
-    assert len(results) == 1 and results[0].status == "agree"
+    outcome = run_isolated(specs, jobs=1, on_result=interrupt)
+    assert not outcome.complete and outcome.interrupted == "SIGINT"
+    assert len(outcome.results) == 1 and outcome.results[0].status == "agree"
 
 
 # -- the command line --------------------------------------------------------------------
@@ -79,14 +82,15 @@ def test_check_gives_a_verdict_and_plain_words(capsys):
     assert "reads the missing <axis> of missing_axis_revolute, missing_axis_prismatic as +z" in out
     assert "moves prismatic joints by q * |axis|" in out
     assert "minimal reproducer: fkref fk" in out
-    assert "Verdict: some engines disagree" in out
+    assert "Verdict: pytorch-kinematics disagrees with the reference; yourdfpy disagrees" in out
 
 
 def test_check_on_an_example_robot_data_model(capsys):
     model = robots.get("panda")
     code, out, _ = run_cli(capsys, "check", str(model.path), "--poses", "16")
     assert code == 0, out
-    assert out.count(" agree ") == 4
+    installed = [name for name, e in adapters.available_engines().items() if not isinstance(e, str)]
+    assert out.count(" agree ") == len(installed)
     assert "mujoco: would fuse 3 fixed links" in out
     assert "pytorch-kinematics: ignores the mimic on panda_finger_joint2" in out
     assert "Verdict: every engine that loads this model agrees" in out
@@ -108,7 +112,7 @@ def test_fk_prints_reference_poses(capsys):
         (["check", "no/such/file.urdf"], "no/such/file.urdf: cannot read"),
         (["check", str(EDGE / "axes.urdf"), "--engines", "bullet"], "unknown engine 'bullet'"),
         (["check", str(EDGE / "axes.urdf"), "--tolerance", "mujoco=abc"], "expected ENGINE=POSITION_M,ROTATION_RAD"),
-        (["corpus", "--jobs", "0"], "--jobs must be at least 1"),
+        (["corpus", "--jobs", "0"], "argument --jobs: 0 is out of range"),
         (["corpus", "no-robot-is-called-this"], "no robot matches 'no-robot-is-called-this'"),
         (["corpus", "--baseline", "README.md"], "README.md: cannot read report"),
         (["fk", str(EDGE / "axes.urdf"), "long_axis_revolute=abc"], "value is not a number"),
@@ -149,7 +153,8 @@ def test_corpus_writes_all_four_reports(edge_report):
     edge = [m for m in robots.registry() if m.name.startswith("edge/")]
     assert {r["robot"].split("+")[0] for r in report["results"]} == {m.name for m in edge}
     md = (out / "report.md").read_text()
-    assert "| robot | pinocchio | mujoco | pytorch-kinematics | yourdfpy |" in md and "## Findings" in md
+    engines = [e for e, v in report["engines"].items() if "version" in v]
+    assert "| robot | " + " | ".join(engines) + " |" in md and "## Findings" in md
     html = (out / "report.html").read_text()
     assert html.startswith("<!DOCTYPE html>") and html.count("<svg") >= 9 and "http" not in html.split("<body>")[1]
     junit = ET.parse(out / "junit.xml").getroot()

@@ -1,83 +1,189 @@
 """Runs cases in worker processes, so one engine crashing or hanging never stops a run.
 
-Each robot x engine case runs in its own worker process (at most ``jobs`` at a time),
-forked from a clean server process that imported the engines once (multiprocessing's
+Each robot x engine case runs in a worker process (at most ``jobs`` at a time), forked
+from a clean server process that imported the engines once (multiprocessing's
 "forkserver"): cheap to start, and safe even when the calling process has already run
 an engine's thread pool (forking a process after OpenMP ran can hang the child).
-A worker that dies (segfault, abort, ``os._exit``) is recorded as ``crashed`` with its
-signal or exit code; one that outlives ``timeout`` is killed and recorded the same way.
-Ctrl-C stops the run, kills the workers, and returns what was finished, marked
-incomplete.
+
+- A worker that dies (segfault, abort, ``os._exit``) is recorded as ``crashed`` with its
+  signal or exit code; one that outlives ``timeout`` is killed and recorded the same way.
+  The worker also arms its own alarm (``timeout`` plus a grace period, the default
+  action of SIGALRM kills it), so the timeout holds even if the parent is stopped.
+- Workers die with their parent: a watchdog thread reads EOF on a pipe only the parent
+  writes, and a parent-death signal (Linux ``prctl``) covers the server, so ``kill -9``
+  of fkref leaves no worker computing.
+- Each worker gets ``cores // jobs`` threads for the compiled FK and for torch, so jobs
+  and threads never multiply past the machine's cores.
+- Workers run in a private temporary folder: engines that write log files into the
+  working directory (MuJoCo's ``MUJOCO_LOG.TXT``) leave nothing in the user's.
+- SIGINT and SIGTERM (inside `interrupts_raise`) stop the run, kill the workers, and
+  return what was finished, marked incomplete with the signal's name.
+The model is sent to every worker as the bytes read once by the parent (`ModelSource`),
+so standard input and process substitution work, and every worker reads the same text.
 """
 
 from __future__ import annotations
 
+import contextlib
+import ctypes
 import multiprocessing as mp
 import os
 import signal
+import tempfile
+import threading
 import time
-import traceback
-from collections.abc import Callable, Sequence
-from dataclasses import dataclass
+from collections.abc import Callable, Iterator, Sequence
+from dataclasses import dataclass, replace
 from multiprocessing.connection import Connection, wait
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
-from .runner import CaseResult, run_case
+from ..source import ModelSource
+from .runner import CaseResult, _one_line, run_case
+from .verdict import Status
+
+if TYPE_CHECKING:
+    from adapters.tolerances import Tolerance
+
+__all__ = ["CaseSpec", "RunOutcome", "Interrupted", "interrupts_raise", "run_isolated", "threads_per_worker"]
+
+_ALARM_GRACE_S = 30  # the worker's own alarm fires this long after the parent's timeout
 
 
 @dataclass(frozen=True)
 class CaseSpec:
-    """What a worker needs to run one case: everything picklable, the URDF by path."""
+    """What a worker needs to run one case: everything picklable, the model as bytes."""
 
-    robot_path: str
+    source: ModelSource
     case_name: str
     engine: str
     floating_base: bool = False
     n_poses: int = 256
     seed: int = 0
-    tolerance: Any = None
+    tolerance: Tolerance | None = None
+    use_findings: bool = True  # the registry's recorded findings apply (corpus), or none (check)
     engine_entry: tuple[str, str] | None = None  # (module, class) from adapters.ENGINES, set by run_isolated
+
+
+@dataclass(frozen=True)
+class RunOutcome:
+    results: list[CaseResult]  # in the specs' order; fewer than the specs when interrupted
+    complete: bool
+    interrupted: str | None = None  # "SIGINT" or "SIGTERM"
+
+
+class Interrupted(BaseException):
+    """SIGINT or SIGTERM arrived (see `interrupts_raise`); like KeyboardInterrupt, not an Exception."""
+
+    def __init__(self, signum: int) -> None:
+        super().__init__(signal.Signals(signum).name)
+        self.signum = signum
+        self.name = signal.Signals(signum).name
+
+
+@contextlib.contextmanager
+def interrupts_raise() -> Iterator[None]:
+    """Within the block, SIGINT and SIGTERM raise `Interrupted` (restored afterwards)."""
+
+    def handler(signum: int, frame: Any) -> None:
+        raise Interrupted(signum)
+
+    old = {s: signal.signal(s, handler) for s in (signal.SIGINT, signal.SIGTERM)}
+    try:
+        yield
+    finally:
+        for s, h in old.items():
+            signal.signal(s, h)
+
+
+def threads_per_worker(jobs: int) -> int:
+    """Threads each worker may use so that ``jobs`` workers fill the cores, no more."""
+    return max(1, (os.cpu_count() or 1) // max(1, jobs))
+
+
+def _fkref_error(spec: CaseSpec, reason: str, seconds: float = 0.0) -> CaseResult:
+    return CaseResult(spec.case_name, spec.engine, Status.FKREF_ERROR, reason=reason,
+                      floating_base=spec.floating_base, total_time_s=seconds)
 
 
 def _run_one(spec: CaseSpec) -> tuple[str, Any]:
     import adapters
-
-    from ..urdf import load_urdf
+    from adapters.findings import finding_for
 
     if spec.engine_entry is not None:  # the caller's registry, which may name extra engines
         adapters.ENGINES[spec.engine] = spec.engine_entry
     try:
-        robot = load_urdf(spec.robot_path)
+        robot = spec.source.load()
         if spec.floating_base:
             robot = robot.with_floating_base()
-        with open(spec.robot_path, encoding="utf-8") as f:
-            urdf = f.read()
-        result = run_case(robot, urdf, spec.case_name, spec.engine, spec.n_poses, spec.seed, spec.tolerance)
+        finding = finding_for(spec.engine, spec.case_name) if spec.use_findings else None
+        result = run_case(robot, spec.source.text, spec.case_name, spec.engine, spec.n_poses, spec.seed,
+                          spec.tolerance, finding=finding)
         return ("ok", result.to_json())
-    except Exception as exc:  # noqa: BLE001 - everything a case meets goes back as data
-        last = traceback.extract_tb(exc.__traceback__)[-1:] if exc.__traceback__ else []
-        where = f" at {last[0].filename}:{last[0].lineno}" if last else ""
-        return ("error", f"{type(exc).__name__}: {' '.join(str(exc).split())[:200]}{where}")
+    except Exception as exc:  # noqa: BLE001 - run_case keeps the engine's failures: what escapes is fkref's
+        return ("fkref_error", f"fkref failed in the worker: {_one_line(exc)}")
 
 
-def _serve(conn: Connection) -> None:
+def _die_with_parent(lifeline: Connection) -> None:
+    """Exit when the parent is gone: a watchdog thread waits on a pipe whose only writer
+    is the parent, so it reads EOF the moment the parent dies (even before anyone reaps
+    it; a pid check would see the zombie as alive). The forkserver cannot serve instead:
+    every worker holds its keep-alive pipe, so it outlives the parent as long as they do.
+    A parent-death signal covers the server itself being killed."""
+    try:
+        PR_SET_PDEATHSIG = 1
+        ctypes.CDLL(None, use_errno=True).prctl(PR_SET_PDEATHSIG, signal.SIGKILL)
+    except (OSError, AttributeError):  # not Linux: the watchdog alone
+        pass
+
+    def watchdog() -> None:
+        try:
+            while True:
+                lifeline.recv_bytes()
+        except (EOFError, OSError):
+            os._exit(1)
+
+    threading.Thread(target=watchdog, name="fkref-watchdog", daemon=True).start()
+
+
+def _limit_threads(threads: int) -> None:
+    try:
+        import numba
+
+        numba.set_num_threads(min(threads, numba.config.NUMBA_NUM_THREADS))
+    except ImportError:
+        pass
+    import sys
+
+    if "torch" in sys.modules:  # imported by the server's preload when pytorch-kinematics is installed
+        sys.modules["torch"].set_num_threads(threads)
+
+
+def _serve(conn: Connection, lifeline: Connection, threads: int, workdir: str, alarm_s: int) -> None:
     """A worker: run the cases it is sent, one at a time, until told to stop (None)."""
+    _die_with_parent(lifeline)
     # Engines' C++ parsers print warnings on stderr ("Unknown tag ..."); results go back
     # through the pipe, so the worker's stderr is dropped.
     devnull = os.open(os.devnull, os.O_WRONLY)
     os.dup2(devnull, 2)
     signal.signal(signal.SIGINT, signal.SIG_IGN)  # Ctrl-C is the parent's to handle
-    try:  # the workers already use every core: one thread each for the reference FK
-        import numba
-
-        numba.set_num_threads(1)
-    except ImportError:
-        pass
+    signal.signal(signal.SIGTERM, signal.SIG_DFL)
+    signal.signal(signal.SIGALRM, signal.SIG_DFL)  # the default action ends the process
+    os.chdir(workdir)
+    _limit_threads(threads)
     while True:
-        spec = conn.recv()
+        try:
+            spec = conn.recv()
+        except (EOFError, OSError):  # the parent is gone
+            return
         if spec is None:
             return
-        conn.send(_run_one(spec))
+        signal.alarm(alarm_s)
+        outcome = _run_one(spec)
+        signal.alarm(0)
+        try:
+            conn.send(outcome)
+        except (BrokenPipeError, OSError):
+            return
 
 
 def _context() -> Any:
@@ -101,7 +207,7 @@ def _death_reason(exitcode: int | None) -> str:
 
 
 def _crashed(spec: CaseSpec, reason: str, seconds: float) -> CaseResult:
-    return CaseResult(spec.case_name, spec.engine, "crashed", reason=reason,
+    return CaseResult(spec.case_name, spec.engine, Status.CRASHED, reason=reason,
                       floating_base=spec.floating_base, total_time_s=seconds)
 
 
@@ -109,6 +215,7 @@ def _crashed(spec: CaseSpec, reason: str, seconds: float) -> CaseResult:
 class _Worker:
     process: Any
     conn: Connection
+    lifeline: Connection  # the parent's end: the worker exits when it closes (see _die_with_parent)
     case: tuple[int, CaseSpec] | None = None
     started: float = 0.0
 
@@ -118,30 +225,30 @@ def run_isolated(
     jobs: int = 1,
     timeout: float = 600.0,
     on_result: Callable[[CaseResult, int, int], None] | None = None,
-) -> tuple[list[CaseResult], bool]:
-    """Run every case in a worker; return the results (in ``specs`` order) and whether
-    the run completed (False after Ctrl-C).
+) -> RunOutcome:
+    """Run every case in a worker; return the results (in ``specs`` order), whether the
+    run completed, and the signal that interrupted it (SIGINT as KeyboardInterrupt too).
 
     Workers are reused from case to case (engines warm up once per worker); one that
     dies or hangs is recorded against its case and replaced.
     """
-    import dataclasses
-
     import adapters
 
     ctx = _context()
-    pending = [
-        (i, dataclasses.replace(spec, engine_entry=adapters.ENGINES.get(spec.engine))) for i, spec in enumerate(specs)
-    ]
+    pending = [(i, replace(spec, engine_entry=adapters.ENGINES.get(spec.engine))) for i, spec in enumerate(specs)]
     results: dict[int, CaseResult] = {}
     workers: list[_Worker] = []
+    threads = threads_per_worker(jobs)
+    alarm_s = int(timeout) + _ALARM_GRACE_S
 
-    def spawn() -> _Worker:
+    def spawn(workdir: str) -> _Worker:
         parent, child = ctx.Pipe(duplex=True)
-        process = ctx.Process(target=_serve, args=(child,), daemon=True)
+        life_r, life_w = ctx.Pipe(duplex=False)
+        process = ctx.Process(target=_serve, args=(child, life_r, threads, workdir, alarm_s), daemon=True)
         process.start()
         child.close()
-        return _Worker(process, parent)
+        life_r.close()
+        return _Worker(process, parent, life_w)
 
     def finish(worker: _Worker, result: CaseResult) -> None:
         assert worker.case is not None
@@ -150,51 +257,60 @@ def run_isolated(
         if on_result is not None:
             on_result(result, len(results), len(specs))
 
-    complete = True
-    try:
-        workers = [spawn() for _ in range(min(max(1, jobs), len(pending)))]
-        while pending or any(w.case for w in workers):
-            for worker in workers:
-                if worker.case is None and pending:
-                    worker.case = pending.pop(0)
-                    worker.started = time.monotonic()
-                    worker.conn.send(worker.case[1])
-            busy = [w for w in workers if w.case is not None]
-            ready = wait([w.conn for w in busy], timeout=0.2)
-            now = time.monotonic()
-            for i, worker in enumerate(workers):
-                if worker.case is None:
-                    continue
-                spec = worker.case[1]
-                if worker.conn in ready:
-                    try:
-                        kind, payload = worker.conn.recv()
-                    except EOFError:  # died without a word: segfault, abort, os._exit
-                        worker.process.join(5)
-                        finish(worker, _crashed(spec, _death_reason(worker.process.exitcode), now - worker.started))
-                        worker.conn.close()
-                        workers[i] = spawn()
+    complete, interrupted = True, None
+    with tempfile.TemporaryDirectory(prefix="fkref-workers-") as workdir:
+        try:
+            workers = [spawn(workdir) for _ in range(min(max(1, jobs), len(pending)))]
+            while pending or any(w.case for w in workers):
+                for worker in workers:
+                    if worker.case is None and pending:
+                        worker.case = pending.pop(0)
+                        worker.started = time.monotonic()
+                        worker.conn.send(worker.case[1])
+                busy = [w for w in workers if w.case is not None]
+                ready = wait([w.conn for w in busy], timeout=0.2)
+                now = time.monotonic()
+                for i, worker in enumerate(workers):
+                    if worker.case is None:
                         continue
-                    finish(worker, CaseResult.from_json(payload) if kind == "ok"
-                           else _crashed(spec, f"raised {payload}", now - worker.started))
-                elif now - worker.started > timeout:
+                    spec = worker.case[1]
+                    if worker.conn in ready:
+                        try:
+                            kind, payload = worker.conn.recv()
+                        except EOFError:  # died without a word: segfault, abort, os._exit
+                            worker.process.join(5)
+                            finish(worker, _crashed(spec, _death_reason(worker.process.exitcode), now - worker.started))
+                            worker.conn.close()
+                            worker.lifeline.close()
+                            workers[i] = spawn(workdir)
+                            continue
+                        finish(worker, CaseResult.from_json(payload) if kind == "ok"
+                               else _fkref_error(spec, payload, now - worker.started))
+                    elif now - worker.started > timeout:
+                        worker.process.kill()
+                        worker.process.join(5)
+                        finish(worker, _crashed(spec, f"timed out after {timeout:g} s (killed)", now - worker.started))
+                        worker.conn.close()
+                        worker.lifeline.close()
+                        workers[i] = spawn(workdir)
+        except KeyboardInterrupt:
+            complete, interrupted = False, "SIGINT"
+        except Interrupted as exc:
+            complete, interrupted = False, exc.name
+        finally:
+            for worker in workers:
+                if worker.case is None and worker.process.is_alive():
+                    try:
+                        worker.conn.send(None)
+                    except OSError:
+                        pass
+                else:
+                    worker.process.kill()
+            for worker in workers:
+                worker.process.join(5)
+                if worker.process.is_alive():
                     worker.process.kill()
                     worker.process.join(5)
-                    finish(worker, _crashed(spec, f"timed out after {timeout:g} s (killed)", now - worker.started))
-                    worker.conn.close()
-                    workers[i] = spawn()
-    except KeyboardInterrupt:
-        complete = False
-    finally:
-        for worker in workers:
-            if worker.case is None and worker.process.is_alive():
-                try:
-                    worker.conn.send(None)
-                except OSError:
-                    pass
-            else:
-                worker.process.kill()
-        for worker in workers:
-            worker.process.join(5)
-            worker.conn.close()
-    return [results[i] for i in sorted(results)], complete
+                worker.conn.close()
+                worker.lifeline.close()
+    return RunOutcome([results[i] for i in sorted(results)], complete, interrupted)

@@ -1,6 +1,6 @@
 """In plain words, what each engine does differently with a given URDF.
 
-These are read off the model itself (no engine runs), from the behaviours recorded in
+These are read off the parsed model (no engine runs, no second parser), from the behaviours recorded in
 adapters/findings.py and the adaptations in adapters/, so `fkref check` can warn about
 what an engine *would* do even where the adapter works around it.
 """
@@ -8,7 +8,6 @@ what an engine *would* do even where the adapter works around it.
 from __future__ import annotations
 
 import math
-import xml.etree.ElementTree as ET
 
 from ..model import JointType
 from ..robot import Robot
@@ -21,20 +20,14 @@ def _names(items: list[str], limit: int = 4) -> str:
     return shown + (f" and {len(items) - limit} more" if len(items) > limit else "")
 
 
-def _raw_axes(urdf: str) -> dict[str, tuple[float, ...] | None]:
-    """Each moving joint's ``<axis xyz>`` as written (None when missing)."""
-    out: dict[str, tuple[float, ...] | None] = {}
-    for element in ET.fromstring(urdf).findall("joint"):
-        if element.get("type") in ("fixed", "floating"):
-            continue
-        axis = element.find("axis")
-        out[element.get("name", "")] = None if axis is None else tuple(float(v) for v in axis.get("xyz", "").split())
-    return out
+def _axes_as_written(robot: Robot) -> dict[str, tuple[float, ...] | None]:
+    """Each moving joint's ``<axis xyz>`` as written, before normalization (None when missing)."""
+    return {j.name: j.axis_written for j in robot.joints if j.type.has_axis}
 
 
-def engine_notes(robot: Robot, urdf: str) -> dict[str, list[str]]:
-    """Engine name -> sentences about this model."""
-    axes = _raw_axes(urdf)
+def engine_notes(robot: Robot) -> dict[str, list[str]]:
+    """Engine name -> sentences about this model, read off the parsed model."""
+    axes = _axes_as_written(robot)
     joints = {j.name: j for j in robot.joints}
     mimics = sorted(robot.mimics)
     fixed_children = [j.child for j in robot.joints if j.type is JointType.FIXED]

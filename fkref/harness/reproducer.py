@@ -38,9 +38,16 @@ def minimal_reproducer(robot: Robot, model: Any, tol: Any, worst: dict[str, Any]
     def failure(q: dict[str, Any]) -> tuple[str, float, float] | None:
         batch = {name: np.asarray([v], dtype=float) for name, v in q.items()}
         ref = robot.fk(batch, batch_size=1)
-        errors = compare_poses(ref, model.fk(batch, batch_size=1))
-        bad = [(link, float(e.position[0]), float(e.rotation[0])) for link, e in errors.items() if e.exceeds(tol)[0]]
-        return max(bad, key=lambda b: max(b[1] / tol.position, b[2] / tol.rotation)) if bad else None
+        got = model.fk(batch, batch_size=1)
+        absent = [link for link in robot.link_names if link not in got]
+        if absent:  # a link the engine does not provide disagrees on every pose
+            return absent[0], float("nan"), float("nan")
+        errors = compare_poses(ref, got)
+        ratios = {link: float(e.ratio(tol)[0]) for link, e in errors.items()}
+        link = max(ratios, key=ratios.__getitem__, default=None)
+        if link is None or ratios[link] <= 1.0:
+            return None
+        return link, float(errors[link].position[0]), float(errors[link].rotation[0])
 
     if failure(worst) is None:  # not reproducible on its own (e.g. engine state): no reproducer
         return None

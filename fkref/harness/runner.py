@@ -1,28 +1,43 @@
-"""Runs one robot x engine case: load (timed), poses, comparison, aggregation, reproducer.
+"""Runs one robot x engine case, in steps: poses and the reference (fkref's part), load
+(the engine's), compare, summarise, match the recorded finding, reproduce.
 
-A case's status is one of:
-- ``agree``: every link within the engine's tolerance on every pose;
-- ``disagree``: some link outside it (``known_finding`` says when it is expected);
+A case's status is a `fkref.harness.verdict.Status`:
+- ``agree``: every link of the robot compared on every pose, all within tolerance;
+- ``disagree``: some link outside it, NaN, or not provided by the engine at all;
 - ``load_failed``: the engine could not load the model (its message, one line);
 - ``unsupported``: the model uses a feature the engine lacks;
-- ``crashed``: the engine raised while computing, or its worker process died or hung
+- ``crashed``: the engine (or its adapter) raised, or its worker process died or hung
   (set by `fkref.harness.isolation`);
-- ``invalid``: fkref itself rejects the file (engine ``"fkref"``, one entry per robot).
+- ``invalid``: fkref rejects the model, or its reference FK overflows on a sampled pose;
+- ``fkref_error``: fkref's own part of the case failed: never blamed on the engine.
+Whether a result fails the run is `fkref.harness.verdict.is_failure`'s to say.
 """
 
 from __future__ import annotations
 
 import time
 from dataclasses import asdict, dataclass, field
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
 from ..config import N_EDGE_CASES
-from ..errors import FkrefError
+from ..errors import FkrefError, NonFiniteError
 from ..robot import Robot
+from .verdict import Status
+
+if TYPE_CHECKING:
+    from adapters.base import EngineModel
+    from adapters.findings import Finding
+    from adapters.tolerances import Tolerance
+
+__all__ = ["BATCH", "MAX_POSES", "FLOATING_BASE_SUFFIX", "CaseResult", "LinkStats", "poses_for", "run_case",
+           "invalid_result", "apply_finding"]
 
 BATCH = 1024  # poses per engine call: bounded memory on big robots
+# Per-link errors of every pose are kept for the percentiles: 100 000 poses of a
+# 130-link robot is about 200 MB. Above that, run several seeds.
+MAX_POSES = 100_000
 FLOATING_BASE_SUFFIX = "+floating_base"
 
 
@@ -46,7 +61,8 @@ class CaseResult:
     reason: str = ""
     engine_version: str = ""
     floating_base: bool = False
-    known_finding: str | None = None
+    known_finding: str | None = None  # the finding's summary, when it explains the result
+    finding: dict[str, str] | None = None  # summary, seen_with, match, detail
     poses: int = 0
     max_position_error: float | None = None  # [m]
     max_rotation_error: float | None = None  # [rad]
@@ -65,10 +81,12 @@ class CaseResult:
     reproducer: dict[str, Any] | None = None
 
     def to_json(self) -> dict[str, Any]:
-        return asdict(self)
+        data = asdict(self)
+        data["status"] = str(self.status)
+        return data
 
     @classmethod
-    def from_json(cls, data: dict[str, Any]) -> "CaseResult":
+    def from_json(cls, data: dict[str, Any]) -> CaseResult:
         data = dict(data)
         data["links"] = {k: LinkStats(**v) for k, v in data.get("links", {}).items()}
         return cls(**data)
@@ -90,107 +108,193 @@ def _slice(q: dict[str, np.ndarray], start: int, stop: int) -> dict[str, np.ndar
     return {name: v[start:stop] for name, v in q.items()}
 
 
+def _one_line(exc: BaseException, limit: int = 240) -> str:
+    text = " ".join(str(exc).split())
+    return f"{type(exc).__name__}: {text[:limit]}"
+
+
+class _Stop(Exception):
+    """Ends a case early; the result's status and reason are already set."""
+
+
+def _load(engine: Any, robot: Robot, text: str, result: CaseResult) -> EngineModel:
+    """The engine's part: load the model. Sets the status unless it loads."""
+    import adapters
+
+    t0 = time.perf_counter()
+    try:
+        return engine.load(robot, text)
+    except adapters.Unsupported as exc:
+        result.status, result.reason = Status.UNSUPPORTED, str(exc)
+    except adapters.LoadFailed as exc:
+        result.status, result.reason = Status.LOAD_FAILED, str(exc)
+    except Exception as exc:  # noqa: BLE001 - an engine (or adapter) raising is the engine's crash
+        result.status, result.reason = Status.CRASHED, f"raised during load: {_one_line(exc)}"
+    finally:
+        result.load_time_s = time.perf_counter() - t0
+        result.engine_time_s += result.load_time_s
+    raise _Stop
+
+
+def _reference(robot: Robot, q: dict[str, np.ndarray], B: int, result: CaseResult) -> Any:
+    """fkref's part: the reference poses of one batch, which must be finite."""
+    from ..finite import check_finite
+
+    try:
+        ref = robot.fk(q, batch_size=B)
+        check_finite(robot, ref)
+        return ref
+    except NonFiniteError as exc:
+        result.status, result.reason = Status.INVALID, str(exc)
+    except Exception as exc:  # noqa: BLE001 - fkref's own failure, never the engine's
+        result.status, result.reason = Status.FKREF_ERROR, f"fkref failed computing the reference: {_one_line(exc)}"
+    raise _Stop
+
+
+def _engine_poses(model: EngineModel, robot: Robot, q: dict[str, np.ndarray], B: int, result: CaseResult) -> dict:
+    """The engine's part: every link's pose of one batch, checked for shape."""
+    t0 = time.perf_counter()
+    try:
+        got = model.fk(q, batch_size=B)
+        for link, T in got.items():
+            if np.shape(T) != (B, 4, 4):
+                raise ValueError(f"pose of link {link!r} has shape {np.shape(T)}, expected ({B}, 4, 4)")
+        return {link: np.asarray(T, dtype=np.float64) for link, T in got.items() if link in robot.link_names}
+    except Exception as exc:  # noqa: BLE001 - an engine raising mid-run is recorded, not fatal
+        result.status, result.reason = Status.CRASHED, f"raised during FK: {_one_line(exc)}"
+        raise _Stop from None
+    finally:
+        result.engine_time_s += time.perf_counter() - t0
+
+
+def _compare(robot: Robot, model: EngineModel, q: dict[str, np.ndarray], n: int, tol: Tolerance,
+             result: CaseResult) -> None:
+    """Every link on every pose; a link the engine does not provide disagrees."""
+    from adapters.compare import compare_poses
+
+    pos: dict[str, list[np.ndarray]] = {}
+    rot: dict[str, list[np.ndarray]] = {}
+    ratio: dict[str, list[np.ndarray]] = {}
+    absent: set[str] = set()
+    for start in range(0, n, BATCH):
+        stop = min(n, start + BATCH)
+        qb = _slice(q, start, stop)
+        ref = _reference(robot, qb, stop - start, result)
+        got = _engine_poses(model, robot, qb, stop - start, result)
+        absent |= set(robot.link_names) - set(got)
+        for link, err in compare_poses(ref, got).items():
+            pos.setdefault(link, []).append(err.position)
+            rot.setdefault(link, []).append(err.rotation)
+            ratio.setdefault(link, []).append(err.ratio(tol))
+    result.poses = n
+    _summarise(robot, q, pos, rot, ratio, result)
+    disagreeing = {link for link, r in ratio.items() if np.any(np.concatenate(r) > 1.0)}
+    for link in sorted(absent):
+        result.missing_links.setdefault(link, model.missing_links.get(link, "the engine returned no pose for it"))
+    result.disagreeing_links = sorted(disagreeing | absent)
+    if result.disagreeing_links:
+        result.status = Status.DISAGREE
+        parts = []
+        if disagreeing:
+            parts.append(f"{len(disagreeing)} links outside tolerance, worst {result.worst['link']!r}"  # type: ignore[index]
+                         if result.worst else f"{len(disagreeing)} links outside tolerance")
+        if absent:
+            parts.append(f"{len(absent)} links not provided by the engine ({', '.join(sorted(absent)[:4])})")
+        result.reason = "; ".join(parts)
+
+
+def _summarise(robot: Robot, q: dict[str, np.ndarray], pos: dict[str, list[np.ndarray]],
+               rot: dict[str, list[np.ndarray]], ratio: dict[str, list[np.ndarray]], result: CaseResult) -> None:
+    """Per link and overall: max, mean, 99th percentile; the worst pose by tolerance ratio."""
+    worst_score, worst = -1.0, None
+    all_pos, all_rot = [], []
+    for link in pos:
+        p, r, s = np.concatenate(pos[link]), np.concatenate(rot[link]), np.concatenate(ratio[link])
+        all_pos.append(p)
+        all_rot.append(r)
+        result.links[link] = LinkStats(
+            float(p.max()), float(p.mean()), float(np.percentile(p, 99)),
+            float(r.max()), float(r.mean()), float(np.percentile(r, 99)),
+        )
+        b = int(np.argmax(s))
+        if s[b] > worst_score:
+            worst_score = float(s[b])
+            worst = {"link": link, "pose": b, "position_error": float(p[b]), "rotation_error": float(r[b]),
+                     "configuration": _config_row(q, b)}
+    if all_pos:
+        P, R = np.concatenate(all_pos), np.concatenate(all_rot)
+        result.max_position_error, result.max_rotation_error = float(P.max()), float(R.max())
+        result.mean_position_error, result.mean_rotation_error = float(P.mean()), float(R.mean())
+        result.p99_position_error = float(np.percentile(P, 99))
+        result.p99_rotation_error = float(np.percentile(R, 99))
+    result.worst = worst
+
+
+def apply_finding(result: CaseResult, finding: Finding | None) -> None:
+    """Record how the result relates to its finding (`adapters.findings.match_finding`)."""
+    if finding is None:
+        return
+    from adapters.findings import match_finding
+
+    match, detail = match_finding(finding, str(result.status), result.disagreeing_links, result.reason,
+                                  result.engine_version)
+    result.finding = {"summary": finding.summary, "seen_with": finding.seen_with, "match": str(match),
+                      "detail": detail}
+    result.known_finding = finding.summary if match == "explained" else None
+
+
 def run_case(
     robot: Robot,
-    urdf: str,
+    text: str,
     case_name: str,
     engine_name: str,
     n_poses: int = 256,
     seed: int = 0,
-    tolerance: Any = None,
+    tolerance: Tolerance | None = None,
     find_reproducer: bool = True,
+    finding: Finding | None = None,
 ) -> CaseResult:
-    """Load ``robot`` into one engine, compare every link on every pose, aggregate."""
-    import adapters  # the harness drives the engines; fkref's reference never imports them
-    from adapters.compare import compare_poses
-    from adapters.findings import finding_for
+    """Load ``robot`` (whose model text is ``text``) into one engine, compare every link
+    on every pose, aggregate, and match ``finding`` (the case's recorded finding, if any)."""
+    import adapters
     from adapters.tolerances import tolerance_for
 
     started = time.perf_counter()
     tol = tolerance or tolerance_for(engine_name)
-    result = CaseResult(case_name, engine_name, "agree", floating_base=robot.floating_base is not None)
-    finding = finding_for(engine_name, case_name)
-    engine = adapters.get_engine(engine_name)
-    result.engine_version = engine.version()
-    t0 = time.perf_counter()
+    result = CaseResult(case_name, engine_name, Status.AGREE, floating_base=robot.floating_base is not None)
+    model = None
     try:
-        model = engine.load(robot, urdf)
-    except adapters.Unsupported as exc:
-        result.status, result.reason = "unsupported", str(exc)
-    except adapters.LoadFailed as exc:
-        result.status, result.reason = "load_failed", str(exc)
-    result.load_time_s = time.perf_counter() - t0
-    result.engine_time_s = result.load_time_s
-    if result.status != "agree":
-        if finding is not None and finding.status == result.status:
-            result.known_finding = finding.summary
-        result.total_time_s = time.perf_counter() - started
-        return result
-    result.adaptations = [{"name": a.name, "description": a.description} for a in model.adaptations]
-    result.missing_links = dict(model.missing_links)
-
-    q, n = poses_for(robot, n_poses, seed)
-    result.poses = n
-    per_link_pos: dict[str, list[np.ndarray]] = {}
-    per_link_rot: dict[str, list[np.ndarray]] = {}
-    exceeded: dict[str, np.ndarray] = {}
-    for start in range(0, n, BATCH):
-        stop = min(n, start + BATCH)
-        qb = _slice(q, start, stop)
-        ref = robot.fk(qb, batch_size=stop - start)
-        t0 = time.perf_counter()
         try:
-            got = model.fk(qb, batch_size=stop - start)
-        except Exception as exc:  # noqa: BLE001 - an engine raising mid-run is recorded, not fatal
-            result.engine_time_s += time.perf_counter() - t0
-            result.status = "crashed"
-            result.reason = f"{type(exc).__name__} during FK: {' '.join(str(exc).split())[:200]}"
-            result.total_time_s = time.perf_counter() - started
-            return result
-        result.engine_time_s += time.perf_counter() - t0
-        for link, err in compare_poses(ref, got).items():
-            per_link_pos.setdefault(link, []).append(err.position)
-            per_link_rot.setdefault(link, []).append(err.rotation)
-            bad = err.exceeds(tol)
-            exceeded[link] = np.concatenate([exceeded.get(link, np.zeros(0, bool)), bad])
-
-    worst_score, worst = -1.0, None
-    for link in per_link_pos:
-        pos = np.concatenate(per_link_pos[link])
-        rot = np.concatenate(per_link_rot[link])
-        result.links[link] = LinkStats(
-            float(pos.max()), float(pos.mean()), float(np.percentile(pos, 99)),
-            float(rot.max()), float(rot.mean()), float(np.percentile(rot, 99)),
-        )
-        score = np.maximum(pos / tol.position, rot / tol.rotation)
-        b = int(np.argmax(score))
-        if score[b] > worst_score:
-            worst_score = float(score[b])
-            worst = {"link": link, "pose": b, "position_error": float(pos[b]), "rotation_error": float(rot[b]),
-                     "configuration": _config_row(q, b)}
-    if result.links:
-        all_pos = np.concatenate([np.concatenate(v) for v in per_link_pos.values()])
-        all_rot = np.concatenate([np.concatenate(v) for v in per_link_rot.values()])
-        result.max_position_error = float(all_pos.max())
-        result.max_rotation_error = float(all_rot.max())
-        result.mean_position_error = float(all_pos.mean())
-        result.mean_rotation_error = float(all_rot.mean())
-        result.p99_position_error = float(np.percentile(all_pos, 99))
-        result.p99_rotation_error = float(np.percentile(all_rot, 99))
-    result.worst = worst
-    result.disagreeing_links = sorted(link for link, bad in exceeded.items() if bad.any())
-    if result.disagreeing_links:
-        result.status = "disagree"
-        result.reason = f"{len(result.disagreeing_links)} links outside tolerance, worst {worst['link']!r}"  # type: ignore[index]
-        if finding is not None and finding.status == "disagree":
-            result.known_finding = finding.summary
-        if find_reproducer and worst is not None:
+            q, n = poses_for(robot, n_poses, seed)
+        except Exception as exc:  # noqa: BLE001 - fkref's part
+            result.status, result.reason = Status.FKREF_ERROR, f"fkref failed sampling poses: {_one_line(exc)}"
+            raise _Stop from None
+        try:
+            engine = adapters.get_engine(engine_name)
+            result.engine_version = engine.version()
+        except Exception as exc:  # noqa: BLE001 - an engine that fails to import or report
+            result.status, result.reason = Status.CRASHED, f"engine unavailable in the worker: {_one_line(exc)}"
+            raise _Stop from None
+        model = _load(engine, robot, text, result)
+        result.adaptations = [{"name": a.name, "description": a.description} for a in model.adaptations]
+        result.missing_links = dict(model.missing_links)
+        _compare(robot, model, q, n, tol, result)
+    except _Stop:
+        pass
+    apply_finding(result, finding)
+    if result.status == Status.DISAGREE and find_reproducer and result.worst is not None and model is not None:
+        try:
             from .reproducer import minimal_reproducer
 
-            result.reproducer = minimal_reproducer(robot, model, tol, worst["configuration"])
+            result.reproducer = minimal_reproducer(robot, model, tol, result.worst["configuration"])
+        except Exception as exc:  # noqa: BLE001 - a reproducer is a bonus: its failure is said, not fatal
+            result.reason += f"; no minimal reproducer ({_one_line(exc, 120)})"
     result.total_time_s = time.perf_counter() - started
     return result
 
 
-def invalid_result(name: str, error: FkrefError) -> CaseResult:
-    return CaseResult(name, "fkref", "invalid", reason=str(error))
+def invalid_result(name: str, error: FkrefError | str, finding: Finding | None = None) -> CaseResult:
+    """fkref rejects the model ``name``: one result with engine ``"fkref"``."""
+    result = CaseResult(name, "fkref", Status.INVALID, reason=str(error))
+    apply_finding(result, finding)
+    return result
