@@ -2,26 +2,93 @@
 in machine code (numba), every link of a pose written while it is in cache, blocks of
 poses spread over the cores (``numba.prange``; ``NUMBA_NUM_THREADS`` caps them).
 
-Per joint, from constants prepared once (`fkref.fast.CompiledTree` holds the tree):
-``T_parent_child = T_parent_joint @ M(q)`` with the motion by kind (fixed, revolute
-or continuous by Rodrigues' formula, prismatic, planar, floating), inverted for a joint
-walked backwards after re-rooting, then ``T_root_child = T_root_parent @ T_parent_child``.
-Used by ``Robot.fk`` when numba is installed; `fkref.fast` is the NumPy fallback and
-`fkref.fk` the plain oracle, and property tests hold all three equal.
+Per joint, from constants prepared once (`CompiledFK` holds the tree as flat arrays):
+``T_parent_child = T_parent_joint @ M(q)`` with the motion by the type's kernel code
+(`fkref.joints.KernelCode`: fixed, rotation by Rodrigues' formula for revolute and
+continuous, translation, planar, free), inverted for a joint walked backwards after
+re-rooting, then ``T_root_child = T_root_parent @ T_parent_child``.
+``Robot.fk(method="compiled")`` (the default) runs it when numba is installed;
+`fkref.fk_numpy` is the NumPy fallback and `fkref.fk` the plain oracle, and property
+tests hold all three equal.
 """
 
 from __future__ import annotations
 
 import numpy as np
 
+from .fk_numpy import rodrigues_terms
+from .joints import KernelCode
+from .spatial import plane_basis
+from .tree import Tree
+
 try:
     import numba
 except ImportError:  # pragma: no cover - numba is a dependency; this keeps fkref importable
-    numba = None
+    numba = None  # type: ignore[assignment]
 
 AVAILABLE = numba is not None
 
-FIXED, REVOLUTE, PRISMATIC, PLANAR, FLOATING = 0, 1, 2, 3, 4
+__all__ = ["AVAILABLE", "CompiledFK", "kernel"]
+
+# Plain ints for the kernel's branches: numba freezes module-level ints as constants.
+FIXED = int(KernelCode.FIXED)
+ROTATION = int(KernelCode.ROTATION)
+TRANSLATION = int(KernelCode.TRANSLATION)
+PLANAR = int(KernelCode.PLANAR)
+FREE = int(KernelCode.FREE)
+BRANCHES = frozenset({FIXED, ROTATION, TRANSLATION, PLANAR, FREE})  # codes `_poses` has a branch for
+
+
+class CompiledFK:
+    """A tree prepared once for `kernel`: one row per joint in every array."""
+
+    def __init__(self, tree: Tree) -> None:
+        index = {name: i for i, name in enumerate(tree.link_order)}
+        self.n_links = len(tree.link_order)
+        n = len(tree.edges)
+        self._kind = np.zeros(n, np.int64)
+        self._parent = np.zeros(n, np.int64)
+        self._child = np.zeros(n, np.int64)
+        self._reverse = np.zeros(n, np.bool_)
+        self._col = np.zeros(n, np.int64)
+        self._origin = np.zeros((n, 4, 4))
+        self._rod = np.zeros((n, 3, 3, 3))  # A, B, C of Rodrigues' formula (fkref.fk_numpy)
+        self._axis = np.zeros((n, 3))
+        self._e1 = np.zeros((n, 3))  # plane_basis(axis), for planar joints
+        self._e2 = np.zeros((n, 3))
+        self._columns: list[tuple[str, int]] = []  # (joint, nq) in q-matrix order
+        width = 0
+        for s, edge in enumerate(tree.edges):
+            joint = edge.joint
+            kind = joint.type.kind
+            if kind.kernel not in BRANCHES:  # pragma: no cover - a new code needs its branch in _poses
+                raise NotImplementedError(f"compiled FK has no branch for {kind.kernel!r} ({joint.type.value} joints)")
+            self._kind[s] = kind.kernel
+            self._parent[s], self._child[s] = index[edge.parent], index[edge.child]
+            self._reverse[s] = edge.reversed
+            self._origin[s] = joint.origin.matrix
+            self._axis[s] = joint.axis
+            self._rod[s] = rodrigues_terms(self._origin[s, :3, :3], np.array(joint.axis))
+            # Every joint's, used by planar ones only: cheaper than asking which need it.
+            self._e1[s], self._e2[s] = plane_basis(np.array(joint.axis))
+            if kind.nq:
+                self._col[s] = width
+                self._columns.append((joint.name, kind.nq))
+                width += kind.nq
+        self._width = width
+
+    def forward_kinematics(self, values: dict[str, np.ndarray], T_world_root: np.ndarray | None, batch: int) -> np.ndarray:
+        """Same contract as `fkref.fk.forward_kinematics`: ``(B, n_links, 4, 4)``."""
+        q = np.empty((batch, max(self._width, 1)))
+        start = 0
+        for name, nq in self._columns:
+            q[:, start : start + nq] = values[name]
+            start += nq
+        base = np.eye(4)[None] if T_world_root is None else np.ascontiguousarray(T_world_root, dtype=np.float64)
+        out = np.empty((batch, self.n_links, 4, 4))
+        kernel(self._kind, self._parent, self._child, self._reverse, self._col, self._origin,
+               self._rod, self._axis, self._e1, self._e2, q, base, out)
+        return out
 
 
 def _kernel(kind, parent, child, reverse, col, origin, rod, axis, e1, e2, q, T_base, out):  # pragma: no cover - compiled
@@ -53,7 +120,7 @@ def _poses(kind, parent, child, reverse, col, origin, rod, axis, e1, e2, q, T_ba
                 for i in range(3):
                     for j in range(4):
                         J[i, j] = origin[s, i, j]
-            elif k == REVOLUTE:  # Rodrigues, folded into the origin's rotation
+            elif k == ROTATION:  # Rodrigues, folded into the origin's rotation
                 c = np.cos(q[b, c0])
                 sn = np.sin(q[b, c0])
                 for i in range(3):
@@ -65,7 +132,7 @@ def _poses(kind, parent, child, reverse, col, origin, rod, axis, e1, e2, q, T_ba
                 for i in range(4):
                     for j in range(4):
                         M[i, j] = 1.0 if i == j else 0.0
-                if k == PRISMATIC:
+                if k == TRANSLATION:
                     for i in range(3):
                         M[i, 3] = q[b, c0] * axis[s, i]
                 elif k == PLANAR:
@@ -84,7 +151,7 @@ def _poses(kind, parent, child, reverse, col, origin, rod, axis, e1, e2, q, T_ba
                     M[2, 2] = c + z * z * v
                     for i in range(3):
                         M[i, 3] = q[b, c0] * e1[s, i] + q[b, c0 + 1] * e2[s, i]
-                else:  # FLOATING: (x, y, z, qw, qx, qy, qz), quaternion normalized
+                elif k == FREE:  # (x, y, z, qw, qx, qy, qz), quaternion normalized
                     w, x, y, z = q[b, c0 + 3], q[b, c0 + 4], q[b, c0 + 5], q[b, c0 + 6]
                     # As spatial.normalize_quaternion: scale by the largest component
                     # first, so that squares of huge (tiny) components do not overflow.
@@ -136,4 +203,4 @@ if AVAILABLE:
     _poses = numba.njit(cache=True, nogil=True)(_poses)
     kernel = numba.njit(cache=True, nogil=True, parallel=True)(_kernel)
 else:  # pragma: no cover
-    kernel = None
+    kernel = None  # type: ignore[assignment]

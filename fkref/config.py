@@ -1,12 +1,12 @@
 """The canonical configuration: what every adapter translates to and from.
 
-A configuration maps each independent joint's name (not fixed, not mimic) to its value:
-- revolute, continuous: angle [rad]; prismatic: displacement [m] along the unit axis;
-- planar: ``(x, y, theta)``: [m] along ``plane_basis(axis)``, then [rad] about the axis;
-- floating (and the optional floating base): ``(x, y, z, qw, qx, qy, qz)``, [m] and a
-  quaternion, scalar first (normalized before use; a zero quaternion is an error).
-Unbatched values have shapes ``()``, ``(3,)``, ``(7,)``; batched ``(B,)``, ``(B, 3)``,
-``(B, 7)``. A joint left out takes its neutral value (0, or the identity pose).
+A configuration maps each independent joint's name (not fixed, not mimic) to its value,
+in its type's coordinates (`fkref.joints` states them: an angle [rad], a displacement
+[m], planar ``(x, y, theta)``, floating and the optional floating base
+``(x, y, z, qw, qx, qy, qz)``). Unbatched values have shapes ``()``, ``(3,)``, ``(7,)``;
+batched ``(B,)``, ``(B, 3)``, ``(B, 7)``. A joint left out takes its neutral value (0,
+or the identity pose). Neutral values, sampling and edge cases are each type's entry in
+`fkref.joints.JOINT_KINDS`; this module applies them joint by joint.
 
 The flat vector concatenates the joints' values in ``robot.joint_names`` order.
 """
@@ -20,6 +20,7 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from .errors import ConfigurationError, format_choices
+from .joints import CONTINUOUS_RANGE, HUGE_LIMIT, LARGE_ANGLES, N_EDGE_CASES, UNBOUNDED_TRANSLATION, JointKind
 from .model import JointType, Limits
 
 __all__ = [
@@ -43,16 +44,6 @@ __all__ = [
 
 Configuration = Mapping[str, ArrayLike]
 
-# Random configurations draw joints without finite limits from these ranges.
-CONTINUOUS_RANGE = np.pi  # continuous joints, planar theta: uniform in [-pi, pi] rad
-UNBOUNDED_TRANSLATION = 1.0  # planar x, y and floating x, y, z: uniform in [-1, 1] m
-# A limit beyond this magnitude [rad or m] counts as no limit on its side. No robot
-# turns 1e4 rad (1600 turns) or travels 1e4 m; larger bounds are exporters' stand-ins
-# for "unlimited" (1e16, 3.4e38, 1.8e308). Sampling them would overflow the range
-# (+-1e308) or put angles where float64 keeps no digits (ulp(1e16) = 2 rad), and every
-# engine would "disagree". Below it, q keeps ulp <= 2e-12, well inside engine tolerances.
-HUGE_LIMIT = 1e4
-
 
 @dataclass(frozen=True)
 class Coordinate:
@@ -63,14 +54,16 @@ class Coordinate:
     limits: Limits
 
     @property
+    def kind(self) -> JointKind:
+        return self.type.kind
+
+    @property
     def nq(self) -> int:
         return self.type.nq
 
 
 def _neutral_value(coord: Coordinate) -> np.ndarray:
-    if coord.type is JointType.FLOATING:
-        return np.array([0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0])
-    return np.zeros(coord.nq)
+    return np.array(coord.kind.neutral, dtype=np.float64)
 
 
 def normalize(
@@ -96,23 +89,20 @@ def normalize(
     for name, raw in q.items():
         coord = by_name[name]
         value = as_real_array(raw, f"{robot}: joint {name!r}")
-        unbatched_ndim = 0 if coord.nq == 1 else 1
-        if value.ndim not in (unbatched_ndim, unbatched_ndim + 1) or (coord.nq > 1 and value.shape[-1] != coord.nq):
-            expected = "()" if coord.nq == 1 else f"({coord.nq},)"
-            batched = "(B,)" if coord.nq == 1 else f"(B, {coord.nq})"
+        shape = coord.kind.shape
+        if value.ndim not in (len(shape), len(shape) + 1) or value.shape[value.ndim - len(shape):] != shape:
+            expected = "()" if not shape else f"({shape[0]},)"
+            batched = "(B,)" if not shape else f"(B, {shape[0]})"
             raise ConfigurationError(
                 f"{robot}: joint {name!r} ({coord.type.value}): value of shape {value.shape}, "
                 f"expected {expected} or {batched}"
             )
         if not np.all(np.isfinite(value)):
             raise ConfigurationError(f"{robot}: joint {name!r}: value is not finite")
-        # Zero test, not the norm: the norm of a tiny quaternion (1e-200) underflows to 0.
-        if coord.type is JointType.FLOATING and np.any(np.all(value[..., 3:] == 0.0, axis=-1)):
-            raise ConfigurationError(
-                f"{robot}: joint {name!r}: quaternion (qw, qx, qy, qz) is zero: it has no rotation "
-                "(the identity is 1, 0, 0, 0)"
-            )
-        if value.ndim == unbatched_ndim + 1:
+        problem = coord.kind.problem(value.reshape(-1, coord.nq))
+        if problem is not None:
+            raise ConfigurationError(f"{robot}: joint {name!r}: {problem}")
+        if value.ndim == len(shape) + 1:
             if batch is not None and value.shape[0] != batch:
                 raise ConfigurationError(
                     f"{robot}: joint {name!r}: batch of {value.shape[0]} values, expected {batch}"
@@ -123,9 +113,8 @@ def normalize(
     B = 1 if batch is None else batch
     full = {}
     for coord in coords:
-        value = values.get(coord.name)
-        if value is None:
-            value = _neutral_value(coord)
+        given = values.get(coord.name)
+        value = _neutral_value(coord) if given is None else given
         full[coord.name] = np.broadcast_to(value.reshape(-1, coord.nq), (B, coord.nq))
     return full, batch_shape
 
@@ -197,11 +186,6 @@ def neutral(
     return q
 
 
-# Continuous joints are also driven far beyond +-pi, where angle wrapping goes wrong.
-LARGE_ANGLES = (10 * np.pi + 0.3, -1000.0)
-N_EDGE_CASES = 3 + len(LARGE_ANGLES)  # neutral, lower limits, upper limits, large angles
-
-
 def edge_cases(coords: tuple[Coordinate, ...]) -> dict[str, np.ndarray]:
     """A batch of edge-case poses: neutral, every joint at its lower limit, every joint
     at its upper limit, then continuous joints at each of `LARGE_ANGLES` (B = 5).
@@ -209,63 +193,24 @@ def edge_cases(coords: tuple[Coordinate, ...]) -> dict[str, np.ndarray]:
     "Lower" and "upper" are the ends of the joint's sampling window, `scalar_range`: the
     limits themselves when they are usable, min and max of inverted ones, and the
     window's ends on a side whose bound is beyond `HUGE_LIMIT` (a joint at 1e308 has no
-    meaningful pose). Joints without any limit (continuous) stay at 0 in these rows.
+    meaningful pose). Joints without any limit (continuous) stay at 0 in these rows;
+    planar and floating joints stay neutral in every row (`JointKind.edge_values`).
     """
-    rows: list[dict[str, np.ndarray]] = [neutral(coords)]
-    for end in (0, 1):
-        row = neutral(coords)
-        for c in coords:
-            if c.nq == 1 and (c.limits.lower is not None or c.limits.upper is not None):
-                row[c.name] = np.array(scalar_range(c)[end])
-        rows.append(row)
-    for angle in LARGE_ANGLES:
-        row = neutral(coords)
-        for c in coords:
-            if c.type is JointType.CONTINUOUS:
-                row[c.name] = np.array(angle)
-        rows.append(row)
-    return {c.name: np.stack([np.asarray(r[c.name], dtype=np.float64) for r in rows]) for c in coords}
-
-
-def _usable(bound: float | None) -> bool:
-    return bound is not None and abs(bound) <= HUGE_LIMIT  # False for NaN and inf too
+    return {c.name: c.kind.edge_values(c.limits) for c in coords}
 
 
 def scalar_range(coord: Coordinate) -> tuple[float, float]:
     """Where a one-coordinate joint is sampled: ``(lo, hi)``, always ``lo <= hi``, finite.
 
-    - Inverted limits (``lower > upper``, which lint warns about and keeps as written)
-      are swapped first: the joint is sampled between their min and max.
-    - Both limits within +-`HUGE_LIMIT`: the limits.
-    - A bound that is missing, not finite or beyond `HUGE_LIMIT` counts as no bound on
-      its side. The joint is then sampled in a window of half-width ``w``:
-      `CONTINUOUS_RANGE` [rad] for revolute and continuous joints,
-      `UNBOUNDED_TRANSLATION` [m] for prismatic ones. The window is centred on the
-      allowed value nearest 0 and cut at the usable bound: no usable bound gives
-      ``(-w, w)``; a lower bound ``L`` alone gives ``(max(L, -w), max(L, 0) + w)``;
-      an upper bound ``U`` alone ``(min(U, 0) - w, min(U, w))``. So ``[0, 1e308]`` on a
-      prismatic joint samples ``[0, 1]`` m, ``[-1e308, 1e308]`` on a revolute one
-      ``[-pi, pi]``.
-    - Both bounds beyond `HUGE_LIMIT`, on opposite sides or on the same side (say
-      ``lower = 1e20, upper = 1e30``): neither is usable, so ``(-w, w)``, even though
-      that lies outside a same-side range: every value there is too large to mean
-      anything in float64, and limits do not enter FK, which such samples check all
-      the same.
+    Its limits when usable, else a window around 0 (`fkref.joints.sampling_window` has
+    the rules). Raises `ConfigurationError` for a joint of several coordinates.
     """
-    lim = coord.limits
-    w = UNBOUNDED_TRANSLATION if coord.type is JointType.PRISMATIC else CONTINUOUS_RANGE
-    lower, upper = lim.lower, lim.upper
-    if lower is not None and upper is not None and lower > upper:
-        lower, upper = upper, lower  # inverted: the same interval, then the rules below
-    if _usable(lower) and _usable(upper):
-        return lower, upper  # type: ignore[return-value]
-    if _usable(lower):
-        assert lower is not None
-        return max(lower, -w), max(lower, 0.0) + w
-    if _usable(upper):
-        assert upper is not None
-        return min(upper, 0.0) - w, min(upper, w)
-    return -w, w
+    if coord.kind.window is None:
+        raise ConfigurationError(
+            f"joint {coord.name!r}: a {coord.type.value} joint has {coord.nq} coordinates, "
+            "not one: it has no sampling window"
+        )
+    return coord.kind.window(coord.limits)
 
 
 def random(
@@ -276,7 +221,7 @@ def random(
 ) -> dict[str, np.ndarray]:
     """Uniform within `scalar_range` (the limits, when usable); planar and floating
     joints over ``CONTINUOUS_RANGE`` and ``UNBOUNDED_TRANSLATION``; floating rotations
-    uniform over SO(3). ``robot`` names the robot in errors."""
+    uniform over SO(3) (`JointKind.sample`). ``robot`` names the robot in errors."""
     batch_size = check_batch_size(batch_size, robot)
     try:
         rng = np.random.default_rng(rng)
@@ -287,20 +232,8 @@ def random(
         ) from None
     n = 1 if batch_size is None else batch_size
     q: dict[str, np.ndarray] = {}
-    for coord in coords:
-        if coord.type is JointType.FLOATING:
-            quat = rng.normal(size=(n, 4))
-            quat /= np.linalg.norm(quat, axis=-1, keepdims=True)
-            value = np.concatenate([rng.uniform(-UNBOUNDED_TRANSLATION, UNBOUNDED_TRANSLATION, (n, 3)), quat], axis=-1)
-        elif coord.type is JointType.PLANAR:
-            value = np.column_stack(
-                [
-                    rng.uniform(-UNBOUNDED_TRANSLATION, UNBOUNDED_TRANSLATION, (n, 2)),
-                    rng.uniform(-CONTINUOUS_RANGE, CONTINUOUS_RANGE, n),
-                ]
-            )
-        else:
-            value = rng.uniform(*scalar_range(coord), n)
+    for coord in coords:  # in order: each joint's draws follow the previous joint's
+        value = coord.kind.sample(coord.limits, rng, n)
         q[coord.name] = value if batch_size is not None else value[0]
     return q
 

@@ -3,10 +3,11 @@
 Maximal coordinates can hold dislocated, infeasible poses; generalized ones cannot.
 For each joint, ``T_joint_child = T_parent_joint^-1 @ T_world_parent^-1 @ T_world_child``
 should be a motion ``M(q)`` of the joint. We project it onto the joint's coordinates
-(the angle about the axis, the displacement along it, ...), rebuild the child's pose
-from that projection, and measure what the projection could not explain: the joint
-point must coincide in parent and child (``x_p + R_p p_p = x_c + R_c p_c``) and the
-relative rotation must be about the joint axis. A mimic joint's projection is the value
+(the angle about the axis, the displacement along it, ...: its type's
+`fkref.joints.JointKind.project`), rebuild the child's pose from that projection, and
+measure what the projection could not explain: the joint point must coincide in parent
+and child (``x_p + R_p p_p = x_c + R_c p_c``) and the relative rotation must be about
+the joint axis. A mimic joint's projection is the value
 its master implies, so breaking a mimic relation shows as a residual too.
 """
 
@@ -23,9 +24,9 @@ from .config import as_real_array
 from .errors import ConfigurationError
 from .fk import FREE_BASE, joint_transform
 from .metrics import position_error, rotation_error
-from .model import Joint, JointType
+from .model import Joint
+from .spatial import invert_transform, make_transform
 from .tree import MimicSource, apply_mimics
-from .spatial import angle_about_axis, invert_transform, make_transform, matrix_to_quat_wxyz, plane_basis
 
 if TYPE_CHECKING:
     from .robot import Robot
@@ -41,7 +42,7 @@ class JointResidual:
     rotation: np.ndarray
 
 
-def _stacked(robot: "Robot", poses: Mapping[str, ArrayLike]) -> dict[str, np.ndarray]:
+def _stacked(robot: Robot, poses: Mapping[str, ArrayLike]) -> dict[str, np.ndarray]:
     if not isinstance(poses, Mapping):
         raise ConfigurationError(
             f"{robot.source}: poses must map every link name to its (4, 4) or (B, 4, 4) pose "
@@ -79,19 +80,7 @@ def _motion(joint: Joint, T: dict[str, np.ndarray]) -> np.ndarray:
 
 def _project(joint: Joint, M: np.ndarray) -> np.ndarray:
     """The joint coordinates ``(B, nq)`` best explaining the motion ``M`` ``(B, 4, 4)``."""
-    axis = np.array(joint.axis)
-    R, p = M[:, :3, :3], M[:, :3, 3]
-    kind = joint.type
-    if kind in (JointType.REVOLUTE, JointType.CONTINUOUS):
-        return angle_about_axis(R, axis)[:, None]
-    if kind is JointType.PRISMATIC:
-        return (p @ axis)[:, None]
-    if kind is JointType.PLANAR:
-        e1, e2 = plane_basis(axis)
-        return np.column_stack([p @ e1, p @ e2, angle_about_axis(R, axis)])
-    if kind is JointType.FLOATING:
-        return np.concatenate([p, matrix_to_quat_wxyz(R)], axis=-1)
-    return np.zeros((M.shape[0], 0))
+    return joint.type.kind.project(np.array(joint.axis), M[:, :3, :3], M[:, :3, 3])
 
 
 # How many turns either way a continuous joint with mimic followers is searched over:
@@ -116,7 +105,8 @@ def _unwrap(
     see ``multiplier * (angle + 2 pi k) + offset``. Fewest turns break ties.
     """
     lim = joint.limits
-    if joint.type is JointType.REVOLUTE and lim.lower is not None and lim.upper is not None:
+    bounded = joint.type.kind.bounded
+    if bounded and lim.lower is not None and lim.upper is not None:
         turns = int(np.ceil(max(abs(lim.lower), abs(lim.upper)) / (2 * np.pi))) + 1
     elif followers:
         turns = _MAX_TURNS
@@ -125,20 +115,20 @@ def _unwrap(
     k = np.array(sorted(range(-turns, turns + 1), key=abs), dtype=np.float64)
     candidates = angle[:, None] + 2 * np.pi * k  # (B, K)
     misfit = np.zeros_like(candidates)
-    if joint.type is JointType.REVOLUTE:
+    if bounded:
         outside = (candidates < lim.lower - 1e-9) | (candidates > lim.upper + 1e-9)  # type: ignore[operator]
         misfit += np.where(outside, 1.0, 0.0)
     for follower, m in followers:
         measured = _project(follower, _motion(follower, T))[:, :1]
         diff = m.value(candidates) - measured
-        if follower.type is not JointType.PRISMATIC:
+        if follower.type.kind.periodic:  # a follower's angle, too, is known modulo 2 pi
             diff = _wrap(diff)
         misfit += diff**2
     best = np.argmax(misfit <= misfit.min(axis=1, keepdims=True) + _TIE, axis=1)
     return np.take_along_axis(candidates, best[:, None], axis=1)[:, 0]
 
 
-def _projected_values(robot: "Robot", T: dict[str, np.ndarray]) -> dict[str, np.ndarray]:
+def _projected_values(robot: Robot, T: dict[str, np.ndarray]) -> dict[str, np.ndarray]:
     # Followers grouped once: looking them up per joint is quadratic on long mimic chains.
     followers: dict[str, list[tuple[Joint, MimicSource]]] = {}
     for name, m in robot.mimics.items():
@@ -147,17 +137,17 @@ def _projected_values(robot: "Robot", T: dict[str, np.ndarray]) -> dict[str, np.
     for joint in robot.joints:
         if joint.mimic is None:
             value = _project(joint, _motion(joint, T))
-            if joint.type in (JointType.REVOLUTE, JointType.CONTINUOUS):
+            if joint.type.kind.periodic:
                 value = _unwrap(joint, value[:, 0], T, followers.get(joint.name, []))[:, None]
             values[joint.name] = value
     return apply_mimics(robot.mimics, values)
 
 
-def _unbatch(robot: "Robot", poses: Mapping[str, ArrayLike], value: np.ndarray) -> np.ndarray:
+def _unbatch(robot: Robot, poses: Mapping[str, ArrayLike], value: np.ndarray) -> np.ndarray:
     return value[0] if np.asarray(poses[robot.link_names[0]]).ndim == 2 else value
 
 
-def generalized_from_maximal(robot: "Robot", poses: Mapping[str, ArrayLike]) -> dict[str, np.ndarray]:
+def generalized_from_maximal(robot: Robot, poses: Mapping[str, ArrayLike]) -> dict[str, np.ndarray]:
     """The canonical configuration whose FK best matches ``poses`` (exactly, if feasible).
 
     Without a floating base, only relative poses matter (the root need not be at the
@@ -179,7 +169,7 @@ def generalized_from_maximal(robot: "Robot", poses: Mapping[str, ArrayLike]) -> 
     return q
 
 
-def constraint_residuals(robot: "Robot", poses: Mapping[str, ArrayLike]) -> dict[str, JointResidual]:
+def constraint_residuals(robot: Robot, poses: Mapping[str, ArrayLike]) -> dict[str, JointResidual]:
     """Per joint: how far ``poses`` violate it, zero (to rounding) for any FK output."""
     T = _stacked(robot, poses)
     values = _projected_values(robot, T)

@@ -22,7 +22,7 @@ if TYPE_CHECKING:
 __all__ = ["check_finite"]
 
 
-def check_finite(robot: "Robot", poses: LinkPoses) -> None:
+def check_finite(robot: Robot, poses: LinkPoses) -> None:
     """Return if every entry of ``poses.array`` is finite, else raise `NonFiniteError`.
 
     The one-line message names the source, on how many of the B poses FK is not finite

@@ -1,9 +1,9 @@
 """Reference forward kinematics, batched over poses: the oracle, kept plain on purpose.
 
 Down the tree, from the root: ``T_root_child = T_root_parent @ T_parent_joint @ M(q)``,
-with ``T_parent_joint`` the joint's origin and ``M(q)`` its motion. Every step works
-on a whole batch at once, as rotations ``(B, 3, 3)`` and translations ``(B, 3)``; the
-only Python loop is over joints.
+with ``T_parent_joint`` the joint's origin and ``M(q)`` its motion (its type's
+`fkref.joints.JointKind.motion`). Every step works on a whole batch at once, as
+rotations ``(B, 3, 3)`` and translations ``(B, 3)``; the only Python loop is over joints.
 """
 
 from __future__ import annotations
@@ -11,7 +11,7 @@ from __future__ import annotations
 import numpy as np
 
 from .model import Joint, JointType
-from .spatial import axis_angle_to_matrix, plane_basis, quat_wxyz_to_matrix, rpy_to_matrix
+from .spatial import rpy_to_matrix
 from .tree import Tree
 
 __all__ = ["joint_motion", "joint_transform", "forward_kinematics", "FREE_BASE"]
@@ -22,23 +22,7 @@ FREE_BASE = Joint("floating_base", JointType.FLOATING, "world", "root")
 
 def joint_motion(joint: Joint, q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """``M(q)`` for values ``q`` of shape ``(B, nq)``: rotations ``(B,3,3)``, translations ``(B,3)``."""
-    B = q.shape[0]
-    axis = np.array(joint.axis)
-    R = np.broadcast_to(np.eye(3), (B, 3, 3))
-    p = np.zeros((B, 3))
-    kind = joint.type
-    if kind in (JointType.REVOLUTE, JointType.CONTINUOUS):
-        R = axis_angle_to_matrix(axis, q[:, 0])
-    elif kind is JointType.PRISMATIC:
-        p = q[:, 0:1] * axis
-    elif kind is JointType.FLOATING:
-        R = quat_wxyz_to_matrix(q[:, 3:7])
-        p = q[:, 0:3].copy()
-    elif kind is JointType.PLANAR:
-        e1, e2 = plane_basis(axis)
-        p = q[:, 0:1] * e1 + q[:, 1:2] * e2
-        R = axis_angle_to_matrix(axis, q[:, 2])
-    return R, p
+    return joint.type.kind.motion(np.array(joint.axis), q)
 
 
 def joint_transform(joint: Joint, q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:

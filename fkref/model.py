@@ -2,49 +2,20 @@
 
 A joint joins a parent link and a child link. ``origin`` places the joint frame in the
 parent's frame (``T_parent_joint``); the child's frame is the joint frame moved by the
-joint's motion: ``T_parent_child = T_parent_joint @ M(q)``.
+joint's motion: ``T_parent_child = T_parent_joint @ M(q)``. What ``M(q)`` and the
+coordinates are for each type is `fkref.joints`.
 """
 
 from __future__ import annotations
 
-import enum
 from dataclasses import dataclass, field
 
 import numpy as np
 
+from .joints import JointType  # defined with its table of kinds; public here as before
 from .spatial import make_transform, rpy_to_matrix
 
 __all__ = ["JointType", "Limits", "Mimic", "Joint", "Link", "Origin"]
-
-
-class JointType(str, enum.Enum):
-    """URDF joint types. ``nq`` is the size of the joint's canonical coordinates."""
-
-    REVOLUTE = "revolute"
-    CONTINUOUS = "continuous"
-    PRISMATIC = "prismatic"
-    FIXED = "fixed"
-    FLOATING = "floating"
-    PLANAR = "planar"
-
-    @property
-    def nq(self) -> int:
-        return _NQ[self]
-
-    @property
-    def has_axis(self) -> bool:
-        """Whether the URDF ``<axis>`` element means something for this type."""
-        return self not in (JointType.FIXED, JointType.FLOATING)
-
-
-_NQ = {
-    JointType.REVOLUTE: 1,
-    JointType.CONTINUOUS: 1,
-    JointType.PRISMATIC: 1,
-    JointType.FIXED: 0,
-    JointType.FLOATING: 7,  # x, y, z [m], qw, qx, qy, qz
-    JointType.PLANAR: 3,  # x, y [m] in the plane normal to the axis, theta [rad] about it
-}
 
 
 @dataclass(frozen=True)

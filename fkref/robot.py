@@ -9,11 +9,13 @@ from typing import TYPE_CHECKING
 import numpy as np
 from numpy.typing import ArrayLike
 
+from . import compiled
 from . import config as _config
+from .compiled import CompiledFK
 from .config import Configuration, Coordinate
-from .errors import ConfigurationError, URDFStructureError, UnknownNameError, format_choices
-from .fast import CompiledTree
+from .errors import ConfigurationError, UnknownNameError, URDFStructureError, format_choices
 from .fk import FREE_BASE, forward_kinematics, joint_motion
+from .fk_numpy import NumpyFK
 from .frames import LinkPoses
 from .model import Joint, JointType, Limits, Link
 from .spatial import make_transform
@@ -26,6 +28,8 @@ if TYPE_CHECKING:
 __all__ = ["Robot", "DEFAULT_FLOATING_BASE"]
 
 DEFAULT_FLOATING_BASE = "root_joint"  # Pinocchio's name for its free-flyer root joint
+# Robot.fk's methods; "fast" is the former name of "compiled", still used by benchmarks.
+_METHODS = {"compiled": "compiled", "fast": "compiled", "numpy": "numpy", "plain": "plain"}
 
 
 class Robot:
@@ -51,7 +55,7 @@ class Robot:
         source: str = "<string>",
         root: str | None = None,
         floating_base: str | None = None,
-        warnings: tuple["LintWarning", ...] = (),
+        warnings: tuple[LintWarning, ...] = (),
     ) -> None:
         self.name = name
         self.source = source
@@ -113,7 +117,7 @@ class Robot:
             raise UnknownNameError(f"{self.source}: no link {name!r} ({format_choices(name, self.link_names)})") from None
 
     # -- derived robots ----------------------------------------------------------------
-    def with_floating_base(self, joint_name: str = DEFAULT_FLOATING_BASE) -> "Robot":
+    def with_floating_base(self, joint_name: str = DEFAULT_FLOATING_BASE) -> Robot:
         """The same robot with its root attached to the world by a free joint.
 
         The joint's value is ``(x, y, z, qw, qx, qy, qz)``, the root's pose in the world.
@@ -121,7 +125,7 @@ class Robot:
         return Robot(self.name, self.links, self.joints, source=self.source, root=self.root_link,
                      floating_base=joint_name, warnings=self.warnings)
 
-    def reroot(self, link: str) -> "Robot":
+    def reroot(self, link: str) -> Robot:
         """The same robot with ``link`` as the root of the tree.
 
         Joints between the old and the new root are walked backwards; every joint keeps
@@ -163,21 +167,25 @@ class Robot:
         return apply_mimics(self.mimics, full), batch_shape
 
     # -- kinematics -----------------------------------------------------------------
-    def fk(self, q: Configuration | None = None, batch_size: int | None = None, method: str = "fast") -> LinkPoses:
+    def fk(self, q: Configuration | None = None, batch_size: int | None = None, method: str = "compiled") -> LinkPoses:
         """Every link's pose ``T_frame_link`` for configuration ``q`` (omitted joints: neutral).
 
         Unbatched values give ``poses[link]`` of shape ``(4, 4)``; batched values of
         batch size B (or ``batch_size=B``, which broadcasts unbatched values) give
-        ``(B, 4, 4)``; ``poses.array`` stacks all links. ``method="plain"`` runs the
-        plain formulation (`fkref.fk`); ``"fast"`` (default) the same maths compiled
-        (`fkref.compiled`, with numba), or ``"numpy"`` reorganized for NumPy
-        (`fkref.fast`, also the fallback without numba); the tests hold them equal.
+        ``(B, 4, 4)``; ``poses.array`` stacks all links. Three equal implementations
+        (the tests hold them equal): ``method="compiled"`` (default; ``"fast"`` is an
+        alias) the maths in machine code (`fkref.compiled`, numba), or without numba
+        the NumPy one; ``"numpy"`` reorganized for NumPy (`fkref.fk_numpy`); ``"plain"``
+        the plain formulation, the oracle (`fkref.fk`).
 
         Values must be finite; FK of a model of finite numbers may still overflow to
         inf or NaN (`fkref.finite.check_finite` says where).
         """
-        if method not in ("fast", "numpy", "plain"):
-            raise ConfigurationError(f"{self.source}: method {method!r}, expected 'fast', 'numpy' or 'plain'")
+        path = _METHODS.get(method) if isinstance(method, str) else None
+        if path is None:
+            raise ConfigurationError(f"{self.source}: method {method!r}, expected 'compiled', 'numpy' or 'plain'")
+        if path == "compiled" and not compiled.AVAILABLE:  # pragma: no cover - numba is a dependency
+            path = "numpy"
         # A model of finite numbers can still overflow (huge origins, mimic multipliers):
         # that shows as inf or NaN in the poses, which `fkref.finite.check_finite` names
         # by joint; NumPy's warnings would only name a line of fkref.
@@ -188,10 +196,12 @@ class Robot:
             if self.floating_base:
                 R, p = joint_motion(FREE_BASE, values[self.floating_base])
                 T_world_root = make_transform(R, p)
-            if method == "plain":
+            if path == "plain":
                 T = forward_kinematics(self._tree, values, T_world_root, B)
+            elif path == "numpy":
+                T = self._numpy_fk.forward_kinematics(values, T_world_root, B)
             else:
-                T = self._compiled.forward_kinematics(values, T_world_root, B, use_compiled=method == "fast")
+                T = self._compiled_fk.forward_kinematics(values, T_world_root, B)
         return LinkPoses(T.reshape(batch_shape + T.shape[1:]), self.link_names, self.frame)
 
     maximal_coordinates = fk  # every link's pose: the maximal coordinates of a configuration
@@ -206,8 +216,12 @@ class Robot:
         }
 
     @cached_property
-    def _compiled(self) -> CompiledTree:
-        return CompiledTree(self._tree)
+    def _compiled_fk(self) -> CompiledFK:
+        return CompiledFK(self._tree)
+
+    @cached_property
+    def _numpy_fk(self) -> NumpyFK:
+        return NumpyFK(self._tree)
 
     def generalized_coordinates(self, poses: Mapping[str, ArrayLike]) -> dict[str, np.ndarray]:
         """Recover the configuration from every link's pose (see `fkref.constraints`)."""
@@ -215,7 +229,7 @@ class Robot:
 
         return generalized_from_maximal(self, poses)
 
-    def constraint_residuals(self, poses: Mapping[str, ArrayLike]) -> dict[str, "JointResidual"]:
+    def constraint_residuals(self, poses: Mapping[str, ArrayLike]) -> dict[str, JointResidual]:
         """How far each joint's constraint is violated by a set of link poses."""
         from .constraints import constraint_residuals
 

@@ -21,7 +21,8 @@ from functools import lru_cache
 import numpy as np
 from hypothesis import strategies as st
 
-from .config import CONTINUOUS_RANGE, UNBOUNDED_TRANSLATION, Coordinate, scalar_range
+from .config import Coordinate
+from .joints import JOINT_KINDS
 from .model import JointType
 from .robot import Robot
 from .urdf import parse_urdf
@@ -36,16 +37,9 @@ __all__ = [
     "MODES",
 ]
 
-# Revolute first: Hypothesis shrinks sampled_from towards the first element.
-ALL_JOINT_TYPES = (
-    JointType.REVOLUTE,
-    JointType.FIXED,
-    JointType.PRISMATIC,
-    JointType.CONTINUOUS,
-    JointType.PLANAR,
-    JointType.FLOATING,
-)
-_SCALAR = (JointType.REVOLUTE, JointType.CONTINUOUS, JointType.PRISMATIC)
+# The table's order: revolute first, as Hypothesis shrinks sampled_from towards the
+# first element.
+ALL_JOINT_TYPES = tuple(JOINT_KINDS)
 # Gimbal lock (pitch = +-pi/2) and half turns, where rpy conversions go wrong.
 _SPECIAL_ANGLES = (0.0, math.pi / 2, -math.pi / 2, math.pi, -math.pi)
 _UNIT_AXES = ((1.0, 0.0, 0.0), (0.0, 1.0, 0.0), (0.0, 0.0, 1.0), (0.0, 0.0, -1.0))
@@ -118,11 +112,12 @@ def urdf_models(
     masters: list[str] = []  # scalar joints that are not mimics
     for i in range(1, n_links):
         parent = draw(st.integers(0, i - 1))
-        kind = draw(st.sampled_from(list(joint_types)))
+        joint_type = draw(st.sampled_from(list(joint_types)))
+        kind = joint_type.kind
         name = f"joint{i}"
         xyz = draw(st.tuples(_length, _length, _length))
         rpy = draw(st.tuples(_angle, _angle, _angle))
-        lines.append(f'  <joint name="{name}" type="{kind.value}">')
+        lines.append(f'  <joint name="{name}" type="{joint_type.value}">')
         lines.append(f'    <parent link="link{parent}"/>')
         lines.append(f'    <child link="link{i}"/>')
         lines.append(f'    <origin xyz="{_fmt(xyz)}" rpy="{_fmt(rpy)}"/>')
@@ -130,20 +125,20 @@ def urdf_models(
             axis = draw(_axis(missing_axes, non_unit_axes))
             if axis is not None:
                 lines.append(f'    <axis xyz="{_fmt(axis)}"/>')
-        if kind in (JointType.REVOLUTE, JointType.PRISMATIC):
+        if kind.bounded:  # such joints need <limit>
             lower = draw(_finite(-3.0, 0.0))
             upper = draw(_finite(0.0, 3.0))
             lines.append(f'    <limit lower="{lower!r}" upper="{upper!r}" effort="10" velocity="1"/>')
-        if kind in _SCALAR:
+        if kind.mimic:
             candidates = scalar_joints if mimic_chains else masters
             if mimic and candidates and draw(st.booleans()):
                 master = draw(st.sampled_from(candidates))
                 multiplier = draw(st.one_of(st.just(1.0), _finite(-2.0, 2.0)))
                 offset = draw(st.one_of(st.just(0.0), _finite(-1.0, 1.0)))
                 lines.append(f'    <mimic joint="{master}" multiplier="{multiplier!r}" offset="{offset!r}"/>')
-            elif kind is not JointType.CONTINUOUS or mimic_of_continuous:
+            elif joint_type is not JointType.CONTINUOUS or mimic_of_continuous:
                 masters.append(name)
-            if kind is not JointType.CONTINUOUS or mimic_of_continuous:
+            if joint_type is not JointType.CONTINUOUS or mimic_of_continuous:
                 scalar_joints.append(name)
         lines.append("  </joint>")
     lines.append("</robot>")
@@ -152,31 +147,12 @@ def urdf_models(
 
 
 MODES = ("zero", "uniform", "limits", "near_zero", "large")
-_TRANSLATION = _finite(-UNBOUNDED_TRANSLATION, UNBOUNDED_TRANSLATION)
-_QUATERNION = st.tuples(*[_finite(-1.0, 1.0)] * 4).filter(lambda v: math.sqrt(sum(c * c for c in v)) > 0.1)
 
 
 def joint_values(coord: Coordinate, mode: str) -> st.SearchStrategy[object]:
-    """One joint's value under ``mode``: "zero", "near_zero", "uniform", "limits", "large"."""
-    if coord.type is JointType.FLOATING:
-        if mode == "zero":
-            return st.just((0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0))
-        return st.tuples(_TRANSLATION, _TRANSLATION, _TRANSLATION).flatmap(lambda xyz: _QUATERNION.map(lambda q: xyz + q))
-    if coord.type is JointType.PLANAR:
-        if mode == "zero":
-            return st.just((0.0, 0.0, 0.0))
-        angle = _finite(-100.0, 100.0) if mode == "large" else _finite(-CONTINUOUS_RANGE, CONTINUOUS_RANGE)
-        return st.tuples(_TRANSLATION, _TRANSLATION, angle)
-    lo, hi = scalar_range(coord)
-    if mode == "zero":
-        return st.just(0.0)
-    if mode == "near_zero":
-        return _finite(-1e-6, 1e-6).map(lambda v: min(max(v, lo), hi))
-    if mode == "limits":
-        return st.sampled_from([lo, hi, min(lo + 1e-9, hi), max(hi - 1e-9, lo), min(lo + 1e-6, hi), max(hi - 1e-6, lo)])
-    if mode == "large" and coord.type is JointType.CONTINUOUS:  # far beyond +-pi
-        return _finite(-1000.0, 1000.0)
-    return _finite(lo, hi)
+    """One joint's value under ``mode``: "zero", "near_zero", "uniform", "limits", "large"
+    (each type's `fkref.joints.JointKind.strategy`)."""
+    return coord.kind.strategy(coord.limits, mode)
 
 
 @lru_cache(maxsize=256)

@@ -17,8 +17,8 @@ from .model import Joint, JointType, Link
 
 __all__ = ["Edge", "Tree", "build_tree", "resolve_mimics", "MimicSource", "apply_mimics"]
 
-# Mimic joints copy the value of a one-coordinate joint.
-_SCALAR_TYPES = (JointType.REVOLUTE, JointType.CONTINUOUS, JointType.PRISMATIC)
+# Mimic joints copy the value of a one-coordinate joint (`JointKind.mimic`).
+_MIMIC_TYPES = ", ".join(t.value for t in JointType if t.kind.mimic)
 
 
 @dataclass(frozen=True)
@@ -143,16 +143,16 @@ def resolve_mimics(joints: tuple[Joint, ...], source: str) -> dict[str, MimicSou
     by_name = {j.name: j for j in joints}
     direct: dict[str, Joint] = {}
     for joint in joints:
-        if joint.mimic is None or joint.type is JointType.FIXED:
-            continue  # a fixed joint has no value to copy (talos' grippers carry such mimics)
+        if joint.mimic is None or joint.type.nq == 0:
+            continue  # a joint without coordinates (fixed) has no value to copy (talos' grippers carry such mimics)
         where = f"<joint name={joint.name!r}> <mimic joint={joint.mimic.joint!r}>"
-        if joint.type not in _SCALAR_TYPES:
-            raise _fail(source, f"{where}: a {joint.type.value} joint cannot mimic (only revolute, continuous, prismatic)")
+        if not joint.type.kind.mimic:
+            raise _fail(source, f"{where}: a {joint.type.value} joint cannot mimic (only {_MIMIC_TYPES})")
         master = by_name.get(joint.mimic.joint)
         if master is None:
             raise _fail(source, f"{where}: no such joint ({format_choices(joint.mimic.joint, by_name)})")
-        if master.type not in _SCALAR_TYPES:
-            raise _fail(source, f"{where}: cannot follow a {master.type.value} joint (only revolute, continuous, prismatic)")
+        if not master.type.kind.mimic:
+            raise _fail(source, f"{where}: cannot follow a {master.type.value} joint (only {_MIMIC_TYPES})")
         direct[joint.name] = joint
     # Memoized and iterative: each joint is resolved once, from the end of its chain
     # back, so chains of any length load in linear time and without recursion.
@@ -171,7 +171,7 @@ def resolve_mimics(joints: tuple[Joint, ...], source: str) -> dict[str, MimicSou
             chain.append(current)
             current = direct[current].mimic.joint  # type: ignore[union-attr]
         end = resolved.get(current) or MimicSource(current, 1.0, 0.0)
-        master, multiplier, offset = end.master, end.multiplier, end.offset
+        origin, multiplier, offset = end.master, end.multiplier, end.offset
         for joint_name in reversed(chain):
             mimic = direct[joint_name].mimic
             assert mimic is not None
@@ -180,10 +180,10 @@ def resolve_mimics(joints: tuple[Joint, ...], source: str) -> dict[str, MimicSou
             if not (math.isfinite(multiplier) and math.isfinite(offset)):
                 raise _fail(
                     source,
-                    f"<joint name={joint_name!r}> <mimic joint={mimic.joint!r}>: the mimic chain from {master!r} "
+                    f"<joint name={joint_name!r}> <mimic joint={mimic.joint!r}>: the mimic chain from {origin!r} "
                     f"overflows float64 here (multiplier {multiplier}, offset {offset}), so FK is undefined "
                     "(use smaller multipliers or offsets)",
                 )
-            resolved[joint_name] = MimicSource(master, multiplier, offset)
+            resolved[joint_name] = MimicSource(origin, multiplier, offset)
     # Document order, as before memoization (apply_mimics and messages iterate it).
     return {name: resolved[name] for name in direct}

@@ -41,7 +41,6 @@ __all__ = ["parse_urdf", "load_urdf"]
 _NUMBER = re.compile(r"[+-]?(?:[0-9]+\.?[0-9]*|\.[0-9]+)(?:[eE][+-]?[0-9]+)?", re.ASCII)
 _XML_SPACE = re.compile(r"[ \t\r\n]+")
 _JOINT_TYPES = {t.value: t for t in JointType}
-_MOVING_WITH_LIMITS = (JointType.REVOLUTE, JointType.PRISMATIC, JointType.CONTINUOUS)
 
 
 class _Context:
@@ -116,10 +115,11 @@ def _parse_link(ctx: _Context, element: ET.Element) -> Link:
 
 
 def _parse_limits(ctx: _Context, limit: ET.Element | None, joint_type: JointType, where: str) -> Limits:
-    if joint_type in (JointType.FIXED, JointType.FLOATING, JointType.PLANAR):
+    kind = joint_type.kind  # which types read <limit>, and which are bounded by it
+    if not kind.reads_limit:
         return Limits()
     if limit is None:
-        if joint_type is JointType.CONTINUOUS:
+        if not kind.bounded:
             return Limits()
         raise ctx.error(where, f"a {joint_type.value} joint needs a <limit> element")
     where = f"{where} <limit>"
@@ -129,7 +129,7 @@ def _parse_limits(ctx: _Context, limit: ET.Element | None, joint_type: JointType
                      "FK does not use it")
     effort = ctx.optional_number(limit, "effort", where)
     velocity = ctx.optional_number(limit, "velocity", where)
-    if joint_type is JointType.CONTINUOUS:  # the specification: no lower or upper
+    if not kind.bounded:  # continuous, by the specification: no lower or upper
         return Limits(None, None, effort, velocity)
     lower = ctx.optional_number(limit, "lower", where)
     upper = ctx.optional_number(limit, "upper", where)
@@ -171,7 +171,7 @@ def _parse_joint(ctx: _Context, element: ET.Element) -> Joint:
         multiplier = ctx.optional_number(mimic_element, "multiplier", mwhere)
         offset = ctx.optional_number(mimic_element, "offset", mwhere)
         mimic = Mimic(master, 1.0 if multiplier is None else multiplier, 0.0 if offset is None else offset)
-        if joint_type is JointType.FIXED:  # fkref.tree skips it
+        if joint_type.nq == 0:  # nothing to copy (fixed): fkref.tree skips it
             ctx.warn("mimic_on_fixed", mimic_element, f"{where} <mimic joint={master!r}>",
                      "a fixed joint has no value to copy", "fkref ignores the mimic")
     limit_element = ctx.first(element, "limit", where)
@@ -245,7 +245,7 @@ def _owner(root: ET.Element, target: ET.Element) -> str:
     return label(target)  # pragma: no cover - target is in the tree
 
 
-def _parse(data: str | bytes, source: str) -> "Robot":
+def _parse(data: str | bytes, source: str) -> Robot:
     from .robot import Robot  # the robot module builds on this one
 
     decoded = decode_xml(data, source)
@@ -267,7 +267,7 @@ def _parse(data: str | bytes, source: str) -> "Robot":
     return Robot(robot_name, links, joints, source=source, warnings=ctx.lint.warnings())
 
 
-def parse_urdf(text: str | bytes, source: str = "<string>") -> "Robot":
+def parse_urdf(text: str | bytes, source: str = "<string>") -> Robot:
     """Parse URDF text into a `Robot`; ``source`` names the text in error messages.
 
     Bytes are decoded per `fkref.source` (byte order mark, declared encoding, UTF-8).
@@ -294,7 +294,7 @@ def _sniffable(data: str | bytes, source: str) -> str:
         return data.decode("latin-1") if isinstance(data, bytes) else data
 
 
-def load_urdf(path: str | os.PathLike[str]) -> "Robot":
+def load_urdf(path: str | os.PathLike[str]) -> Robot:
     """Read (once; ``-`` is stdin) and parse a URDF file. Raises `URDFError` naming the
     file on any problem."""
     return read_source(path).load()

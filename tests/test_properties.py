@@ -9,6 +9,7 @@ from __future__ import annotations
 import math
 
 import numpy as np
+import pytest
 import scipy.linalg
 from hypothesis import assume, given
 from hypothesis import strategies as st
@@ -286,13 +287,13 @@ def test_quaternion_scale_does_not_change_fk(data, exponent, batch):
             scaled[name] = q[name].copy()
             scaled[name][:, 3:] *= 10.0**exponent
     reference = robot.fk(q, batch_size=batch, method="plain").array
-    for method in ("plain", "numpy", "fast"):
+    for method in ("plain", "numpy", "compiled"):
         close(robot.fk(scaled, batch_size=batch, method=method).array, reference)
 
 
 @given(data=st.data(), batch=st.integers(1, 5))
-def test_fast_path_equals_plain_path(data, batch):
-    # fkref.compiled and fkref.fast reorganize fkref.fk for speed; the plain one is the oracle.
+def test_compiled_and_numpy_paths_equal_plain_path(data, batch):
+    # fkref.compiled and fkref.fk_numpy reorganize fkref.fk for speed; the plain one is the oracle.
     model = data.draw(models)
     robot = model.robot
     if data.draw(st.booleans()):
@@ -301,14 +302,24 @@ def test_fast_path_equals_plain_path(data, batch):
         robot = robot.with_floating_base()
     q = as_batch([data.draw(configurations(robot)) for _ in range(batch)])
     plain = robot.fk(q, batch_size=batch, method="plain").array
-    close(robot.fk(q, batch_size=batch, method="fast").array, plain)  # compiled (numba)
+    close(robot.fk(q, batch_size=batch, method="compiled").array, plain)  # numba
     close(robot.fk(q, batch_size=batch, method="numpy").array, plain)
 
 
-def test_fast_path_chunks_large_batches(monkeypatch):
-    import fkref.fast
+def test_fast_is_an_alias_of_compiled():
+    robot = fkref.load_urdf("robots/models/joint_types.urdf").with_floating_base()
+    q = robot.random_configuration(rng=5, batch_size=4)
+    compiled = robot.fk(q, method="compiled").array
+    np.testing.assert_array_equal(robot.fk(q, method="fast").array, compiled)
+    np.testing.assert_array_equal(robot.fk(q).array, compiled)  # the default
+    with pytest.raises(fkref.ConfigurationError, match="expected 'compiled', 'numpy' or 'plain'"):
+        robot.fk(q, method="blas")
 
-    monkeypatch.setattr(fkref.fast, "CHUNK", 7)  # several chunks and a ragged last one
+
+def test_numpy_path_chunks_large_batches(monkeypatch):
+    import fkref.fk_numpy
+
+    monkeypatch.setattr(fkref.fk_numpy, "CHUNK", 7)  # several chunks and a ragged last one
     robot = fkref.load_urdf("robots/models/joint_types.urdf").with_floating_base()
     q = robot.random_configuration(rng=3, batch_size=30)
     close(robot.fk(q, method="numpy").array, robot.fk(q, method="plain").array)

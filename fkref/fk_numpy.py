@@ -1,4 +1,4 @@
-"""The fast path of the reference FK: the same formulation as `fkref.fk`, reorganized.
+"""The NumPy path of the reference FK: the same formulation as `fkref.fk`, reorganized.
 
 For a joint with origin ``(R_o, p_o)`` and unit axis ``n``, the child's rotation is
 ``R_c = R_p R_o Rot(n, q)``, and Rodrigues' formula makes ``R_o Rot(n, q)`` a constant
@@ -6,10 +6,11 @@ combination ``A + cos(q) B + sin(q) C`` with ``A = R_o n n^T``, ``B = R_o - A`` 
 ``C = R_o [n]x``. So each joint is one matrix product of all B parent rotations with a
 constant ``3 x k`` matrix (``[A B C p_o]`` for a revolute joint, ``[R_o p_o R_o n]`` for
 a prismatic one, ``[R_o p_o]`` for a fixed one), done as a single BLAS call, then a few
-element-wise operations: no per-pose Python, no batched 3x3 products. Planar, floating
-and walked-backwards (re-rooted) joints take the plain path's formulas. A revolute
-joint whose axis is a frame axis (+-x, y or z, as in most robots) is cheaper still:
-``R_p R_o`` by one product, then ``Rot(e_k, q)`` mixes two of its columns.
+element-wise operations: no per-pose Python, no batched 3x3 products. Which of these
+a type takes is its `fkref.joints.JointKind.numpy_step`; the others ("generic": planar,
+floating) and walked-backwards (re-rooted) joints take the plain path's formulas. A
+revolute joint whose axis is a frame axis (+-x, y or z, as in most robots) is cheaper
+still: ``R_p R_o`` by one product, then ``Rot(e_k, q)`` mixes two of its columns.
 
 It computes in a batch-last layout, ``(n_links, 4, 4, B)``, so every operation runs on
 contiguous vectors over the batch, and returns the ``(B, n_links, 4, 4)`` view of it
@@ -23,13 +24,12 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from . import compiled
 from .fk import joint_transform
-from .model import Joint, JointType
-from .spatial import plane_basis, rpy_to_matrix
+from .model import Joint
+from .spatial import rpy_to_matrix
 from .tree import Tree
 
-__all__ = ["CompiledTree", "CHUNK"]
+__all__ = ["NumpyFK", "CHUNK", "rodrigues_terms"]
 
 CHUNK = 4096  # poses per chunk: temporaries of a few MB
 
@@ -56,8 +56,14 @@ def _skew(n: np.ndarray) -> np.ndarray:
     return np.array([[0.0, -n[2], n[1]], [n[2], 0.0, -n[0]], [-n[1], n[0], 0.0]])
 
 
-class CompiledTree:
-    """A tree prepared once for fast batched FK (see the module docstring)."""
+def rodrigues_terms(R_o: np.ndarray, n: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """``(A, B, C)`` with ``R_o Rot(n, q) = A + cos(q) B + sin(q) C`` (module docstring)."""
+    A = R_o @ np.outer(n, n)
+    return A, R_o - A, R_o @ _skew(n)
+
+
+class NumpyFK:
+    """A tree prepared once for batched FK in NumPy (see the module docstring)."""
 
     def __init__(self, tree: Tree) -> None:
         index = {name: i for i, name in enumerate(tree.link_order)}
@@ -70,10 +76,11 @@ class CompiledTree:
             p_o = np.array(joint.origin.xyz)[:, None]
             n = np.array(joint.axis)
             kind, K = "generic", None
+            formula = joint.type.kind.numpy_step
             if not edge.reversed:
-                if joint.type is JointType.FIXED:
+                if formula == "fixed":
                     kind, K = "fixed", np.hstack([R_o, p_o])
-                elif joint.type in (JointType.REVOLUTE, JointType.CONTINUOUS):
+                elif formula == "revolute":
                     k = int(np.argmax(np.abs(n)))
                     if np.count_nonzero(n) == 1:  # exactly along a frame axis, as in most robots
                         steps.append(
@@ -81,76 +88,15 @@ class CompiledTree:
                                   joint, False, _MIXED_COLUMNS[k], float(n[k]))
                         )
                         continue
-                    A = R_o @ np.outer(n, n)
-                    kind, K = "revolute", np.hstack([A, R_o - A, R_o @ _skew(n), p_o])
-                elif joint.type is JointType.PRISMATIC:
+                    kind, K = "revolute", np.hstack([*rodrigues_terms(R_o, n), p_o])
+                elif formula == "prismatic":
                     kind, K = "prismatic", np.hstack([R_o, p_o, (R_o @ n)[:, None]])
             steps.append(_Step(kind, index[edge.parent], index[edge.child], K, joint, edge.reversed))
         self.steps = tuple(steps)
-        self._prepare_compiled(tree, index)
 
-    def _prepare_compiled(self, tree: Tree, index: dict[str, int]) -> None:
-        """The same steps as flat arrays, for `fkref.compiled.kernel`."""
-        n = len(tree.edges)
-        kinds = {JointType.FIXED: compiled.FIXED, JointType.REVOLUTE: compiled.REVOLUTE,
-                 JointType.CONTINUOUS: compiled.REVOLUTE, JointType.PRISMATIC: compiled.PRISMATIC,
-                 JointType.PLANAR: compiled.PLANAR, JointType.FLOATING: compiled.FLOATING}
-        self._kind = np.zeros(n, np.int64)
-        self._parent = np.zeros(n, np.int64)
-        self._child = np.zeros(n, np.int64)
-        self._reverse = np.zeros(n, np.bool_)
-        self._col = np.zeros(n, np.int64)
-        self._origin = np.zeros((n, 4, 4))
-        self._rod = np.zeros((n, 3, 3, 3))  # A, B, C of Rodrigues' formula, see the module docstring
-        self._axis = np.zeros((n, 3))
-        self._e1 = np.zeros((n, 3))
-        self._e2 = np.zeros((n, 3))
-        self._columns: list[tuple[str, int]] = []  # (joint, nq) in q-matrix order
-        width = 0
-        for s, edge in enumerate(tree.edges):
-            joint = edge.joint
-            self._kind[s] = kinds[joint.type]
-            self._parent[s], self._child[s] = index[edge.parent], index[edge.child]
-            self._reverse[s] = edge.reversed
-            self._origin[s] = joint.origin.matrix
-            self._axis[s] = joint.axis
-            R_o, axis = self._origin[s, :3, :3], np.array(joint.axis)
-            A = R_o @ np.outer(axis, axis)
-            self._rod[s] = (A, R_o - A, R_o @ _skew(axis))
-            if joint.type is JointType.PLANAR:
-                self._e1[s], self._e2[s] = plane_basis(np.array(joint.axis))
-            if joint.type.nq:
-                self._col[s] = width
-                self._columns.append((joint.name, joint.type.nq))
-                width += joint.type.nq
-        self._width = width
-
-    def forward_kinematics(
-        self, values: dict[str, np.ndarray], T_world_root: np.ndarray | None, batch: int, use_compiled: bool = True
-    ) -> np.ndarray:
-        """Same contract as `fkref.fk.forward_kinematics`: ``(B, n_links, 4, 4)``.
-
-        With numba (`fkref.compiled`) and ``use_compiled``, the compiled kernel; else the
-        NumPy formulation below, whose result is a view of a batch-last array
-        ``(n_links, 4, 4, B)``, the layout its arithmetic runs in.
-        """
-        if use_compiled and compiled.AVAILABLE:
-            return self._compiled_fk(values, T_world_root, batch)
-        return self._numpy_fk(values, T_world_root, batch)
-
-    def _compiled_fk(self, values: dict[str, np.ndarray], T_world_root: np.ndarray | None, batch: int) -> np.ndarray:
-        q = np.empty((batch, max(self._width, 1)))
-        start = 0
-        for name, nq in self._columns:
-            q[:, start : start + nq] = values[name]
-            start += nq
-        base = np.eye(4)[None] if T_world_root is None else np.ascontiguousarray(T_world_root, dtype=np.float64)
-        out = np.empty((batch, self.n_links, 4, 4))
-        compiled.kernel(self._kind, self._parent, self._child, self._reverse, self._col, self._origin,
-                        self._rod, self._axis, self._e1, self._e2, q, base, out)
-        return out
-
-    def _numpy_fk(self, values: dict[str, np.ndarray], T_world_root: np.ndarray | None, batch: int) -> np.ndarray:
+    def forward_kinematics(self, values: dict[str, np.ndarray], T_world_root: np.ndarray | None, batch: int) -> np.ndarray:
+        """Same contract as `fkref.fk.forward_kinematics`: ``(B, n_links, 4, 4)``, a view
+        of a batch-last array ``(n_links, 4, 4, B)``, the layout the arithmetic runs in."""
         T = np.empty((self.n_links, 4, 4, batch))
         T[:, 3, :3, :] = 0.0
         T[:, 3, 3, :] = 1.0
