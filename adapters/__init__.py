@@ -1,22 +1,27 @@
-"""Engine adapters: one module per engine, all behind `adapters.base.Engine`.
+"""Engine adapters: one module per engine, all behind `fkref.adapters.base.Engine`.
 
-    from adapters import get_engine
-    engine = get_engine("pinocchio")         # raises EngineUnavailable if not installed
-    model = engine.load(robot, urdf_text)     # raises LoadFailed / Unsupported
-    poses = model.fk(q)                       # {link: (B, 4, 4)}
+    from fkref.adapters import get_engine
+    engine = get_engine("pinocchio")          # the adapter; imports no engine yet
+    model = engine.load(robot, source)         # imports the engine; LoadFailed / Unsupported
+    poses = model.fk(q)                        # {link: (B, 4, 4)}
 
-Each engine module imports its engine at the top, so a missing engine breaks only its
-own module; `get_engine` turns that into `EngineUnavailable`.
+Engines are registered as entry points of the group ``fkref.engines`` (name =
+"module:Class"): fkref's own in its pyproject.toml, a third party's in theirs, so an
+engine is one module plus one line. `ENGINES` maps each registered name to its
+(module, class), read from package metadata without importing anything; tests may add
+entries to it.
 """
 
 from __future__ import annotations
 
 import importlib
+import importlib.metadata
 
 from .base import Adaptation, Engine, EngineError, EngineModel, EngineUnavailable, LoadFailed, Unsupported, one_line
 
 __all__ = [
     "ENGINES",
+    "ENTRY_POINT_GROUP",
     "Adaptation",
     "Engine",
     "EngineError",
@@ -28,33 +33,43 @@ __all__ = [
     "get_engine",
 ]
 
-# Engine name -> (module, class). A fifth engine is a module here and a line below.
-ENGINES: dict[str, tuple[str, str]] = {
-    "pinocchio": ("adapters.pinocchio", "PinocchioEngine"),
-    "mujoco": ("adapters.mujoco", "MujocoEngine"),
-    "pytorch-kinematics": ("adapters.pytorch_kinematics", "PytorchKinematicsEngine"),
-    "yourdfpy": ("adapters.yourdfpy", "YourdfpyEngine"),
-}
+ENTRY_POINT_GROUP = "fkref.engines"
+
+
+def _registered() -> dict[str, tuple[str, str]]:
+    """Engine name -> (module, class) of every ``fkref.engines`` entry point, by name."""
+    found: dict[str, tuple[str, str]] = {}
+    for ep in importlib.metadata.entry_points(group=ENTRY_POINT_GROUP):
+        module, _, attr = ep.value.partition(":")
+        found.setdefault(ep.name, (module.strip(), attr.strip()))
+    return dict(sorted(found.items()))
+
+
+ENGINES: dict[str, tuple[str, str]] = _registered()
 
 
 def get_engine(name: str) -> Engine:
-    """The adapter for engine ``name``; `EngineUnavailable` if it cannot be imported."""
+    """The adapter for engine ``name`` (its engine is imported only by `Engine.load`);
+    `EngineUnavailable` for an unknown name or an adapter that cannot be imported."""
     if name not in ENGINES:
-        raise EngineUnavailable(f"unknown engine {name!r} (known: {', '.join(ENGINES)})")
+        known = ", ".join(ENGINES) or "none: is fkref installed (pip install -e .)?"
+        raise EngineUnavailable(f"unknown engine {name!r} (known: {known})")
     module_name, class_name = ENGINES[name]
     try:
         module = importlib.import_module(module_name)
-    except Exception as exc:  # noqa: BLE001 - ImportError, or an engine failing at import
+        return getattr(module, class_name)()
+    except Exception as exc:  # noqa: BLE001 - ImportError, or an adapter failing at import
         raise EngineUnavailable(f"{name} is not available: {one_line(exc)}") from None
-    return getattr(module, class_name)()
 
 
 def available_engines() -> dict[str, Engine | str]:
-    """Every known engine: its adapter, or why it is unavailable."""
+    """Every registered engine: its adapter when installed, or why it is unavailable."""
     out: dict[str, Engine | str] = {}
     for name in ENGINES:
         try:
-            out[name] = get_engine(name)
+            engine = get_engine(name)
         except EngineUnavailable as exc:
             out[name] = str(exc)
+            continue
+        out[name] = engine.why_unavailable() or engine
     return out

@@ -1,10 +1,17 @@
 """The contract every engine adapter follows.
 
-An `Engine` loads a fkref robot (and its URDF text) into its engine and returns an
-`EngineModel`; the model translates batches of canonical configurations into the
-engine's own coordinates and returns every link's pose ``T_frame_link`` as float64
-``(B, 4, 4)`` arrays keyed by URDF link name, in the same frame fkref uses (the root
-link's, or the world's with a floating base).
+An `Engine` loads a fkref robot (and its model source: bytes, format, name) into its
+engine and returns an `EngineModel`; the model translates batches of canonical
+configurations into the engine's own coordinates and returns every link's pose
+``T_frame_link`` as float64 ``(B, 4, 4)`` arrays keyed by URDF link name, in the same
+frame fkref uses (the root link's, or the world's with a floating base).
+
+An engine's facts live on its `Engine` class, so that adding an engine is its module
+plus one entry point (``[project.entry-points."fkref.engines"]`` in a pyproject):
+the distribution that carries its version, the formats it reads, its tolerance, its
+recorded findings, what its random models leave out, and the notes ``fkref check``
+prints. Adapters import their engine lazily (inside `Engine.load`), so importing an
+adapter, listing engines or reading versions never imports an engine.
 
 Everything an adapter does to get URDF semantics out of its engine is an `Adaptation`,
 listed on the model, so reports can say what was changed. What the engine does
@@ -15,13 +22,20 @@ harness measures it and reports it as a finding.
 from __future__ import annotations
 
 import abc
+import importlib.metadata
+import importlib.util
 from collections.abc import Mapping
 from dataclasses import dataclass, field
+from typing import Any, ClassVar
 
 import numpy as np
 
 import fkref
+from fkref.source import ModelSource
 from fkref.spatial import make_transform, quat_wxyz_to_matrix
+
+from .findings import Finding
+from .tolerances import FLOAT64, Tolerance
 
 __all__ = [
     "Adaptation",
@@ -32,6 +46,8 @@ __all__ = [
     "LoadFailed",
     "Unsupported",
     "one_line",
+    "names",
+    "mimic_chains",
     "compose_floating_base",
     "FLOATING_BASE_COMPOSED",
 ]
@@ -79,6 +95,18 @@ def compose_floating_base(
     return {name: T_world_root @ T for name, T in poses.items()}
 
 
+def names(items: list[str], limit: int = 4) -> str:
+    """A few names for a note: ``"a, b, c, d and 3 more"``."""
+    shown = ", ".join(items[:limit])
+    return shown + (f" and {len(items) - limit} more" if len(items) > limit else "")
+
+
+def mimic_chains(robot: fkref.Robot) -> list[str]:
+    """Mimic joints whose master is itself a mimic joint (several engines fail there)."""
+    joints = {j.name: j for j in robot.joints}
+    return [n for n in sorted(robot.mimics) if joints[n].mimic.joint in robot.mimics]  # type: ignore[union-attr]
+
+
 def one_line(message: object, limit: int = 300) -> str:
     """An engine's (often multi-line) error message condensed to one line."""
     text = " ".join(str(message).split())
@@ -115,14 +143,58 @@ class EngineModel(abc.ABC):
 
 
 class Engine(abc.ABC):
-    """One established FK engine. Subclasses live one per module in ``adapters/``."""
+    """One established FK engine. Subclasses live one per module in ``adapters/``.
 
-    name: str
+    Class attributes (the engine's facts):
+        name: the engine's name in fkref (``--engines``, reports).
+        distribution: the PyPI distribution whose version is the engine's version.
+        module: the Python module the adapter imports (whether the engine is installed).
+        extra: fkref's optional dependency that installs it (``pip install fkref[EXTRA]``).
+        formats: the model formats it loads (`fkref.source.ModelSource.format`).
+        tolerance: how far it may be from the reference and still agree, with why.
+        findings: what it does differently from the specification, each with a model.
+        findings_outside_corpus: the same, found and reproduced outside a corpus run
+            (status "outside_corpus"; a test reproduces each).
+        random_models: `fkref.strategies.urdf_models` options for its random models:
+            what they leave out, each a finding or a feature it lacks.
+        driven: how it is driven, one line for the README's engine table.
+        adapts: its adaptations in short, one line for the same table.
+    """
 
-    @abc.abstractmethod
+    name: ClassVar[str]
+    distribution: ClassVar[str]
+    module: ClassVar[str]
+    extra: ClassVar[str]
+    formats: ClassVar[tuple[str, ...]] = ("urdf",)
+    tolerance: ClassVar[Tolerance] = FLOAT64
+    findings: ClassVar[tuple[Finding, ...]] = ()
+    findings_outside_corpus: ClassVar[tuple[Finding, ...]] = ()
+    random_models: ClassVar[dict[str, Any]] = {}
+    driven: ClassVar[str] = ""
+    adapts: ClassVar[str] = ""
+
     def version(self) -> str:
-        """The installed engine's version."""
+        """The installed engine's version, from package metadata (no import)."""
+        try:
+            return importlib.metadata.version(self.distribution)
+        except importlib.metadata.PackageNotFoundError:
+            raise EngineUnavailable(self.why_unavailable() or f"{self.name}: no version") from None
+
+    def why_unavailable(self) -> str | None:
+        """None when the engine is installed, else why not (without importing it)."""
+        try:
+            found = importlib.util.find_spec(self.module) is not None
+        except (ImportError, ValueError):
+            found = False
+        if not found:
+            return f"{self.name} is not installed (pip install 'fkref[{self.extra}]')"
+        return None
+
+    def notes(self, robot: fkref.Robot) -> list[str]:
+        """What this engine does differently with ``robot``, in plain words (read off
+        the parsed model, no engine runs), for ``fkref check``."""
+        return []
 
     @abc.abstractmethod
-    def load(self, robot: fkref.Robot, urdf: str) -> EngineModel:
-        """Load ``robot`` (whose text is ``urdf``); raise `LoadFailed` or `Unsupported`."""
+    def load(self, robot: fkref.Robot, source: ModelSource) -> EngineModel:
+        """Load ``robot`` (read from ``source``); raise `LoadFailed` or `Unsupported`."""

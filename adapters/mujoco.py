@@ -14,6 +14,7 @@ How it is driven, and why:
   ``NAME_RZ``.
 Not adapted, so reported: a floating joint below the top of the tree is unsupported,
 and so is a floating base under a root link named "world" (MuJoCo's world body).
+The engine is imported by `MujocoEngine.load` only.
 """
 
 from __future__ import annotations
@@ -21,15 +22,18 @@ from __future__ import annotations
 import xml.etree.ElementTree as ET
 from collections.abc import Mapping
 from dataclasses import dataclass, field
+from typing import Any
 
-import mujoco
 import numpy as np
 
 import fkref
 from fkref.model import JointType
+from fkref.robots.registry import FLOATING_BASE_SUFFIX
+from fkref.source import ModelSource
 from fkref.spatial import normalize_quaternion
 
-from .base import Adaptation, Engine, EngineModel, LoadFailed, Unsupported, one_line
+from .base import Adaptation, Engine, EngineModel, LoadFailed, Unsupported, names, one_line
+from .findings import Finding, with_floating_base
 
 __all__ = ["MujocoEngine"]
 
@@ -60,10 +64,29 @@ ADAPTATIONS = [
 ]
 
 
+_MUJOCO = "mujoco 4.0.1"
+FINDINGS = (
+    *with_floating_base(
+        Finding(
+            "mujoco", "edge/floating_inside", "unsupported",
+            "a free joint is only allowed at the top of the tree", _MUJOCO, message="free joint can only be used on top level",
+        )
+    ),
+    Finding(
+        "mujoco", "edge/floating_then_mimic", "unsupported",
+        "a free joint is only allowed at the top of the tree", _MUJOCO, message="free joint can only be used on top level",
+    ),
+    Finding(
+        "mujoco", "ur5_robot" + FLOATING_BASE_SUFFIX, "unsupported",
+        "a root link named 'world' becomes MuJoCo's world body, which cannot float", _MUJOCO, message="world body",
+    ),
+)
+
+
 @dataclass
 class MujocoModel(EngineModel):
-    model: mujoco.MjModel = None
-    data: mujoco.MjData = None
+    model: Any = None  # mujoco.MjModel
+    data: Any = None  # mujoco.MjData
     # (canonical joint name, type, qpos addresses) for every joint the adapter sets.
     slots: list[tuple[str, JointType, list[int]]] = field(default_factory=list)
     body_ids: dict[str, int] = field(default_factory=dict)
@@ -82,6 +105,8 @@ class MujocoModel(EngineModel):
         return qpos
 
     def link_poses(self, values: Mapping[str, np.ndarray], batch_size: int) -> dict[str, np.ndarray]:
+        import mujoco
+
         qpos = self.to_engine(values, batch_size)
         ids = np.array(list(self.body_ids.values()), dtype=int)
         T = np.zeros((batch_size, len(ids), 4, 4))
@@ -97,11 +122,39 @@ class MujocoModel(EngineModel):
 
 class MujocoEngine(Engine):
     name = "mujoco"
+    distribution = "mujoco"
+    module = "mujoco"
+    extra = "mujoco"
+    findings = FINDINGS
+    # Its random models leave out floating joints: free joints only at the top of the
+    # tree (edge/floating_inside).
+    random_models = dict(
+        joint_types=(JointType.REVOLUTE, JointType.FIXED, JointType.PRISMATIC, JointType.CONTINUOUS, JointType.PLANAR),
+    )
+    driven = "URDF importer through `MjSpec`, `mj_kinematics`, `xpos`/`xmat`"
+    adapts = "geometry stripped, inertias replaced, fusestatic disabled, mimic joints driven by the adapter, floating base as a free joint"
 
-    def version(self) -> str:
-        return mujoco.__version__
+    def notes(self, robot: fkref.Robot) -> list[str]:
+        mimics = sorted(robot.mimics)
+        fixed_children = [j.child for j in robot.joints if j.type is JointType.FIXED]
+        floating_inside = [j.name for j in robot.joints if j.type is JointType.FLOATING]
+        planar = [j.name for j in robot.joints if j.type is JointType.PLANAR]
+        notes = []
+        if fixed_children:
+            notes.append(f"would fuse {len(fixed_children)} fixed links into their parents by default (fusestatic); "
+                         "the adapter keeps them")
+        if mimics:
+            notes.append(f"makes {len(mimics)} mimic joint(s) independent degrees of freedom ({names(mimics)})")
+        if floating_inside:
+            notes.append(f"cannot load floating joints below the top of the tree ({names(floating_inside)})")
+        if planar:
+            notes.append(f"turns planar joints into three joints each ({names(planar)})")
+        return notes
 
-    def load(self, robot: fkref.Robot, urdf: str) -> MujocoModel:
+    def load(self, robot: fkref.Robot, source: ModelSource) -> MujocoModel:
+        import mujoco
+
+        urdf = source.text
         if robot.floating_base and robot.root_link == _WORLD:
             raise Unsupported(f"root link {_WORLD!r} becomes MuJoCo's world body, which cannot take a floating base")
         adaptations = list(ADAPTATIONS)

@@ -9,20 +9,20 @@ How it is driven, and why:
 - it has no floating base: the adapter composes the base pose onto its link poses.
 Not adapted, so measured: a missing ``<axis>`` defaults to (0, 0, 1) there, not the
 specification's (1, 0, 0). Unsupported: planar and floating joints.
+The engine (and torch) is imported by `PytorchKinematicsEngine.load` only.
 """
 
 from __future__ import annotations
 
-import importlib.metadata
 from collections.abc import Mapping
 from dataclasses import dataclass, field
+from typing import Any
 
 import numpy as np
-import pytorch_kinematics as pk
-import torch
 
 import fkref
 from fkref.model import JointType
+from fkref.source import ModelSource
 
 from .base import (
     FLOATING_BASE_COMPOSED,
@@ -32,21 +32,68 @@ from .base import (
     LoadFailed,
     Unsupported,
     compose_floating_base,
+    names,
     one_line,
 )
+from .findings import Finding, with_floating_base
+from .tolerances import Tolerance
 
 __all__ = ["PytorchKinematicsEngine"]
 
 _UNSUPPORTED = (JointType.PLANAR, JointType.FLOATING)
 
 
+_PK = "pytorch-kinematics 0.10.0"
+FINDINGS = (
+    Finding("pytorch-kinematics", "edge/floating_then_mimic", "unsupported", "floating joints are not supported", _PK,
+            message="floating"),
+    *with_floating_base(
+        Finding(
+            "pytorch-kinematics", "edge/axes", "disagree",
+            "a missing <axis> defaults to (0, 0, 1), not the specification's (1, 0, 0)",
+            _PK, links=("l4", "l5"),
+        )
+    ),
+    *with_floating_base(
+        Finding("pytorch-kinematics", "edge/floating_inside", "unsupported", "floating joints are not supported", _PK,
+                message="floating")
+    ),
+    *with_floating_base(
+        Finding("pytorch-kinematics", "edge/planar_tilted", "unsupported", "planar joints are not supported", _PK,
+                message="planar")
+    ),
+    Finding(
+        "pytorch-kinematics", "icub", "load_failed",
+        "its parser rejects a <material><texture> without a filename", _PK, message="texture",
+    ),
+    Finding(
+        "pytorch-kinematics", "icub_reduced", "load_failed",
+        "its parser rejects a <material><texture> without a filename", _PK, message="texture",
+    ),
+    Finding(
+        "pytorch-kinematics", "pr2", "load_failed",
+        "its parser fails on a <transmission> it does not know (pr2_mechanism_model)", _PK, message="transmission",
+    ),
+    Finding(
+        "pytorch-kinematics", "romeo_laas_small", "load_failed",
+        "its parser rejects a <material><texture> without filename", _PK, message="texture",
+    ),
+    Finding(
+        "pytorch-kinematics", "quadrotor_base", "load_failed",
+        "a URDF with no joint at all crashes its parser (UnboundLocalError)", _PK, message="UnboundLocalError",
+    ),
+)
+
+
 @dataclass
 class PytorchKinematicsModel(EngineModel):
-    chain: pk.Chain = None
+    chain: Any = None  # pytorch_kinematics.Chain
     joint_order: list[str] = field(default_factory=list)
     frame_names: list[str] = field(default_factory=list)
 
     def link_poses(self, values: Mapping[str, np.ndarray], batch_size: int) -> dict[str, np.ndarray]:
+        import torch
+
         th = np.zeros((batch_size, len(self.joint_order)))
         for i, name in enumerate(self.joint_order):
             th[:, i] = values[name][:, 0]
@@ -58,11 +105,47 @@ class PytorchKinematicsModel(EngineModel):
 
 class PytorchKinematicsEngine(Engine):
     name = "pytorch-kinematics"
+    distribution = "pytorch-kinematics"
+    module = "pytorch_kinematics"
+    extra = "pytorch-kinematics"
+    findings = FINDINGS
+    # Its joint origins are built in float32 at parse time (even after .to(float64)):
+    # measured up to 3e-7 m and 5e-7 rad on example-robot-data; float32 epsilon is 1.2e-7.
+    # A float32 rotation (e.g. sin(pi) = -8.7e-8) moves a point 115 m away by 1e-5 m, so
+    # the position bound also grows with distance: 1e-6 m per m, 8 float32 epsilons.
+    tolerance = Tolerance(
+        1e-5, 1e-5, "joint origins built in float32 (eps 1.2e-7): measured up to 5e-7", position_relative=1e-6
+    )
+    # Its random models leave out planar and floating joints (unsupported) and missing
+    # axes (+z there: edge/axes).
+    random_models = dict(
+        joint_types=(JointType.REVOLUTE, JointType.FIXED, JointType.PRISMATIC, JointType.CONTINUOUS),
+        missing_axes=False,
+    )
+    driven = "`build_chain_from_urdf(...).to(float64)`, batched `forward_kinematics`"
+    adapts = "mimic joints driven by the adapter, floating base composed"
 
-    def version(self) -> str:
-        return importlib.metadata.version("pytorch-kinematics")
+    def notes(self, robot: fkref.Robot) -> list[str]:
+        mimics = sorted(robot.mimics)
+        missing_axis = [j.name for j in robot.joints if j.type.has_axis and j.axis_written is None]
+        lacking = [j.name for j in robot.joints if j.type in _UNSUPPORTED]
+        notes = []
+        if missing_axis:
+            notes.append(f"reads the missing <axis> of {names(missing_axis)} as +z, not the specification's +x")
+        if mimics:
+            notes.append(f"ignores the mimic on {names(mimics)} (the adapter drives them)")
+        if lacking:
+            notes.append(f"does not support planar or floating joints ({names(lacking)})")
+        if not robot.joints:
+            notes.append("crashes on a URDF with no joint at all")
+        notes.append("builds joint origins in float32: expect errors around 1e-7 m")
+        return notes
 
-    def load(self, robot: fkref.Robot, urdf: str) -> PytorchKinematicsModel:
+    def load(self, robot: fkref.Robot, source: ModelSource) -> PytorchKinematicsModel:
+        import pytorch_kinematics as pk
+        import torch
+
+        urdf = source.text
         lacking = sorted({j.type.value for j in robot.joints if j.type in _UNSUPPORTED})
         if lacking:
             raise Unsupported(f"{' and '.join(lacking)} joints are not supported by pytorch-kinematics")

@@ -1,10 +1,10 @@
-"""How far each engine may be from the reference and still agree: one place, with reasons."""
+"""How far an engine may be from the reference and still agree: the `Tolerance` record."""
 
 from __future__ import annotations
 
 from dataclasses import dataclass
 
-__all__ = ["Tolerance", "TOLERANCES", "tolerance_for"]
+__all__ = ["Tolerance", "FLOAT64", "tolerance_for"]
 
 
 @dataclass(frozen=True)
@@ -21,22 +21,13 @@ class Tolerance:
 
 # float64 end to end: measured agreement is ~1e-15 (3e-15 on a 240-joint chain); 1e-9
 # leaves six orders of margin for long chains and large coordinates, yet catches any
-# real convention error (those are millimetres and milliradians or worse).
-_FLOAT64 = Tolerance(1e-9, 1e-9, "float64 throughout: agrees to ~1e-15, 1e-9 leaves margin for long chains")
-
-TOLERANCES: dict[str, Tolerance] = {
-    "pinocchio": _FLOAT64,
-    "mujoco": _FLOAT64,
-    "yourdfpy": _FLOAT64,
-    # Its joint origins are built in float32 at parse time (even after .to(float64)):
-    # measured up to 3e-7 m and 5e-7 rad on example-robot-data; float32 epsilon is 1.2e-7.
-    # A float32 rotation (e.g. sin(pi) = -8.7e-8) moves a point 115 m away by 1e-5 m, so
-    # the position bound also grows with distance: 1e-6 m per m, 8 float32 epsilons.
-    "pytorch-kinematics": Tolerance(
-        1e-5, 1e-5, "joint origins built in float32 (eps 1.2e-7): measured up to 5e-7", position_relative=1e-6
-    ),
-}
+# real convention error (those are millimetres and milliradians or worse). An engine's
+# own tolerance is `Engine.tolerance` in its adapter, with its reason; this is the default.
+FLOAT64 = Tolerance(1e-9, 1e-9, "float64 throughout: agrees to ~1e-15, 1e-9 leaves margin for long chains")
 
 
 def tolerance_for(engine: str) -> Tolerance:
-    return TOLERANCES.get(engine, _FLOAT64)
+    """The tolerance of a registered engine (its adapter's `Engine.tolerance`)."""
+    from . import get_engine
+
+    return get_engine(engine).tolerance

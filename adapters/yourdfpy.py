@@ -15,24 +15,36 @@ How it is driven, and why:
 - it has no floating base: the adapter composes the base pose onto its link poses.
 Not adapted, so measured: it ignores the values of floating and planar joints, scales
 prismatic motion by |axis| (no normalization), and does not follow chains of mimics.
+The engine is imported by `YourdfpyEngine.load` only.
 """
 
 from __future__ import annotations
 
-import importlib.metadata
 import io
 import logging
+import math
 from collections.abc import Mapping
 from dataclasses import dataclass, field
 from typing import Any
 
 import numpy as np
-import yourdfpy
 
 import fkref
 from fkref.model import JointType
+from fkref.source import ModelSource
 
-from .base import FLOATING_BASE_COMPOSED, Adaptation, Engine, EngineModel, LoadFailed, compose_floating_base, one_line
+from .base import (
+    FLOATING_BASE_COMPOSED,
+    Adaptation,
+    Engine,
+    EngineModel,
+    LoadFailed,
+    compose_floating_base,
+    mimic_chains,
+    names,
+    one_line,
+)
+from .findings import Finding, with_floating_base
 
 __all__ = ["YourdfpyEngine"]
 
@@ -40,9 +52,59 @@ __all__ = ["YourdfpyEngine"]
 logging.getLogger("yourdfpy").setLevel(logging.ERROR)
 
 
+_YOURDFPY = "yourdfpy 0.0.60"
+FINDINGS = (
+    *with_floating_base(
+        Finding(
+            "yourdfpy", "edge/axes", "disagree",
+            "prismatic motion scales with |axis|: a non-unit axis is not normalized", _YOURDFPY,
+            links=("l2", "l3", "l4", "l5"),
+        )
+    ),
+    *with_floating_base(
+        Finding(
+            "yourdfpy", "edge/floating_inside", "disagree",
+            "floating joint values are ignored (the child stays at the joint origin)", _YOURDFPY,
+            links=("free_body", "free_arm"),
+        )
+    ),
+    *with_floating_base(
+        Finding(
+            "yourdfpy", "edge/planar_tilted", "disagree",
+            "planar joint values are ignored (the child stays at the joint origin)", _YOURDFPY,
+            links=("slider", "arm"),
+        )
+    ),
+    *with_floating_base(
+        Finding(
+            "yourdfpy", "edge/mimic_chain", "disagree",
+            "a mimic of a mimic is not followed: the joint takes 0 + offset", _YOURDFPY, links=("c",),
+        )
+    ),
+    Finding(
+        "yourdfpy", "edge/floating_then_mimic", "disagree",
+        "floating joint values are ignored; and a mimic reads its master's value at the master's index among the "
+        "actuated joints, not at its coordinate's index, so after a floating or planar joint it reads the wrong one",
+        _YOURDFPY, links=("free", "b"),
+    ),
+)
+
+# Found by this suite's Hypothesis search (a1, FR_hip_joint moved from ~1e-9 to 1e-300):
+# yourdfpy's scene graph is trimesh's EnforcedForest, whose add_edge keeps the old edge
+# when the new matrix is allclose (atol 1e-8) to it. A joint moved by less than ~1e-8
+# rad or m keeps its previous pose, so get_transform depends on the previous pose. The
+# adapter bypasses the scene graph; tests/test_adapters.py reproduces the finding
+# through yourdfpy's public API on a fresh model.
+STALE_UPDATE = Finding(
+    "yourdfpy", "edge/joint_types", "outside_corpus",
+    "update_cfg drops a joint motion within 1e-8 of the previous transform (trimesh add_edge allclose)",
+    _YOURDFPY,
+)
+
+
 @dataclass
 class YourdfpyModel(EngineModel):
-    urdf: yourdfpy.URDF = None
+    urdf: Any = None  # yourdfpy.URDF
     actuated: list[str] = field(default_factory=list)  # yourdfpy's actuated joints, its order
     scalar: set[str] = field(default_factory=set)  # those that take a value (not planar/floating)
     dof_indices: list[Any] = field(default_factory=list)  # each actuated joint's entries of _cfg
@@ -79,14 +141,55 @@ class YourdfpyModel(EngineModel):
 
 class YourdfpyEngine(Engine):
     name = "yourdfpy"
+    distribution = "yourdfpy"
+    module = "yourdfpy"
+    extra = "yourdfpy"
+    findings = FINDINGS
+    findings_outside_corpus = (STALE_UPDATE,)
+    # Its random models leave out floating and planar joints (values ignored), non-unit
+    # axes (not normalized) and mimic chains (not followed): edge/floating_inside,
+    # edge/planar_tilted, edge/axes, edge/mimic_chain.
+    random_models = dict(
+        joint_types=(JointType.REVOLUTE, JointType.FIXED, JointType.PRISMATIC, JointType.CONTINUOUS),
+        non_unit_axes=False, mimic_chains=False,
+    )
+    driven = ("`load_meshes=False`; its own `_forward_kinematics_joint` per joint, as `update_cfg` computes, "
+              "composed once per pose")
+    adapts = "scene graph bypassed, floating base composed"
 
-    def version(self) -> str:
-        return importlib.metadata.version("yourdfpy")
+    def notes(self, robot: fkref.Robot) -> list[str]:
+        mimics = sorted(robot.mimics)
+        long_prismatic = [
+            f"{j.name} (|axis| = {math.sqrt(sum(v * v for v in j.axis_written)):.3g})"
+            for j in robot.joints
+            if j.type is JointType.PRISMATIC and j.axis_written is not None
+            and abs(math.sqrt(sum(v * v for v in j.axis_written)) - 1) > 1e-9
+        ]
+        multi = [j.name for j in robot.joints if j.type in (JointType.PLANAR, JointType.FLOATING)]
+        order = [j.name for j in robot.joints]  # document order, as yourdfpy keeps them
+        first_multi = min((order.index(n) for n in multi), default=None)
+        misread = [n for n in mimics if first_multi is not None and order.index(robot.mimics[n].master) > first_multi]
+        chains = mimic_chains(robot)
+        notes = []
+        if long_prismatic:
+            notes.append(f"moves prismatic joints by q * |axis|, not q: {names(long_prismatic)}")
+        if multi:
+            notes.append(f"ignores the values of planar and floating joints ({names(multi)})")
+        if chains:
+            notes.append(f"does not follow mimics of mimics ({names(chains)}): they take 0 + offset")
+        if misread:
+            notes.append(f"reads the masters of {names(misread)} from the wrong configuration entry "
+                         "(a floating or planar joint comes before them)")
+        notes.append("through get_transform, drops a joint motion under 1e-8 from the previous pose (its scene "
+                     "graph); the adapter bypasses the scene graph")
+        return notes
 
-    def load(self, robot: fkref.Robot, urdf: str) -> YourdfpyModel:
+    def load(self, robot: fkref.Robot, source: ModelSource) -> YourdfpyModel:
+        import yourdfpy
+
         try:
             model = yourdfpy.URDF.load(
-                io.BytesIO(urdf.encode("utf-8")),
+                io.BytesIO(source.text.encode("utf-8")),
                 load_meshes=False,
                 build_scene_graph=True,
                 build_collision_scene_graph=False,

@@ -30,14 +30,14 @@ import subprocess
 import sys
 import tempfile
 import time
+from collections.abc import Callable
 from pathlib import Path
-from typing import Any, Callable
+from typing import Any
 
 import numpy as np
 
-import adapters
 import fkref
-import robots
+from fkref import adapters, robots
 
 ROBOTS = ("panda", "talos_reduced", "tiago_dual", "edge/deep_chain")
 BATCHES = (1, 100, 10_000)
@@ -70,10 +70,11 @@ def bench_robot(name: str, batches: tuple[int, ...], min_time: float) -> list[di
     model_entry = robots.get(name)
     robot = model_entry.load()
     urdf = model_entry.urdf
-    pin_model = adapters.get_engine("pinocchio").load(robot, urdf)
-    mj_model = adapters.get_engine("mujoco").load(robot, urdf)
-    pk_model = adapters.get_engine("pytorch-kinematics").load(robot, urdf)
-    yd_model = adapters.get_engine("yourdfpy").load(robot, urdf)
+    source = model_entry.model_source
+    pin_model = adapters.get_engine("pinocchio").load(robot, source)
+    mj_model = adapters.get_engine("mujoco").load(robot, source)
+    pk_model = adapters.get_engine("pytorch-kinematics").load(robot, source)
+    yd_model = adapters.get_engine("yourdfpy").load(robot, source)
     chain32 = __import__("pytorch_kinematics").build_chain_from_urdf(urdf.encode()).to(dtype=torch.float32)
     naive = yourdfpy.URDF.load(io.BytesIO(urdf.encode()), load_meshes=False, build_collision_scene_graph=False)
     # The naive yourdfpy way, once per robot, on distinct poses (the same pose repeated

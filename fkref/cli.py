@@ -22,8 +22,7 @@ from typing import TYPE_CHECKING, Any, NoReturn
 from .errors import FkrefError, LintError, format_choices
 
 if TYPE_CHECKING:
-    from adapters.tolerances import Tolerance
-
+    from .adapters.tolerances import Tolerance
     from .harness.isolation import CaseSpec, RunOutcome
     from .harness.runner import CaseResult
     from .robot import Robot
@@ -72,7 +71,7 @@ def _float_above(lo: float, what: str) -> Any:
 
 
 def _engine_list(text: str) -> list[str]:
-    import adapters
+    import fkref.adapters as adapters
 
     names = list(dict.fromkeys(n.strip() for n in text.split(",") if n.strip()))
     if not names:
@@ -115,26 +114,29 @@ def _add_run_options(p: argparse.ArgumentParser) -> None:
 
 
 def _select_engines(args: argparse.Namespace) -> dict[str, dict[str, str]]:
-    """The engines to run, each with its version; an explicitly named engine that is
-    not installed is a usage error, and the default is every installed engine."""
-    import adapters
+    """The engines to run, each with its version (package metadata: no engine is
+    imported here); an explicitly named engine that is not installed is a usage error,
+    and the default is every installed engine."""
+    import fkref.adapters as adapters
 
     info: dict[str, dict[str, str]] = {}
     for name in args.engines or list(adapters.ENGINES):
         try:
-            info[name] = {"version": adapters.get_engine(name).version()}
+            engine = adapters.get_engine(name)
+            why = engine.why_unavailable()
+            info[name] = {"unavailable": why} if why else {"version": engine.version()}
         except adapters.EngineUnavailable as exc:
-            if args.engines:
-                raise UsageError(f"fkref: --engines: {exc}") from None
             info[name] = {"unavailable": str(exc)}
+        if args.engines and "unavailable" in info[name]:
+            raise UsageError(f"fkref: --engines: {info[name]['unavailable']}")
     args.engines = [n for n, v in info.items() if "version" in v]
     if not args.engines:
-        raise UsageError("fkref: no engine is installed (pip install fkref[engines])")
+        raise UsageError("fkref: no engine is installed (pip install 'fkref[engines]')")
     return info
 
 
 def _tolerances(args: argparse.Namespace) -> dict[str, Tolerance]:
-    from adapters.tolerances import Tolerance, tolerance_for
+    from .adapters.tolerances import Tolerance, tolerance_for
 
     tols = {e: tolerance_for(e) for e in args.engines}
     for engine, pos, rot in args.tolerance:
@@ -280,7 +282,7 @@ def _exit_code(report: dict[str, Any], strict: bool, extra_failure: bool = False
 
 # -- commands --------------------------------------------------------------------------
 def cmd_engines(args: argparse.Namespace) -> int:
-    import adapters
+    import fkref.adapters as adapters
 
     for name, engine in adapters.available_engines().items():
         print(f"{name:<20} {engine if isinstance(engine, str) else engine.version()}")
@@ -369,10 +371,9 @@ def _print_check(report: dict[str, Any], robot: Robot, source: ModelSource, args
             print(f"  [{w.code}] {w.message}")
     print()
     print("What each engine does differently with this file:")
-    for engine, notes in engine_notes(robot).items():
-        if engine in args.engines:
-            for note in notes:
-                print(f"  {engine}: {note}")
+    for engine, notes in engine_notes(robot, args.engines).items():
+        for note in notes:
+            print(f"  {engine}: {note}")
     print()
     results = report["results"]
     if not report["complete"]:
@@ -422,15 +423,14 @@ def cmd_check(args: argparse.Namespace) -> int:
 
 
 def cmd_corpus(args: argparse.Namespace) -> int:
-    import robots
-    from adapters.findings import finding_for
+    import fkref.robots as robots
 
+    from .adapters.findings import finding_for
     from .harness import baseline as _baseline
     from .harness.isolation import CaseSpec
     from .harness.report import ReportError, load_report
-    from .harness.runner import FLOATING_BASE_SUFFIX, CaseResult, apply_finding, invalid_result
+    from .harness.runner import CaseResult, apply_finding, invalid_result
     from .harness.verdict import Status, is_failure
-    from .source import read_source
 
     old = None
     if args.baseline is not None:
@@ -459,10 +459,9 @@ def cmd_corpus(args: argparse.Namespace) -> int:
             resolved = CaseResult(m.name, "fkref", Status.AGREE, engine_version=m.source.rsplit(" ", 1)[-1])
             apply_finding(resolved, known)
             fkref_results.append(resolved)
-        source = read_source(m.path)
-        variants = [False, True] if (m.name in robots.FLOATING_BASE_VARIANTS and not args.no_floating_base) else [False]
-        for fb in variants:
-            name = m.name + (FLOATING_BASE_SUFFIX if fb else "")
+        source = m.model_source
+        for fb in (False, True) if (m.floating_base_variant and not args.no_floating_base) else (False,):
+            name = robots.Case(m, "", fb).name
             robot = source.load()
             robot = robot.with_floating_base() if fb else robot
             if robot.warnings and not fb:

@@ -56,14 +56,15 @@ _LINE_BREAK = re.compile(r"\r\n|\r|\n")
 
 def printable_name(name: str | bytes | os.PathLike) -> str:
     """A file name for messages: bytes that are not UTF-8 (surrogate escapes) as ``\\xNN``."""
-    if isinstance(name, os.PathLike):
-        name = os.fspath(name)
-    if isinstance(name, str):
+    raw = os.fspath(name) if isinstance(name, os.PathLike) else name
+    if isinstance(raw, str):
         try:
-            name = os.fsencode(name)
+            data = os.fsencode(raw)
         except UnicodeError:  # lone surrogates that are no escaped bytes
-            return name.encode("utf-8", errors="backslashreplace").decode("ascii")
-    return name.decode("utf-8", errors="backslashreplace")
+            return raw.encode("utf-8", errors="backslashreplace").decode("ascii")
+    else:
+        data = raw
+    return data.decode("utf-8", errors="backslashreplace")
 
 
 def _family(encoding: str) -> str:
@@ -231,7 +232,7 @@ class ModelSource:
         """The decoded text, without what precedes the XML declaration nor the declaration."""
         return decode_xml(self.data, self.name).text
 
-    def load(self) -> "Robot":
+    def load(self) -> Robot:
         from .urdf import parse_urdf  # the parser builds on this module
 
         if self.format != "urdf":  # the only format fkref parses so far

@@ -1,5 +1,16 @@
-"""fkref's robot corpus: a registry of models (see `robots.registry`)."""
+"""fkref's robot corpus: a registry of models (see `fkref.robots.registry`)."""
 
-from .registry import EDGE_CASES_DIR, FLOATING_BASE_VARIANTS, RobotModel, get, registry, select
+from .registry import (
+    EDGE_CASES_DIR,
+    FLOATING_BASE_SUFFIX,
+    FLOATING_BASE_VARIANTS,
+    Case,
+    RobotModel,
+    cases,
+    get,
+    registry,
+    select,
+)
 
-__all__ = ["EDGE_CASES_DIR", "FLOATING_BASE_VARIANTS", "RobotModel", "get", "registry", "select"]
+__all__ = ["EDGE_CASES_DIR", "FLOATING_BASE_SUFFIX", "FLOATING_BASE_VARIANTS", "Case", "RobotModel", "cases", "get",
+           "registry", "select"]

@@ -1,4 +1,4 @@
-"""Writes the edge-case models too big to write by hand: ``python -m robots.generate``.
+"""Writes the edge-case models too big to write by hand: ``python -m fkref.robots.generate``.
 
 ``--check`` exits 1 if a committed file differs from what this script writes (a test
 runs it, so the files cannot drift from their generator).
@@ -79,7 +79,7 @@ def main(argv: list[str] | None = None) -> int:
         else:
             path.write_text(text)
     if stale:
-        print(f"stale generated models: {', '.join(stale)}; run python -m robots.generate", file=sys.stderr)
+        print(f"stale generated models: {', '.join(stale)}; run python -m fkref.robots.generate", file=sys.stderr)
         return 1
     return 0
 

@@ -19,9 +19,10 @@ from pathlib import Path
 
 import fkref
 from fkref.errors import UnknownNameError, format_choices
-from fkref.source import read_source
+from fkref.source import ModelSource, read_source
 
-__all__ = ["RobotModel", "registry", "get", "select", "EDGE_CASES_DIR", "FLOATING_BASE_VARIANTS"]
+__all__ = ["RobotModel", "Case", "registry", "get", "select", "cases", "EDGE_CASES_DIR", "FLOATING_BASE_VARIANTS",
+           "FLOATING_BASE_SUFFIX"]
 
 EDGE_CASES_DIR = Path(__file__).parent / "models"
 # Robots also checked with a floating base (the root on a free joint): legged robots and
@@ -30,6 +31,7 @@ FLOATING_BASE_VARIANTS = (
     "a1", "anymal-anymal_b_simple", "solo12", "talos_reduced", "panda", "ur5_robot",
     "edge/axes", "edge/floating_inside", "edge/joint_types", "edge/mimic_chain", "edge/planar_tilted",
 )
+FLOATING_BASE_SUFFIX = "+floating_base"  # a case name's suffix when the robot floats
 _ERD = "example-robot-data"
 # Links and joints beyond which a model counts as deep or wide, for the features list.
 _DEEP_LINKS = 100
@@ -62,6 +64,16 @@ class RobotModel:
     joint_types: tuple[str, ...]
     features: tuple[str, ...]
     invalid: str | None = None
+
+    @property
+    def floating_base_variant(self) -> bool:
+        """Whether the corpus also checks this robot with a floating base."""
+        return self.name in FLOATING_BASE_VARIANTS and self.invalid is None
+
+    @property
+    def model_source(self) -> ModelSource:
+        """The model's bytes, read once, with its format and a portable name."""
+        return read_source(self.path)
 
     @property
     def urdf(self) -> str:
@@ -162,6 +174,36 @@ def get(name: str) -> RobotModel:
         if model.name == name:
             return model
     raise UnknownNameError(f"no robot {name!r} in the registry ({format_choices(name, [m.name for m in registry()])})")
+
+
+@dataclass(frozen=True)
+class Case:
+    """One robot x engine x floating-base variant: what the corpus runs and the test
+    suite parametrizes over (one test id each)."""
+
+    model: RobotModel
+    engine: str
+    floating_base: bool = False
+
+    @property
+    def name(self) -> str:
+        """The case's robot name in reports: the registry name, plus the floating-base suffix."""
+        return self.model.name + (FLOATING_BASE_SUFFIX if self.floating_base else "")
+
+    @property
+    def id(self) -> str:
+        return f"{self.name}-{self.engine}"
+
+
+def cases(engines: list[str] | tuple[str, ...], pattern: str | None = None, floating_base: bool = True) -> list[Case]:
+    """Every case of the valid registered robots (those whose name contains ``pattern``)
+    x ``engines``, with the floating-base variants unless ``floating_base`` is False."""
+    return [
+        Case(m, engine, fb)
+        for m in select(pattern, valid_only=True)
+        for fb in ((False, True) if m.floating_base_variant and floating_base else (False,))
+        for engine in engines
+    ]
 
 
 def select(pattern: str | None = None, *, valid_only: bool = False) -> tuple[RobotModel, ...]:

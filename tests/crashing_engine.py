@@ -11,43 +11,43 @@ import time
 
 import numpy as np
 
-from adapters.base import Engine, EngineModel, LoadFailed, Unsupported
+from fkref.adapters.base import Engine, EngineModel, LoadFailed, Unsupported
 
 
-class SelfKillingEngine(Engine):
+class _TestEngine(Engine):
+    module = __name__  # "installed" whenever the tests are
+    distribution = "fkref"
+    extra = "test"
+
+    def version(self) -> str:
+        return "0"
+
+
+class SelfKillingEngine(_TestEngine):
     """Its worker kills itself with SIGKILL while loading, as a segfaulting engine would die."""
 
     name = "self-killing"
 
-    def version(self) -> str:
-        return "0"
-
-    def load(self, robot, urdf):
+    def load(self, robot, source):
         os.kill(os.getpid(), signal.SIGKILL)
 
 
-class HangingEngine(Engine):
+class HangingEngine(_TestEngine):
     """Never returns from load, as a deadlocked engine would."""
 
     name = "hanging"
 
-    def version(self) -> str:
-        return "0"
-
-    def load(self, robot, urdf):
+    def load(self, robot, source):
         time.sleep(3600)
 
 
-class SpinningEngine(Engine):
+class SpinningEngine(_TestEngine):
     """Computes forever at 100% CPU (writing its pid to $FKREF_TEST_PIDFILE first), as a
     runaway engine would: its worker must still die with the parent."""
 
     name = "spinning"
 
-    def version(self) -> str:
-        return "0"
-
-    def load(self, robot, urdf):
+    def load(self, robot, source):
         pidfile = os.environ.get("FKREF_TEST_PIDFILE")
         if pidfile:
             with open(pidfile, "w") as f:
@@ -68,53 +68,41 @@ class _IdentityModel(EngineModel):
         return {link: T.copy() for link in self.robot.link_names}
 
 
-class NanEngine(Engine):
+class NanEngine(_TestEngine):
     """Returns NaN for every pose: NaN must never agree."""
 
     name = "nan"
 
-    def version(self) -> str:
-        return "0"
-
-    def load(self, robot, urdf):
+    def load(self, robot, source):
         model = _IdentityModel(robot)
         model.fill = float("nan")
         return model
 
 
-class RefusingEngine(Engine):
+class RefusingEngine(_TestEngine):
     """Fails to load every model, as an engine whose parser rejects a file does."""
 
     name = "refusing"
 
-    def version(self) -> str:
-        return "0"
-
-    def load(self, robot, urdf):
+    def load(self, robot, source):
         raise LoadFailed("refusing engine: cannot load anything")
 
 
-class UnsupportingEngine(Engine):
+class UnsupportingEngine(_TestEngine):
     """Supports no model, as an engine lacking a joint type does."""
 
     name = "unsupporting"
 
-    def version(self) -> str:
-        return "0"
-
-    def load(self, robot, urdf):
+    def load(self, robot, source):
         raise Unsupported("unsupporting engine: no joint type is supported")
 
 
-class PartialEngine(Engine):
+class PartialEngine(_TestEngine):
     """Agrees exactly, but leaves one link out: a verdict needs every link compared."""
 
     name = "partial"
 
-    def version(self) -> str:
-        return "0"
-
-    def load(self, robot, urdf):
+    def load(self, robot, source):
         return _ReferenceModel(robot, drop=robot.link_names[-1])
 
 

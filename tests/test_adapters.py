@@ -9,11 +9,9 @@ import xml.etree.ElementTree as ET
 import numpy as np
 import pytest
 
-import adapters
 import fkref
-import robots
-from adapters.findings import YOURDFPY_STALE_UPDATE
-from adapters.tolerances import tolerance_for
+from fkref import adapters, robots
+from fkref.source import ModelSource
 
 
 @pytest.mark.parametrize("name", list(adapters.ENGINES))
@@ -28,12 +26,13 @@ def test_engine_reports_name_and_version(name):
 
 
 def test_unknown_engine_lists_the_known_ones():
-    with pytest.raises(adapters.EngineUnavailable, match="unknown engine 'bullet' \\(known: pinocchio, mujoco"):
+    with pytest.raises(adapters.EngineUnavailable) as info:
         adapters.get_engine("bullet")
+    assert str(info.value) == f"unknown engine 'bullet' (known: {', '.join(adapters.ENGINES)})"
 
 
 def test_engine_that_cannot_be_imported_is_unavailable(monkeypatch):
-    monkeypatch.setitem(adapters.ENGINES, "ghost", ("adapters.no_such_engine_module", "GhostEngine"))
+    monkeypatch.setitem(adapters.ENGINES, "ghost", ("fkref.adapters.no_such_engine_module", "GhostEngine"))
     with pytest.raises(adapters.EngineUnavailable) as info:
         adapters.get_engine("ghost")
     assert "ghost is not available" in str(info.value) and "\n" not in str(info.value)
@@ -49,12 +48,12 @@ def test_one_line_condenses_engine_messages():
 def test_load_failure_is_one_line_with_the_engine_message():
     model = robots.get("quadrotor_base")  # no joint at all
     with pytest.raises(adapters.LoadFailed) as info:
-        adapters.get_engine("pytorch-kinematics").load(model.load(), model.urdf)
+        adapters.get_engine("pytorch-kinematics").load(model.load(), model.model_source)
     assert "UnboundLocalError" in str(info.value) and "\n" not in str(info.value)
 
 
 def test_mujoco_input_is_stripped_and_unfused():
-    prepare_urdf = pytest.importorskip("adapters.mujoco").prepare_urdf  # skipped without MuJoCo
+    prepare_urdf = pytest.importorskip("fkref.adapters.mujoco").prepare_urdf  # skipped without MuJoCo
     root = ET.fromstring(prepare_urdf(robots.get("panda").urdf))
     assert not root.findall("link/visual") and not root.findall("link/collision")
     assert all(len(link.findall("inertial")) == 1 for link in root.findall("link"))
@@ -63,7 +62,7 @@ def test_mujoco_input_is_stripped_and_unfused():
 
 def test_mujoco_adaptations_are_named():
     model = robots.get("panda")
-    names = [a.name for a in adapters.get_engine("mujoco").load(model.load(), model.urdf).adaptations]
+    names = [a.name for a in adapters.get_engine("mujoco").load(model.load(), model.model_source).adaptations]
     assert names == ["geometry_stripped", "inertias_replaced", "fusestatic_disabled", "mimic_driven_by_adapter"]
 
 
@@ -74,14 +73,14 @@ def test_pinocchio_mimic_fallback_when_the_mimic_sorts_before_its_master():
     # then drives the mimic joints itself, and says so.
     text = robots.get("edge/mimic_continuous").urdf.replace("wheel_mimic_joint", "a_mimic_joint")
     robot = fkref.parse_urdf(text)
-    model = adapters.get_engine("pinocchio").load(robot, text)
+    model = adapters.get_engine("pinocchio").load(robot, ModelSource(text.encode(), "<string>"))
     [adaptation] = model.adaptations
     assert adaptation.name == "mimic_driven_by_adapter"
     assert "not in the kinematic tree" in adaptation.description
     q = {"wheel_joint": np.array([0.3, 2.0])}  # within +-pi, where the wrap finding is silent
     ref = robot.fk(q)
     got = model.fk(q)
-    tol = tolerance_for("pinocchio")
+    tol = adapters.get_engine("pinocchio").tolerance
     for link in robot.link_names:
         assert fkref.position_error(got[link], ref[link]).max() <= tol.position
         assert fkref.rotation_error(got[link], ref[link]).max() <= tol.rotation
@@ -93,7 +92,7 @@ def test_yourdfpy_drops_small_updates_finding():
     # matrices within 1e-8 as unchanged). When this fails, yourdfpy or trimesh fixed it:
     # remove the finding.
     yourdfpy = pytest.importorskip("yourdfpy")
-    finding = YOURDFPY_STALE_UPDATE
+    finding = pytest.importorskip("fkref.adapters.yourdfpy").STALE_UPDATE
     model = robots.get(finding.robot)
     urdf = yourdfpy.URDF.load(io.BytesIO(model.urdf.encode()), load_meshes=False, build_collision_scene_graph=False)
     angle = 5e-9
@@ -104,7 +103,7 @@ def test_yourdfpy_drops_small_updates_finding():
     assert abs(error - angle) < 1e-15, f"{finding.summary}: error {error}, the finding has changed"
 
     # The adapter computes the joint transforms without the scene graph: it agrees.
-    engine_model = adapters.get_engine("yourdfpy").load(model.load(), model.urdf)
+    engine_model = adapters.get_engine("yourdfpy").load(model.load(), model.model_source)
     engine_model.fk({"rev_joint": 0.0})
     got = engine_model.fk({"rev_joint": angle})["rev"]
     assert fkref.rotation_error(got, expected).max() < 1e-15

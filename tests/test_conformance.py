@@ -1,62 +1,40 @@
 """Cross-engine conformance: every registered robot x every engine, one test id each.
 
-Each test loads the robot into the engine and compares every link with the reference:
-first on a fixed batch (edge-case poses and uniform random ones), then over poses drawn
-by Hypothesis, which shrinks a failure to a minimal configuration. A known engine
-discrepancy (adapters/findings.py) is asserted strictly: it must still be there, on
-exactly its links, and every other link must agree. Tolerances: adapters/tolerances.py.
+The cases are the corpus's own (`fkref.robots.cases`: robot x engine x floating-base
+variant). Each loads the robot into the engine and compares every link with the
+reference, on a fixed batch (edge-case poses and uniform random ones) and over poses
+drawn by Hypothesis, which shrinks a failure to a minimal configuration. A known
+engine discrepancy (the adapter's `Engine.findings`) is matched exactly by the one
+matcher the corpus and ``check`` use (`match_finding`): it must still be there, on
+exactly its links, and every other link must agree. Tolerances: `Engine.tolerance`.
+No engine is named here: a new engine's cases appear with its registration.
 """
 
 from __future__ import annotations
 
-from dataclasses import dataclass
 from functools import cache
 
 import pytest
 from hypothesis import given
 from hypothesis import strategies as st
 
-import adapters
-import robots
-from adapters.compare import compare_poses, describe, disagreeing_links
-from adapters.findings import FINDINGS, FLOATING_BASE, Finding, finding_for, match_finding
-from adapters.tolerances import tolerance_for
+from fkref import adapters, robots
+from fkref.adapters.compare import compare_poses, describe, disagreeing_links
+from fkref.adapters.findings import CORPUS_FINDINGS, Finding, all_findings, finding_for, match_finding
 from fkref.harness.runner import poses_for
-from fkref.model import JointType
+from fkref.robots import Case
+from fkref.source import ModelSource
 from fkref.strategies import as_batch, configurations, urdf_models
 
 RANDOM_POSES = 64  # the fixed batch, on top of the edge-case poses
-
-
-@dataclass(frozen=True)
-class Case:
-    robot: str
-    engine: str
-    floating_base: bool = False
-
-    @property
-    def name(self) -> str:
-        return self.robot + (FLOATING_BASE if self.floating_base else "")
-
-    @property
-    def id(self) -> str:
-        return f"{self.name}-{self.engine}"
-
-
-CASES = [
-    Case(m.name, engine, fb)
-    for m in robots.registry()
-    if m.invalid is None
-    for fb in ((False, True) if m.name in robots.FLOATING_BASE_VARIANTS else (False,))
-    for engine in adapters.ENGINES
-]
+ENGINES = list(adapters.ENGINES)
+CASES = robots.cases(ENGINES)
 
 
 @cache
-def reference(case_name: str):
-    robot_name, _, _ = case_name.partition(FLOATING_BASE)
-    robot = robots.get(robot_name).load()
-    return robot.with_floating_base() if case_name.endswith(FLOATING_BASE) else robot
+def reference(case: Case):
+    robot = case.model.load()
+    return robot.with_floating_base() if case.floating_base else robot
 
 
 @cache
@@ -66,36 +44,18 @@ def engine_model(case: Case):
         engine = adapters.get_engine(case.engine)
     except adapters.EngineUnavailable as exc:
         return ("unavailable", str(exc))
+    if engine.why_unavailable():
+        return ("unavailable", engine.why_unavailable())
     try:
-        return engine.load(reference(case.name), robots.get(case.robot).urdf)
+        return engine.load(reference(case), case.model.model_source)
     except adapters.Unsupported as exc:
         return ("unsupported", str(exc))
     except adapters.LoadFailed as exc:
         return ("load_failed", str(exc))
 
 
-def check_poses(case: Case, model, q, batch: int, finding: Finding | None) -> set[str]:
-    """Assert every link outside the finding agrees; return the links that disagree."""
-    robot = reference(case.name)
-    tol = tolerance_for(case.engine)
-    ref = robot.fk(q, batch_size=batch)
-    got = model.fk(q, batch_size=batch)
-    errors = compare_poses(ref, got)
-    expected = set(finding.links) if finding else set()
-    for link in sorted(disagreeing_links(errors, tol) - expected):
-        pytest.fail(f"{case.engine} disagrees with the reference on {case.name}: "
-                    + describe(link, errors[link], ref[link], got[link], tol))
-    return disagreeing_links(errors, tol)
-
-
-def test_every_finding_has_a_case():
-    names = {(c.name, c.engine) for c in CASES}
-    orphans = [(f.robot, f.engine) for f in FINDINGS if f.engine != "fkref" and (f.robot, f.engine) not in names]
-    assert not orphans, f"findings for cases that do not exist: {orphans}"
-
-
 def assert_explained(case: Case, finding: Finding | None, status: str, links=(), message: str = "") -> None:
-    """The one matcher (adapters.findings.match_finding) the corpus and check use too."""
+    """The one matcher (`match_finding`) the corpus and ``check`` use too."""
     if finding is None:
         assert status == "agree", f"{case.engine} on {case.name}: unexpected {status}: {message} {sorted(links)}"
         return
@@ -104,82 +64,95 @@ def assert_explained(case: Case, finding: Finding | None, status: str, links=(),
     assert match == "explained", f"{case.engine} on {case.name}: {match}: {detail} ({finding.summary})"
 
 
-@pytest.mark.parametrize("case", CASES, ids=lambda c: c.id)
-def test_engine_matches_reference(case: Case):
+def loaded(case: Case):
+    """The engine model, or the test ends: skipped when not installed, else the load
+    status checked against the finding."""
     model = engine_model(case)
-    finding = finding_for(case.engine, case.name)
     if isinstance(model, tuple):
         status, message = model
         if status == "unavailable":
             pytest.skip(message)
-        assert_explained(case, finding, status, message=message)
-        return
-    assert finding is None or finding.status == "disagree", f"{case.engine} on {case.name} now loads: {finding}"
+        assert_explained(case, finding_for(case.engine, case.name), status, message=message)
+        return None
     assert not model.missing_links, f"{case.engine} on {case.name} lacks links: {model.missing_links}"
-    robot = reference(case.name)
-
-    q, batch = poses_for(robot, RANDOM_POSES, seed=0)  # the runner's batch: edge cases, then random
-    disagreeing = check_poses(case, model, q, batch, finding)
-    assert_explained(case, finding, "disagree" if disagreeing else "agree", disagreeing)
-
-    @given(st.lists(configurations(robot), min_size=1, max_size=4))
-    def search(configs):
-        check_poses(case, model, as_batch(configs), len(configs), finding)
-
-    search()
+    return model
 
 
-# What each engine's random models leave out, and why: each is a known finding above
-# (or a feature the engine lacks), which the registry's edge cases assert strictly.
-_BASIC = (JointType.REVOLUTE, JointType.FIXED, JointType.PRISMATIC, JointType.CONTINUOUS)
-RANDOM_MODELS = {
-    # JointModelPlanar ignores the axis (edge/planar_tilted); a mimic of a continuous
-    # joint wraps the master's angle (edge/mimic_continuous).
-    "pinocchio": dict(joint_types=_BASIC + (JointType.FLOATING,), mimic_of_continuous=False),
-    # free joints only at the top of the tree (edge/floating_inside).
-    "mujoco": dict(joint_types=_BASIC + (JointType.PLANAR,)),
-    # no planar or floating joints; a missing axis is +z there (edge/axes).
-    "pytorch-kinematics": dict(joint_types=_BASIC, missing_axes=False),
-    # floating and planar values ignored, prismatic axes not normalized, mimic chains
-    # not followed (edge/floating_inside, edge/planar_tilted, edge/axes, edge/mimic_chain).
-    "yourdfpy": dict(joint_types=_BASIC, non_unit_axes=False, mimic_chains=False),
-}
+def disagreeing(case: Case, model, q, batch: int, finding: Finding | None) -> set[str]:
+    """Fail on any link outside the finding; return the links that disagree."""
+    robot = reference(case)
+    tol = adapters.get_engine(case.engine).tolerance
+    ref = robot.fk(q, batch_size=batch)
+    got = model.fk(q, batch_size=batch)
+    assert set(got) == set(robot.link_names), f"{case.engine} on {case.name}: links {set(robot.link_names) - set(got)}"
+    errors = compare_poses(ref, got)
+    found = disagreeing_links(errors, tol)
+    expected = set(finding.links) if finding else set()
+    for link in sorted(found - expected):
+        pytest.fail(f"{case.engine} disagrees with the reference on {case.name}: "
+                    + describe(link, errors[link], ref[link], got[link], tol))
+    return found
 
 
-def test_random_models_cover_every_engine():
-    assert set(RANDOM_MODELS) == set(adapters.ENGINES)
+def test_every_finding_has_a_case():
+    names = {(c.name, c.engine) for c in CASES}
+    orphans = [(f.robot, f.engine) for f in all_findings() if f.engine != "fkref" and (f.robot, f.engine) not in names]
+    assert not orphans, f"findings for cases that do not exist: {orphans}"
+    invalid = {m.name for m in robots.registry() if m.invalid}
+    assert {f.robot for f in CORPUS_FINDINGS} == invalid
 
 
-@pytest.mark.parametrize("engine_name", list(adapters.ENGINES))
-def test_random_models_match_reference(engine_name):
+@pytest.mark.parametrize("case", CASES, ids=lambda c: c.id)
+def test_engine_matches_reference(case: Case):
+    """The runner's batch (edge cases, then random): exactly the finding, if any."""
+    model = loaded(case)
+    if model is None:
+        return
+    finding = finding_for(case.engine, case.name)
+    assert finding is None or finding.status == "disagree", f"{case.engine} on {case.name} now loads: {finding}"
+    q, batch = poses_for(reference(case), RANDOM_POSES, seed=0)
+    found = disagreeing(case, model, q, batch, finding)
+    assert_explained(case, finding, "disagree" if found else "agree", found)
+
+
+@pytest.mark.parametrize("case", CASES, ids=lambda c: c.id)
+@given(data=st.data())
+def test_engine_matches_reference_on_drawn_poses(case: Case, data):
+    """Poses drawn by Hypothesis (shrunk on failure): no link outside the finding."""
+    model = loaded(case)
+    if model is None:
+        return
+    configs = data.draw(st.lists(configurations(reference(case)), min_size=1, max_size=4))
+    disagreeing(case, model, as_batch(configs), len(configs), finding_for(case.engine, case.name))
+
+
+@pytest.mark.parametrize("engine_name", ENGINES)
+@given(data=st.data())
+def test_random_models_match_reference(engine_name, data):
+    """Random models, minus what the engine's `random_models` leaves out (each a
+    finding, or a feature it lacks, asserted on the registry's edge cases)."""
+    engine = adapters.get_engine(engine_name)
+    if engine.why_unavailable():
+        pytest.skip(engine.why_unavailable())
+    tol = engine.tolerance
+    generated = data.draw(urdf_models(max_links=6, **engine.random_models))
+    robot = generated.robot
     try:
-        engine = adapters.get_engine(engine_name)
-    except adapters.EngineUnavailable as exc:
-        pytest.skip(str(exc))
-    tol = tolerance_for(engine_name)
-
-    @given(data=st.data())
-    def search(data):
-        generated = data.draw(urdf_models(max_links=6, **RANDOM_MODELS[engine_name]))
-        robot = generated.robot
-        try:
-            model = engine.load(robot, generated.urdf)
-        except (adapters.LoadFailed, adapters.Unsupported) as exc:
-            known = finding_for(engine_name, "quadrotor_base")
-            if not robot.joints and known is not None and known.message in str(exc):
-                return  # a model with no joint at all: the quadrotor_base finding
-            raise AssertionError(f"{engine_name} failed to load a generated model: {exc}\n{generated.urdf}") from None
-        configs = data.draw(st.lists(configurations(robot), min_size=1, max_size=4))
-        q = as_batch(configs)
-        ref = robot.fk(q, batch_size=len(configs))
-        got = model.fk(q, batch_size=len(configs))
-        assert set(got) == set(robot.link_names)
-        errors = compare_poses(ref, got)
-        for link in sorted(disagreeing_links(errors, tol)):
-            raise AssertionError(
-                f"{engine_name} disagrees with the reference on a generated model: "
-                + describe(link, errors[link], ref[link], got[link], tol)
-                + f"\nURDF:\n{generated.urdf}"
-            )
-
-    search()
+        model = engine.load(robot, ModelSource(generated.urdf.encode(), "<generated>"))
+    except (adapters.LoadFailed, adapters.Unsupported) as exc:
+        known = finding_for(engine_name, "quadrotor_base")
+        if not robot.joints and known is not None and known.message in str(exc):
+            return  # a model with no joint at all: the quadrotor_base finding
+        raise AssertionError(f"{engine_name} failed to load a generated model: {exc}\n{generated.urdf}") from None
+    configs = data.draw(st.lists(configurations(robot), min_size=1, max_size=4))
+    q = as_batch(configs)
+    ref = robot.fk(q, batch_size=len(configs))
+    got = model.fk(q, batch_size=len(configs))
+    assert set(got) == set(robot.link_names)
+    errors = compare_poses(ref, got)
+    for link in sorted(disagreeing_links(errors, tol)):
+        raise AssertionError(
+            f"{engine_name} disagrees with the reference on a generated model: "
+            + describe(link, errors[link], ref[link], got[link], tol)
+            + f"\nURDF:\n{generated.urdf}"
+        )

@@ -5,13 +5,13 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-import robots
-from adapters.findings import FINDINGS
-from robots import generate
+from fkref import robots
+from fkref.adapters.findings import CORPUS_FINDINGS
+from fkref.robots import generate
 
 # Files of example-robot-data that are not valid URDF, and why: the findings of engine
 # "fkref" (checked strictly: a file that starts loading, or fails differently, fails).
-EXPECTED_INVALID = {f.robot: f.message for f in FINDINGS if f.engine == "fkref"}
+EXPECTED_INVALID = {f.robot: f.message for f in CORPUS_FINDINGS}
 
 
 def test_registry_is_sorted_and_unique():

@@ -10,9 +10,8 @@ import jsonschema
 import numpy as np
 import pytest
 
-import adapters
 import fkref
-import robots
+from fkref import adapters, robots
 from fkref.cli import main
 from fkref.harness import baseline
 from fkref.harness.isolation import CaseSpec, run_isolated

@@ -19,8 +19,22 @@ import pytest
 
 from fkref.harness import baseline, html, junit, markdown, verdict
 from fkref.harness.report import (
-    DEFAULT_FILE_NAMES, SCHEMA_PATH, SCHEMA_VERSION, ReportError, ReportWriteError, build_report, check_out_dir,
-    check_targets, load_report, number, render_json, render_timings, sanitize, targets_for, write_json, write_reports,
+    DEFAULT_FILE_NAMES,
+    SCHEMA_PATH,
+    SCHEMA_VERSION,
+    ReportError,
+    ReportWriteError,
+    build_report,
+    check_out_dir,
+    check_targets,
+    load_report,
+    number,
+    render_json,
+    render_timings,
+    sanitize,
+    targets_for,
+    write_json,
+    write_reports,
     write_timings,
 )
 from fkref.harness.verdict import Match, Status

@@ -88,7 +88,7 @@ def test_undecodable_bytes_and_bad_declarations_are_one_line_errors(data, fragme
     for fragment in fragments:
         assert fragment in message, (fragment, message)
     with pytest.raises(fkref.URDFSyntaxError):  # the engines' text fails the same way
-        read_source(path).text
+        _ = read_source(path).text
 
 
 def test_dropped_text_keeps_line_numbers_in_messages():

@@ -22,10 +22,9 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-import adapters
 import fkref
-import robots
-from adapters.findings import Finding, finding_for, match_finding
+from fkref import adapters, robots
+from fkref.adapters.findings import Finding, finding_for, match_finding
 from fkref.cli import main
 from fkref.harness.isolation import CaseSpec, run_isolated, threads_per_worker
 from fkref.harness.runner import run_case
@@ -67,7 +66,7 @@ def test_an_overflowing_model_is_invalid_naming_where_it_overflows(tmp_path, cap
     assert code == 2, out
     assert "j1" in err and "l2" in err and err.count("\n") == 1, err
     robot = fkref.load_urdf(path)
-    result = run_case(robot, path.read_text(), "overflow", "mujoco", n_poses=4)
+    result = run_case(robot, read_source(path), "overflow", "mujoco", n_poses=4)
     assert result.status == Status.INVALID and "j1" in result.reason
 
 
@@ -80,7 +79,7 @@ def test_nan_from_an_engine_never_agrees(test_engines, capsys):
 
 def test_a_link_the_engine_leaves_out_is_a_disagreement(test_engines):
     robot = robots.get("edge/joint_types").load()
-    result = run_case(robot, robots.get("edge/joint_types").urdf, "edge/joint_types", "partial", n_poses=4)
+    result = run_case(robot, robots.get("edge/joint_types").model_source, "edge/joint_types", "partial", n_poses=4)
     assert result.status == Status.DISAGREE
     assert result.disagreeing_links == [robot.link_names[-1]], result.disagreeing_links
 
@@ -154,10 +153,10 @@ def test_a_second_disagreeing_link_is_not_masked_by_a_known_finding():
     model = robots.get("edge/axes")
     known = finding_for("pytorch-kinematics", "edge/axes")
     narrowed = Finding(**{**known.__dict__, "links": known.links[:1]})  # as if only one link were known
-    result = run_case(model.load(), model.urdf, "edge/axes", "pytorch-kinematics", n_poses=8, find_reproducer=False,
+    result = run_case(model.load(), model.model_source, "edge/axes", "pytorch-kinematics", n_poses=8, find_reproducer=False,
                       finding=narrowed)
     assert result.finding["match"] == "unexplained" and is_failure(result.to_json())
-    exact = run_case(model.load(), model.urdf, "edge/axes", "pytorch-kinematics", n_poses=8, find_reproducer=False,
+    exact = run_case(model.load(), model.model_source, "edge/axes", "pytorch-kinematics", n_poses=8, find_reproducer=False,
                      finding=known)
     assert exact.finding["match"] == "explained" and not is_failure(exact.to_json())
 
@@ -167,7 +166,7 @@ def test_a_finding_that_no_longer_reproduces_fails_the_corpus():
     engine = adapters.get_engine("mujoco")
     stale = Finding("mujoco", "edge/joint_types", "disagree", "once disagreed", f"mujoco {engine.version()}",
                     links=("rev",))
-    result = run_case(model.load(), model.urdf, "edge/joint_types", "mujoco", n_poses=4, finding=stale)
+    result = run_case(model.load(), model.model_source, "edge/joint_types", "mujoco", n_poses=4, finding=stale)
     assert result.status == Status.AGREE and result.finding["match"] == "resolved"
     assert is_failure(result.to_json())
 
@@ -296,7 +295,7 @@ def test_a_printed_reproducer_is_safe_to_paste(tmp_path, capsys):
 
 
 # -- interrupts, dead parents, hygiene: the real command in a subprocess --------------
-_LAUNCH = ("import sys, adapters; from tests.crashing_engine import TEST_ENGINES; adapters.ENGINES.update(TEST_ENGINES); "
+_LAUNCH = ("import sys; from fkref import adapters; from tests.crashing_engine import TEST_ENGINES; adapters.ENGINES.update(TEST_ENGINES); "
            "from fkref.cli import main; sys.exit(main(sys.argv[1:]))")
 
 

@@ -14,7 +14,15 @@ from typing import Any
 
 from ..config import N_EDGE_CASES
 from .markdown import (
-    STATUS_LABELS, cell_text, failing, fmt, incomplete_line, match_note, matrix_engines, one_line, verdict_line,
+    STATUS_LABELS,
+    cell_text,
+    failing,
+    fmt,
+    incomplete_line,
+    match_note,
+    matrix_engines,
+    one_line,
+    verdict_line,
 )
 from .report import NONFINITE_SUFFIX, number
 from .verdict import Status, failure_reason, is_failure

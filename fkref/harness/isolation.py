@@ -42,7 +42,7 @@ from .runner import CaseResult, _one_line, run_case
 from .verdict import Status
 
 if TYPE_CHECKING:
-    from adapters.tolerances import Tolerance
+    from ..adapters.tolerances import Tolerance
 
 __all__ = ["CaseSpec", "RunOutcome", "Interrupted", "interrupts_raise", "run_isolated", "threads_per_worker"]
 
@@ -106,8 +106,9 @@ def _fkref_error(spec: CaseSpec, reason: str, seconds: float = 0.0) -> CaseResul
 
 
 def _run_one(spec: CaseSpec) -> tuple[str, Any]:
-    import adapters
-    from adapters.findings import finding_for
+    import fkref.adapters as adapters
+
+    from ..adapters.findings import finding_for
 
     if spec.engine_entry is not None:  # the caller's registry, which may name extra engines
         adapters.ENGINES[spec.engine] = spec.engine_entry
@@ -116,7 +117,7 @@ def _run_one(spec: CaseSpec) -> tuple[str, Any]:
         if spec.floating_base:
             robot = robot.with_floating_base()
         finding = finding_for(spec.engine, spec.case_name) if spec.use_findings else None
-        result = run_case(robot, spec.source.text, spec.case_name, spec.engine, spec.n_poses, spec.seed,
+        result = run_case(robot, spec.source, spec.case_name, spec.engine, spec.n_poses, spec.seed,
                           spec.tolerance, finding=finding)
         return ("ok", result.to_json())
     except Exception as exc:  # noqa: BLE001 - run_case keeps the engine's failures: what escapes is fkref's
@@ -149,7 +150,7 @@ def _limit_threads(threads: int) -> None:
     try:
         import numba
 
-        numba.set_num_threads(min(threads, numba.config.NUMBA_NUM_THREADS))
+        numba.set_num_threads(min(threads, numba.config.NUMBA_NUM_THREADS))  # type: ignore[attr-defined]
     except ImportError:
         pass
     import sys
@@ -186,12 +187,22 @@ def _serve(conn: Connection, lifeline: Connection, threads: int, workdir: str, a
             return
 
 
-def _context() -> Any:
-    """The forkserver context, its server preloaded with fkref and every known engine."""
-    import adapters
+def _context(engines: Sequence[str]) -> Any:
+    """The forkserver context, its server preloaded with fkref, the adapters and the
+    engines of this run (imported once there, not once per worker). The server starts
+    with the first run of a process; later runs share it."""
+    import fkref.adapters as adapters
 
+    preload = [__name__]
+    for name in dict.fromkeys(engines):
+        module, _ = adapters.ENGINES.get(name, ("", ""))
+        preload.append(module)
+        try:
+            preload.append(adapters.get_engine(name).module)
+        except adapters.EngineUnavailable:
+            pass
     ctx = mp.get_context("forkserver")
-    ctx.set_forkserver_preload([__name__] + [module for module, _ in adapters.ENGINES.values()])
+    ctx.set_forkserver_preload([m for m in preload if m])
     return ctx
 
 
@@ -232,9 +243,9 @@ def run_isolated(
     Workers are reused from case to case (engines warm up once per worker); one that
     dies or hangs is recorded against its case and replaced.
     """
-    import adapters
+    import fkref.adapters as adapters
 
-    ctx = _context()
+    ctx = _context([spec.engine for spec in specs])
     pending = [(i, replace(spec, engine_entry=adapters.ENGINES.get(spec.engine))) for i, spec in enumerate(specs)]
     results: dict[int, CaseResult] = {}
     workers: list[_Worker] = []

@@ -77,8 +77,7 @@ def build_report(
     cases planned (defaults to ``len(results)``)."""
     from .. import __version__
 
-    entries = [r if isinstance(r, Mapping) else r.to_json() for r in results]
-    entries = [dict(r) for r in entries]
+    entries: list[dict[str, Any]] = [dict(r) if isinstance(r, Mapping) else r.to_json() for r in results]
     for r in entries:
         for key in _SORTED_RESULT_KEYS:
             if isinstance(r.get(key), Mapping):
@@ -352,11 +351,11 @@ def _render(kind: str, report: Mapping[str, Any], strict: bool) -> str:
     if kind == "timings":
         return render_timings(report)
     if kind == "markdown":
-        return markdown.render(report)  # type: ignore[arg-type]
+        return markdown.render(report)
     if kind == "html":
-        return html.render(report)  # type: ignore[arg-type]
+        return html.render(report)
     if kind == "junit":
-        return junit.render(report, strict)  # type: ignore[arg-type]
+        return junit.render(report, strict)
     raise ValueError(f"unknown report kind {kind!r} (one of {', '.join(REPORT_KINDS)})")
 
 

@@ -31,7 +31,7 @@ def _is_neutral(value: Any, neutral: Any) -> bool:
 
 def minimal_reproducer(robot: Robot, model: Any, tol: Any, worst: dict[str, Any]) -> dict[str, Any] | None:
     """A minimal configuration on which ``model`` still disagrees with ``robot``, or None."""
-    from adapters.compare import compare_poses
+    from fkref.adapters.compare import compare_poses
 
     neutral = {name: np.asarray(v).tolist() for name, v in robot.neutral_configuration().items()}
 

@@ -24,12 +24,14 @@ import numpy as np
 from ..config import N_EDGE_CASES
 from ..errors import FkrefError, NonFiniteError
 from ..robot import Robot
+from ..robots.registry import FLOATING_BASE_SUFFIX
 from .verdict import Status
 
 if TYPE_CHECKING:
-    from adapters.base import EngineModel
-    from adapters.findings import Finding
-    from adapters.tolerances import Tolerance
+    from ..adapters.base import Engine, EngineModel
+    from ..adapters.findings import Finding
+    from ..adapters.tolerances import Tolerance
+    from ..source import ModelSource
 
 __all__ = ["BATCH", "MAX_POSES", "FLOATING_BASE_SUFFIX", "CaseResult", "LinkStats", "poses_for", "run_case",
            "invalid_result", "apply_finding"]
@@ -38,7 +40,6 @@ BATCH = 1024  # poses per engine call: bounded memory on big robots
 # Per-link errors of every pose are kept for the percentiles: 100 000 poses of a
 # 130-link robot is about 200 MB. Above that, run several seeds.
 MAX_POSES = 100_000
-FLOATING_BASE_SUFFIX = "+floating_base"
 
 
 @dataclass
@@ -117,13 +118,17 @@ class _Stop(Exception):
     """Ends a case early; the result's status and reason are already set."""
 
 
-def _load(engine: Any, robot: Robot, text: str, result: CaseResult) -> EngineModel:
+def _load(engine: Engine, robot: Robot, source: ModelSource, result: CaseResult) -> EngineModel:
     """The engine's part: load the model. Sets the status unless it loads."""
-    import adapters
+    import fkref.adapters as adapters
 
+    if source.format not in engine.formats:
+        result.status = Status.UNSUPPORTED
+        result.reason = f"{engine.name} reads {', '.join(engine.formats)}, not {source.format}"
+        raise _Stop
     t0 = time.perf_counter()
     try:
-        return engine.load(robot, text)
+        return engine.load(robot, source)
     except adapters.Unsupported as exc:
         result.status, result.reason = Status.UNSUPPORTED, str(exc)
     except adapters.LoadFailed as exc:
@@ -170,7 +175,7 @@ def _engine_poses(model: EngineModel, robot: Robot, q: dict[str, np.ndarray], B:
 def _compare(robot: Robot, model: EngineModel, q: dict[str, np.ndarray], n: int, tol: Tolerance,
              result: CaseResult) -> None:
     """Every link on every pose; a link the engine does not provide disagrees."""
-    from adapters.compare import compare_poses
+    from ..adapters.compare import compare_poses
 
     pos: dict[str, list[np.ndarray]] = {}
     rot: dict[str, list[np.ndarray]] = {}
@@ -196,7 +201,7 @@ def _compare(robot: Robot, model: EngineModel, q: dict[str, np.ndarray], n: int,
         result.status = Status.DISAGREE
         parts = []
         if disagreeing:
-            parts.append(f"{len(disagreeing)} links outside tolerance, worst {result.worst['link']!r}"  # type: ignore[index]
+            parts.append(f"{len(disagreeing)} links outside tolerance, worst {result.worst['link']!r}"
                          if result.worst else f"{len(disagreeing)} links outside tolerance")
         if absent:
             parts.append(f"{len(absent)} links not provided by the engine ({', '.join(sorted(absent)[:4])})")
@@ -234,7 +239,7 @@ def apply_finding(result: CaseResult, finding: Finding | None) -> None:
     """Record how the result relates to its finding (`adapters.findings.match_finding`)."""
     if finding is None:
         return
-    from adapters.findings import match_finding
+    from ..adapters.findings import match_finding
 
     match, detail = match_finding(finding, str(result.status), result.disagreeing_links, result.reason,
                                   result.engine_version)
@@ -245,7 +250,7 @@ def apply_finding(result: CaseResult, finding: Finding | None) -> None:
 
 def run_case(
     robot: Robot,
-    text: str,
+    source: ModelSource,
     case_name: str,
     engine_name: str,
     n_poses: int = 256,
@@ -254,13 +259,12 @@ def run_case(
     find_reproducer: bool = True,
     finding: Finding | None = None,
 ) -> CaseResult:
-    """Load ``robot`` (whose model text is ``text``) into one engine, compare every link
-    on every pose, aggregate, and match ``finding`` (the case's recorded finding, if any)."""
-    import adapters
-    from adapters.tolerances import tolerance_for
+    """Load ``robot`` (read from ``source``) into one engine, compare every link on
+    every pose, aggregate, and match ``finding`` (the case's recorded finding, if any);
+    ``tolerance`` defaults to the engine's own."""
+    import fkref.adapters as adapters
 
     started = time.perf_counter()
-    tol = tolerance or tolerance_for(engine_name)
     result = CaseResult(case_name, engine_name, Status.AGREE, floating_base=robot.floating_base is not None)
     model = None
     try:
@@ -275,7 +279,8 @@ def run_case(
         except Exception as exc:  # noqa: BLE001 - an engine that fails to import or report
             result.status, result.reason = Status.CRASHED, f"engine unavailable in the worker: {_one_line(exc)}"
             raise _Stop from None
-        model = _load(engine, robot, text, result)
+        tol = tolerance or engine.tolerance
+        model = _load(engine, robot, source, result)
         result.adaptations = [{"name": a.name, "description": a.description} for a in model.adaptations]
         result.missing_links = dict(model.missing_links)
         _compare(robot, model, q, n, tol, result)
