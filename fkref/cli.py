@@ -25,6 +25,7 @@ if TYPE_CHECKING:
     from .adapters.tolerances import Tolerance
     from .harness.isolation import CaseSpec, RunOutcome
     from .harness.runner import CaseResult
+    from .harness.schema import Report
     from .robot import Robot
     from .source import ModelSource
 
@@ -222,7 +223,7 @@ def _report(
     results: list[CaseResult], outcome: RunOutcome, args: argparse.Namespace, engines: dict[str, dict[str, str]],
     tols: dict[str, Tolerance], warnings: dict[str, list[dict[str, str]]], planned: int, started: float,
     model_args: dict[str, str],
-) -> dict[str, Any]:
+) -> Report:
     from .harness.report import build_report
 
     for r in results:
@@ -246,7 +247,7 @@ def _report(
     )
 
 
-def _write(report: dict[str, Any], targets: dict[str, Path], strict: bool) -> None:
+def _write(report: Report, targets: dict[str, Path], strict: bool) -> None:
     from .harness.report import ReportWriteError, write_reports
 
     try:
@@ -260,6 +261,11 @@ def _fmt(x: float | None) -> str:
     return "-" if x is None else f"{x:.1e}"
 
 
+def _magnitude(x: float | None) -> float:
+    """An error for ranking: a missing or NaN one ranks first (it never agrees)."""
+    return math.inf if x is None or math.isnan(x) else x
+
+
 def _warnings_json(robot: Robot) -> list[dict[str, str]]:
     return [{"code": w.code, "message": w.message} for w in robot.warnings]
 
@@ -271,7 +277,7 @@ def _strict_lint(robot: Robot) -> None:
         raise LintError(f"{first.message} [{first.code}]{more}; --strict makes lint warnings errors")
 
 
-def _exit_code(report: dict[str, Any], strict: bool, extra_failure: bool = False) -> int:
+def _exit_code(report: Report, strict: bool, extra_failure: bool = False) -> int:
     from .harness.verdict import is_failure
 
     if not report["complete"]:
@@ -338,7 +344,7 @@ def cmd_fk(args: argparse.Namespace) -> int:
     return EXIT_OK
 
 
-def _print_check(report: dict[str, Any], robot: Robot, source: ModelSource, args: argparse.Namespace) -> None:
+def _print_check(report: Report, robot: Robot, source: ModelSource, args: argparse.Namespace) -> None:
     from .harness.notes import engine_notes
     from .harness.verdict import is_failure
 
@@ -354,10 +360,10 @@ def _print_check(report: dict[str, Any], robot: Robot, source: ModelSource, args
     print()
     print("Worst links:")
     for r in report["results"]:
-        worst = sorted(r["links"].items(), key=lambda kv: -max(kv[1]["max_position_error"],
-                                                               kv[1]["max_rotation_error"]))[:3]
+        worst = sorted(r["links"].items(), key=lambda kv: -max(_magnitude(kv[1]["max_position_error"]),
+                                                               _magnitude(kv[1]["max_rotation_error"])))[:3]
         if worst:
-            text = ", ".join(f"{link} ({s['max_position_error']:.1e} m, {s['max_rotation_error']:.1e} rad)"
+            text = ", ".join(f"{link} ({_fmt(s['max_position_error'])} m, {_fmt(s['max_rotation_error'])} rad)"
                              for link, s in worst)
             print(f"  {r['engine']}: {text}")
         rep = r.get("reproducer")
@@ -483,12 +489,13 @@ def cmd_corpus(args: argparse.Namespace) -> int:
           + ", ".join(f"{n} {s}" for s, n in sorted(by_status.items())))
     for r in results:
         if r["status"] != "agree" or r.get("finding"):
-            match = (r.get("finding") or {}).get("match")
+            finding = r.get("finding")
+            match = finding["match"] if finding else None
             mark = {"explained": " (known finding)", None: ""}.get(match, f" (finding {match})")
             fails = " FAILS" if is_failure(r, args.strict) else ""
             print(f"  {r['status']:<12} {r['engine']:<19} {r['robot']}{mark}{fails}: {r['reason']}")
-            if match not in (None, "explained"):
-                print(f"    {r['finding']['detail']}")
+            if finding and match != "explained":
+                print(f"    {finding['detail']}")
     lint_failure = bool(args.strict and warnings)
     if lint_failure:
         print(f"fkref corpus: {len(warnings)} robots have lint warnings, which fail the run under --strict")

@@ -81,7 +81,8 @@ def test_check_gives_a_verdict_and_plain_words(capsys):
     assert "reads the missing <axis> of missing_axis_revolute, missing_axis_prismatic as +z" in out
     assert "moves prismatic joints by q * |axis|" in out
     assert "minimal reproducer: fkref fk" in out
-    assert "Verdict: pytorch-kinematics disagrees with the reference; yourdfpy disagrees" in out
+    verdict = next(line for line in out.splitlines() if line.startswith("Verdict: "))
+    assert "pytorch-kinematics disagrees with the reference" in verdict and "yourdfpy disagrees" in verdict
 
 
 def test_check_on_an_example_robot_data_model(capsys):

@@ -10,11 +10,10 @@ in a loaded report, null with a ``_nonfinite`` flag; both are handled.
 from __future__ import annotations
 
 import math
-from collections.abc import Mapping
 from dataclasses import dataclass
-from typing import Any
 
 from .report import number
+from .schema import Report
 
 DEFAULT_FACTOR = 10.0
 NOISE_FLOOR = 1e-12  # [m] and [rad]: float64 rounding on robot-sized models
@@ -52,7 +51,7 @@ def _error_change(quantity: str, unit: str, x: float, y: float, factor: float) -
     return None
 
 
-def compare(baseline: Mapping[str, Any], current: Mapping[str, Any], factor: float = DEFAULT_FACTOR) -> list[Change]:
+def compare(baseline: Report, current: Report, factor: float = DEFAULT_FACTOR) -> list[Change]:
     old = {(r["robot"], r["engine"]): r for r in baseline["results"]}
     changes = []
     for r in current["results"]:

@@ -10,7 +10,6 @@ from __future__ import annotations
 import html as _html
 import math
 from collections.abc import Mapping
-from typing import Any
 
 from ..config import N_EDGE_CASES
 from .markdown import (
@@ -25,6 +24,7 @@ from .markdown import (
     verdict_line,
 )
 from .report import NONFINITE_SUFFIX, number
+from .schema import Report, ResultJSON
 from .verdict import Status, failure_reason, is_failure
 
 __all__ = ["esc", "render"]
@@ -50,13 +50,13 @@ li{margin:.2em 0}
 """.strip()
 
 
-def esc(value: Any) -> str:
+def esc(value: object) -> str:
     """Text for HTML content or a quoted attribute: ``& < > " '`` escaped, control
     characters (which HTML forbids) as spaces."""
     return _html.escape(one_line(value), quote=True)
 
 
-def _code(value: Any) -> str:
+def _code(value: object) -> str:
     return f"<code>{esc(value)}</code>"
 
 
@@ -116,7 +116,7 @@ def _worst_links_svg(title: str, items: list[tuple[str, float]], width: int = 64
     return "".join(parts)
 
 
-def _link_errors(r: Mapping[str, Any]) -> list[tuple[str, float | None, float | None]]:
+def _link_errors(r: ResultJSON) -> list[tuple[str, float | None, float | None]]:
     links = r.get("links") or {}
     return [(str(link), number(s, "max_position_error"), number(s, "max_rotation_error"))
             for link, s in links.items() if isinstance(s, Mapping)]
@@ -131,7 +131,7 @@ def _score(pos: float | None, rot: float | None) -> float | None:
     return max(values)
 
 
-def _cell(r: Mapping[str, Any] | None, strict: bool) -> str:
+def _cell(r: ResultJSON | None, strict: bool) -> str:
     if r is None:
         return "<td></td>"
     label, errors, note = cell_text(r)
@@ -143,7 +143,7 @@ def _cell(r: Mapping[str, Any] | None, strict: bool) -> str:
     return f'<td{cls} style="background:{color}" title="{esc(title)}">{esc(text)}</td>'
 
 
-def _finding_item(r: Mapping[str, Any], strict: bool) -> str:
+def _finding_item(r: ResultJSON, strict: bool) -> str:
     status = str(r["status"])
     head = f"<b>{esc(r['engine'])}</b> on {_code(r['robot'])}: {esc(STATUS_LABELS.get(status, status))}"
     note = match_note(r)
@@ -192,7 +192,7 @@ def _finding_item(r: Mapping[str, Any], strict: bool) -> str:
     return f"<li>{head}" + (f"<ul>{items}</ul>" if items else "") + "</li>"
 
 
-def render(report: Mapping[str, Any]) -> str:
+def render(report: Report) -> str:
     results = list(report.get("results", []))
     strict = bool(report.get("strict", False))
     engines = matrix_engines(report)

@@ -17,6 +17,7 @@ from typing import Any
 
 from .markdown import cell_text, incomplete_line
 from .report import number, warnings_for
+from .schema import Report, ResultJSON
 from .verdict import Status, failure_reason, is_failure
 
 __all__ = ["is_failure", "xml_text", "render"]  # is_failure: re-exported from verdict, for compatibility
@@ -24,7 +25,7 @@ __all__ = ["is_failure", "xml_text", "render"]  # is_failure: re-exported from v
 _NOT_XML = re.compile("[^\t\n\r\x20-\ud7ff\ue000-\ufffd\U00010000-\U0010ffff]")
 
 
-def xml_text(value: Any) -> str:
+def xml_text(value: object) -> str:
     """``value`` as text XML 1.0 can hold: forbidden characters removed."""
     return _NOT_XML.sub("", str(value))
 
@@ -40,7 +41,7 @@ def _seconds(x: float | None) -> str | None:
     return None if x is None or not math.isfinite(x) else f"{x:.3f}"
 
 
-def _details(r: Mapping[str, Any]) -> str:
+def _details(r: ResultJSON) -> str:
     label, errors, note = cell_text(r)
     lines = [" ".join(p for p in (label or str(r["status"]), errors, note) if p)]
     if r.get("reason"):
@@ -53,7 +54,7 @@ def _details(r: Mapping[str, Any]) -> str:
     return "\n".join(lines)
 
 
-def render(report: Mapping[str, Any], strict: bool = False) -> str:
+def render(report: Report, strict: bool = False) -> str:
     """The JUnit XML document; ``strict`` (or the report's own ``strict``): known
     findings fail too."""
     strict = bool(strict or report.get("strict", False))
@@ -79,8 +80,8 @@ def render(report: Mapping[str, Any], strict: bool = False) -> str:
             _element(case, "failure", _details(r), message=failure_reason(r, strict), type=r["status"])
         elif r["status"] != Status.AGREE:
             skipped += 1
-            finding = r.get("finding") or {}
-            why = r.get("known_finding") or finding.get("summary") or r.get("reason") or ""
+            finding = r.get("finding")
+            why = r.get("known_finding") or (finding["summary"] if finding else "") or r.get("reason") or ""
             _element(case, "skipped", message=f"{r['status']}" + (f" ({why})" if why else ""))
         lint = warnings_for(report, str(r["robot"]))
         if lint:

@@ -16,6 +16,7 @@ from typing import Any
 
 from ..config import N_EDGE_CASES
 from .report import NONFINITE_SUFFIX, number
+from .schema import Report, ResultJSON
 from .verdict import Match, Status, failure_reason, is_failure
 
 __all__ = ["STATUS_LABELS", "one_line", "escape", "code", "fmt", "failing", "cell_text", "cell", "match_note", "verdict_line", "incomplete_line",
@@ -38,12 +39,12 @@ STATUS_LABELS = {
 _EMPHASIZED = {Status.DISAGREE.value, Status.CRASHED.value, Status.FKREF_ERROR.value}
 
 
-def one_line(text: Any) -> str:
+def one_line(text: object) -> str:
     """``text`` with line breaks and control characters as spaces."""
     return _CONTROL.sub(" ", str(text))
 
 
-def escape(text: Any) -> str:
+def escape(text: object) -> str:
     """Plain Markdown text, safe anywhere in a line (table cells too): Markdown
     punctuation backslash-escaped, ``& < >`` as entities, line breaks as spaces."""
     s = one_line(text)
@@ -60,7 +61,7 @@ def escape(text: Any) -> str:
     return "".join(out)
 
 
-def code(text: Any, in_table: bool = False) -> str:
+def code(text: object, in_table: bool = False) -> str:
     """Inline code showing ``text`` literally: a fence longer than any run of backticks
     inside, padded when needed; pipes escaped in a table cell."""
     s = one_line(text)
@@ -86,12 +87,12 @@ def fmt(x: float | None, spec: str = ".1e") -> str:
     return format(x, spec)
 
 
-def _match(r: Mapping[str, Any]) -> str | None:
+def _match(r: ResultJSON) -> str | None:
     finding = r.get("finding")
     return str(finding.get("match")) if isinstance(finding, Mapping) and finding.get("match") else None
 
 
-def match_note(r: Mapping[str, Any]) -> str:
+def match_note(r: ResultJSON) -> str:
     """How the result relates to its recorded finding, for a cell: ``(known)`` only when
     the finding explains it."""
     match = _match(r)
@@ -106,7 +107,7 @@ def match_note(r: Mapping[str, Any]) -> str:
     return ""
 
 
-def cell_text(r: Mapping[str, Any]) -> tuple[str, str, str]:
+def cell_text(r: ResultJSON) -> tuple[str, str, str]:
     """A matrix cell as plain text: (status label or "", the errors or "", the finding
     note or ""). The label is empty for ``agree``."""
     status = str(r["status"])
@@ -120,7 +121,7 @@ def cell_text(r: Mapping[str, Any]) -> tuple[str, str, str]:
     return label, errors, match_note(r)
 
 
-def cell(r: Mapping[str, Any]) -> str:
+def cell(r: ResultJSON) -> str:
     """One matrix cell in Markdown: the status, the worst errors when the engine ran, and
     how the result relates to its finding."""
     label, errors, note = cell_text(r)
@@ -131,12 +132,12 @@ def cell(r: Mapping[str, Any]) -> str:
     return " ".join(part for part in (label, escape(errors), escape(note)) if part)
 
 
-def failing(report: Mapping[str, Any]) -> list[Mapping[str, Any]]:
+def failing(report: Report) -> list[ResultJSON]:
     strict = bool(report.get("strict", False))
     return [r for r in report.get("results", []) if is_failure(r, strict)]
 
 
-def verdict_line(report: Mapping[str, Any]) -> str:
+def verdict_line(report: Report) -> str:
     """``N cases fail the run`` or ``no case fails the run`` (`verdict.is_failure`)."""
     n = len(failing(report))
     strict = " (--strict: known findings fail too)" if report.get("strict") else ""
@@ -145,7 +146,7 @@ def verdict_line(report: Mapping[str, Any]) -> str:
     return f"{n} case{'s' if n != 1 else ''} fail{'' if n != 1 else 's'} the run{strict}"
 
 
-def incomplete_line(report: Mapping[str, Any]) -> str:
+def incomplete_line(report: Report) -> str:
     """``Incomplete: the run was interrupted (SIGINT); N of M cases ran.``, or "" for a
     complete run."""
     if report.get("complete", True):
@@ -158,7 +159,7 @@ def incomplete_line(report: Mapping[str, Any]) -> str:
     return f"Incomplete: the run was interrupted{how}; {ran} of {planned} cases ran."
 
 
-def matrix_engines(report: Mapping[str, Any]) -> list[str]:
+def matrix_engines(report: Report) -> list[str]:
     """The matrix's columns: every engine of ``report["engines"]`` that is available or
     has results, then any other engine with results (but ``fkref`` itself)."""
     engines = report.get("engines") or {}
@@ -186,7 +187,7 @@ def _configuration(config: Mapping[str, Any]) -> str:
     return ", ".join(parts)
 
 
-def _finding_lines(r: Mapping[str, Any], strict: bool) -> list[str]:
+def _finding_lines(r: ResultJSON, strict: bool) -> list[str]:
     status = str(r["status"])
     head = f"- **{escape(r['engine'])}** on {code(r['robot'])}: {escape(STATUS_LABELS.get(status, status))}"
     note = match_note(r)
@@ -222,7 +223,7 @@ def _finding_lines(r: Mapping[str, Any], strict: bool) -> list[str]:
     return lines
 
 
-def render(report: Mapping[str, Any]) -> str:
+def render(report: Report) -> str:
     results = report.get("results", [])
     strict = bool(report.get("strict", False))
     engines = matrix_engines(report)

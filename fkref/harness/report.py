@@ -27,8 +27,9 @@ import stat
 import tempfile
 from collections.abc import Mapping, Sequence
 from pathlib import Path
-from typing import Any
+from typing import Any, cast
 
+from .schema import Report, ResultJSON, WarningJSON
 from .verdict import is_failure
 
 __all__ = [
@@ -71,7 +72,7 @@ def build_report(
     strict: bool = False,
     warnings: Mapping[str, Sequence[Any]] | None = None,
     planned: int | None = None,
-) -> dict[str, Any]:
+) -> Report:
     """The report dict (schema version 2). ``results`` are `CaseResult` or their JSON
     dicts, in a deterministic order (the specs' order); ``planned`` is the number of
     cases planned (defaults to ``len(results)``)."""
@@ -86,7 +87,7 @@ def build_report(
     for r in entries:
         counts[str(r["status"])] = counts.get(str(r["status"]), 0) + 1
     lint = {str(name): [_warning(w) for w in ws] for name, ws in sorted((warnings or {}).items())}
-    return {
+    report: dict[str, Any] = {
         "schema": SCHEMA_NAME,
         "schema_version": SCHEMA_VERSION,
         "fkref_version": __version__,
@@ -104,11 +105,12 @@ def build_report(
             "cases": len(entries),
             "planned": len(entries) if planned is None else planned,
             "by_status": dict(sorted(counts.items())),
-            "failures": sum(is_failure(r, strict) for r in entries),
+            "failures": sum(is_failure(cast(ResultJSON, r), strict) for r in entries),
             "wall_time_s": wall_time_s,
         },
         "results": entries,
     }
+    return cast(Report, report)
 
 
 def _warning(w: Any) -> dict[str, str]:
@@ -137,7 +139,7 @@ def number(d: Mapping[str, Any] | None, key: str) -> float | None:
     return float(value)
 
 
-def warnings_for(report: Mapping[str, Any], case: str) -> list[dict[str, str]]:
+def warnings_for(report: Report, case: str) -> list[WarningJSON]:
     """The lint warnings of a case: those recorded under its name, else its robot's."""
     from .runner import FLOATING_BASE_SUFFIX
 
@@ -206,22 +208,22 @@ def _dumps_document(head: Mapping[str, Any], list_key: str, items: list[Any]) ->
     return text[: -len("[]\n}")] + "[\n" + body + "\n ]\n}\n"
 
 
-def _without_timings(report: Mapping[str, Any]) -> dict[str, Any]:
-    head = {k: v for k, v in report.items() if k != "results"}
+def _without_timings(report: Report) -> dict[str, Any]:
+    head: dict[str, Any] = {k: v for k, v in report.items() if k != "results"}
     if isinstance(head.get("summary"), Mapping):
         head["summary"] = {k: v for k, v in head["summary"].items() if k not in SUMMARY_TIMING_KEYS}
     results = [{k: v for k, v in r.items() if k not in TIMING_KEYS} for r in report.get("results", [])]
     return {**head, "results": results}
 
 
-def render_json(report: Mapping[str, Any]) -> str:
+def render_json(report: Report) -> str:
     """report.json: no timings, no NaN/inf literals, one result per line."""
     clean = sanitize(_without_timings(report))
     head = {k: v for k, v in clean.items() if k != "results"}
     return _dumps_document(head, "results", clean["results"])
 
 
-def render_timings(report: Mapping[str, Any]) -> str:
+def render_timings(report: Report) -> str:
     """timings.json: the wall time of the run, then one line per case."""
     summary = report.get("summary") or {}
     head = {
@@ -333,17 +335,17 @@ def _write_text(path: Path, text: str) -> None:
         raise _cannot(path, _why(exc)) from None
 
 
-def write_json(report: Mapping[str, Any], path: Path) -> None:
+def write_json(report: Report, path: Path) -> None:
     """Write report.json (see `render_json`); raises `ReportWriteError`."""
     _write_text(path, render_json(report))
 
 
-def write_timings(report: Mapping[str, Any], path: Path) -> None:
+def write_timings(report: Report, path: Path) -> None:
     """Write timings.json (see `render_timings`); raises `ReportWriteError`."""
     _write_text(path, render_timings(report))
 
 
-def _render(kind: str, report: Mapping[str, Any], strict: bool) -> str:
+def _render(kind: str, report: Report, strict: bool) -> str:
     from . import html, junit, markdown
 
     if kind == "json":
@@ -359,7 +361,7 @@ def _render(kind: str, report: Mapping[str, Any], strict: bool) -> str:
     raise ValueError(f"unknown report kind {kind!r} (one of {', '.join(REPORT_KINDS)})")
 
 
-def write_reports(report: Mapping[str, Any], targets: Mapping[str, Path | None], strict: bool) -> list[Path]:
+def write_reports(report: Report, targets: Mapping[str, Path | None], strict: bool) -> list[Path]:
     """Write every report of ``targets`` (kind -> path; kinds in `REPORT_KINDS`, None
     skipped); return the paths written. Every target is attempted; if any fails, raises
     `ReportWriteError` with the first failure's line (``written`` and ``errors`` on it)."""
@@ -511,7 +513,7 @@ def _find_nonfinite(value: Any, where: list[Any]) -> list[Any] | None:
     return None
 
 
-def load_report(path: Path) -> dict[str, Any]:
+def load_report(path: Path) -> Report:
     """Read and validate a report.json against report_schema.json; raises `ReportError`
     with one line naming the file and the problem."""
     import jsonschema
@@ -551,4 +553,4 @@ def load_report(path: Path) -> dict[str, Any]:
     error = jsonschema.exceptions.best_match(validator_cls(_schema()).iter_errors(data))
     if error is not None:
         raise ReportError(f"{path}: not a valid fkref report: at {_where(error.absolute_path)}: {_short(error.message)}")
-    return data
+    return cast(Report, data)

@@ -9,7 +9,8 @@ The result still disagrees, by construction.
 
 from __future__ import annotations
 
-from typing import Any
+from collections.abc import Mapping
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 from hypothesis import HealthCheck, find, settings
@@ -17,6 +18,10 @@ from hypothesis import strategies as st
 from hypothesis.errors import NoSuchExample
 
 from ..robot import Robot
+
+if TYPE_CHECKING:
+    from ..adapters.base import EngineModel
+    from ..adapters.tolerances import Tolerance
 from ..strategies import joint_values
 
 _SETTINGS = settings(
@@ -29,13 +34,15 @@ def _is_neutral(value: Any, neutral: Any) -> bool:
     return bool(np.allclose(np.asarray(value, dtype=float), np.asarray(neutral, dtype=float), atol=0.0, rtol=0.0))
 
 
-def minimal_reproducer(robot: Robot, model: Any, tol: Any, worst: dict[str, Any]) -> dict[str, Any] | None:
+def minimal_reproducer(
+    robot: Robot, model: EngineModel, tol: Tolerance, worst: Mapping[str, Any]
+) -> dict[str, Any] | None:
     """A minimal configuration on which ``model`` still disagrees with ``robot``, or None."""
     from fkref.adapters.compare import compare_poses
 
     neutral = {name: np.asarray(v).tolist() for name, v in robot.neutral_configuration().items()}
 
-    def failure(q: dict[str, Any]) -> tuple[str, float, float] | None:
+    def failure(q: Mapping[str, Any]) -> tuple[str, float, float] | None:
         batch = {name: np.asarray([v], dtype=float) for name, v in q.items()}
         ref = robot.fk(batch, batch_size=1)
         got = model.fk(batch, batch_size=1)
@@ -52,10 +59,10 @@ def minimal_reproducer(robot: Robot, model: Any, tol: Any, worst: dict[str, Any]
     if failure(worst) is None:  # not reproducible on its own (e.g. engine state): no reproducer
         return None
 
-    def moved(q: dict[str, Any]) -> list[str]:
+    def moved(q: Mapping[str, Any]) -> list[str]:
         return [name for name in robot.joint_names if not _is_neutral(q[name], neutral[name])]
 
-    def greedy(q: dict[str, Any]) -> dict[str, Any]:
+    def greedy(q: Mapping[str, Any]) -> dict[str, Any]:
         q = {name: (list(v) if isinstance(v, tuple) else v) for name, v in q.items()}
         for name in moved(q):  # reset whatever the disagreement does not need
             trial = {**q, name: neutral[name]}

@@ -14,8 +14,8 @@ A case fails the run when a user must act on it:
 from __future__ import annotations
 
 import enum
-from collections.abc import Mapping
-from typing import Any
+
+from .schema import ResultJSON
 
 __all__ = ["Status", "Match", "FAILING_STATUSES", "is_failure", "failure_reason"]
 
@@ -52,12 +52,12 @@ FAILING_STATUSES = frozenset(
 )
 
 
-def _match(result: Mapping[str, Any]) -> str | None:
+def _match(result: ResultJSON) -> str | None:
     finding = result.get("finding")
     return None if not finding else str(finding.get("match"))
 
 
-def is_failure(result: Mapping[str, Any], strict: bool = False) -> bool:
+def is_failure(result: ResultJSON, strict: bool = False) -> bool:
     """Whether one result (a report's ``results`` entry) fails the run."""
     match = _match(result)
     if result["status"] in FAILING_STATUSES:
@@ -67,12 +67,13 @@ def is_failure(result: Mapping[str, Any], strict: bool = False) -> bool:
     return strict and match == Match.RESOLVED_IN_NEWER
 
 
-def failure_reason(result: Mapping[str, Any], strict: bool = False) -> str:
+def failure_reason(result: ResultJSON, strict: bool = False) -> str:
     """Why a failing result fails, in words (empty when it does not)."""
     if not is_failure(result, strict):
         return ""
     match = _match(result)
-    detail = (result.get("finding") or {}).get("detail", "")
+    finding = result.get("finding")
+    detail = finding["detail"] if finding else ""
     if match == Match.RESOLVED:
         return f"known finding no longer reproduces with the same engine version: {detail}"
     if match == Match.RESOLVED_IN_NEWER:

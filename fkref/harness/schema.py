@@ -1,0 +1,114 @@
+"""The report's types: what `build_report` makes, every renderer takes, and
+`load_report` returns (mirroring report_schema.json, schema version 2).
+
+They are TypedDicts, so a report is plain JSON data in memory and on disk alike, and
+mypy checks every renderer's keys against them.
+"""
+
+from __future__ import annotations
+
+from typing import Any, TypedDict
+
+__all__ = ["LinkStatsJSON", "FindingMatchJSON", "WorstJSON", "ReproducerJSON", "ResultJSON", "SummaryJSON",
+           "ToleranceJSON", "WarningJSON", "Report"]
+
+
+class LinkStatsJSON(TypedDict):
+    max_position_error: float | None  # [m]
+    mean_position_error: float | None
+    p99_position_error: float | None
+    max_rotation_error: float | None  # [rad]
+    mean_rotation_error: float | None
+    p99_rotation_error: float | None
+
+
+class FindingMatchJSON(TypedDict):
+    summary: str
+    seen_with: str
+    match: str  # a `fkref.harness.verdict.Match` value
+    detail: str
+
+
+class WorstJSON(TypedDict):
+    link: str
+    pose: int
+    position_error: float | None
+    rotation_error: float | None
+    configuration: dict[str, Any]
+
+
+class ReproducerJSON(TypedDict, total=False):
+    configuration: dict[str, Any]
+    joints_moved: list[str]
+    link: str
+    position_error: float | None
+    rotation_error: float | None
+    note: str
+    command: str  # shell-quoted `fkref fk ...`
+
+
+class ResultJSON(TypedDict, total=False):
+    """One robot x engine case (`fkref.harness.runner.CaseResult.to_json`)."""
+
+    robot: str
+    engine: str
+    status: str  # a `fkref.harness.verdict.Status` value
+    reason: str
+    engine_version: str
+    floating_base: bool
+    known_finding: str | None
+    finding: FindingMatchJSON | None
+    poses: int
+    max_position_error: float | None
+    max_rotation_error: float | None
+    mean_position_error: float | None
+    mean_rotation_error: float | None
+    p99_position_error: float | None
+    p99_rotation_error: float | None
+    load_time_s: float | None
+    engine_time_s: float
+    total_time_s: float
+    links: dict[str, LinkStatsJSON]
+    worst: WorstJSON | None
+    disagreeing_links: list[str]
+    adaptations: list[dict[str, str]]
+    missing_links: dict[str, str]
+    reproducer: ReproducerJSON | None
+
+
+class SummaryJSON(TypedDict, total=False):
+    cases: int
+    planned: int
+    by_status: dict[str, int]
+    failures: int
+    wall_time_s: float
+
+
+class ToleranceJSON(TypedDict, total=False):
+    position: float  # [m]
+    position_relative: float  # [m per m of distance]
+    rotation: float  # [rad]
+    reason: str
+
+
+class WarningJSON(TypedDict):
+    code: str
+    message: str
+
+
+class Report(TypedDict, total=False):
+    schema: str
+    schema_version: int
+    fkref_version: str
+    created: str
+    command: str
+    complete: bool
+    interrupted: str | None
+    strict: bool
+    seed: int
+    random_poses: int
+    engines: dict[str, dict[str, str]]
+    tolerances: dict[str, ToleranceJSON]
+    warnings: dict[str, list[WarningJSON]]
+    summary: SummaryJSON
+    results: list[ResultJSON]
