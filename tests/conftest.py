@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import os
 
+import pytest
 from hypothesis import HealthCheck, settings
 
 settings.register_profile(
@@ -29,3 +30,22 @@ settings.register_profile(
 )
 settings.register_profile("dev", max_examples=10, deadline=None, print_blob=True)
 settings.load_profile(os.environ.get("FKREF_PROFILE", "ci"))
+
+
+def run_cli(capsys, *argv: str) -> tuple[int, str, str]:
+    """Run the ``fkref`` command line in-process: (exit status, stdout, stderr)."""
+    from fkref.cli import main
+
+    code = main(list(argv))
+    out, err = capsys.readouterr()
+    return code, out, err
+
+
+@pytest.fixture
+def test_engines(monkeypatch):
+    """The misbehaving engines of tests/crashing_engine.py, registered for one test."""
+    from fkref import adapters
+    from tests.crashing_engine import TEST_ENGINES
+
+    for name, entry in TEST_ENGINES.items():
+        monkeypatch.setitem(adapters.ENGINES, name, entry)

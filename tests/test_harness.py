@@ -17,27 +17,15 @@ from fkref.harness import baseline
 from fkref.harness.isolation import CaseSpec, run_isolated
 from fkref.harness.report import SCHEMA_PATH, load_report
 from fkref.source import read_source
-from tests.crashing_engine import TEST_ENGINES
+from tests.conftest import run_cli
 
 EDGE = robots.EDGE_CASES_DIR
 REPORTS = Path(__file__).parent.parent / "reports"
 SCHEMA = json.loads(SCHEMA_PATH.read_text())
 
 
-def run_cli(capsys, *argv: str) -> tuple[int, str, str]:
-    code = main(list(argv))
-    out, err = capsys.readouterr()
-    return code, out, err
-
-
 # -- isolation -------------------------------------------------------------------------
-@pytest.fixture
-def misbehaving_engines(monkeypatch):
-    for name, entry in TEST_ENGINES.items():
-        monkeypatch.setitem(adapters.ENGINES, name, entry)
-
-
-def test_a_worker_that_kills_itself_is_recorded_and_the_run_goes_on(misbehaving_engines):
+def test_a_worker_that_kills_itself_is_recorded_and_the_run_goes_on(test_engines):
     source = read_source(EDGE / "joint_types.urdf")
     specs = [
         CaseSpec(source, "edge/joint_types", "self-killing", n_poses=4),

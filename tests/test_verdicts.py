@@ -30,22 +30,10 @@ from fkref.harness.isolation import CaseSpec, run_isolated, threads_per_worker
 from fkref.harness.runner import run_case
 from fkref.harness.verdict import Match, Status, is_failure
 from fkref.source import ModelSource, read_source
-from tests.crashing_engine import TEST_ENGINES
+from tests.conftest import run_cli
 
 EDGE = robots.EDGE_CASES_DIR
 REPO = Path(__file__).parent.parent
-
-
-def run_cli(capsys, *argv: str) -> tuple[int, str, str]:
-    code = main(list(argv))
-    out, err = capsys.readouterr()
-    return code, out, err
-
-
-@pytest.fixture
-def test_engines(monkeypatch):
-    for name, entry in TEST_ENGINES.items():
-        monkeypatch.setitem(adapters.ENGINES, name, entry)
 
 
 def chain(origin_x: str, n: int = 3, axis: str = "0 0 1") -> str:
