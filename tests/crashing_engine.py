@@ -119,6 +119,23 @@ class _ReferenceModel(EngineModel):
         return {link: poses[link] for link in self.robot.link_names if link != self.drop}
 
 
+class ThreadsEngine(_TestEngine):
+    """Says, as its load failure, how many threads its worker's compiled FK and torch use."""
+
+    name = "threads"
+
+    def load(self, robot, source):
+        import numba
+
+        try:
+            import torch
+
+            torch_threads = torch.get_num_threads()
+        except ImportError:
+            torch_threads = 0
+        raise LoadFailed(f"numba={numba.get_num_threads()} torch={torch_threads}")
+
+
 # Name -> (module, class), for tests that register them in adapters.ENGINES.
 TEST_ENGINES = {
     "self-killing": (__name__, "SelfKillingEngine"),
@@ -128,4 +145,5 @@ TEST_ENGINES = {
     "refusing": (__name__, "RefusingEngine"),
     "unsupporting": (__name__, "UnsupportingEngine"),
     "partial": (__name__, "PartialEngine"),
+    "threads": (__name__, "ThreadsEngine"),
 }

@@ -339,7 +339,14 @@ def test_no_log_file_in_the_working_directory_and_no_leaked_semaphores(tmp_path)
     assert "leaked" not in err, err
 
 
-def test_workers_and_threads_do_not_multiply():
+def test_workers_and_threads_do_not_multiply(test_engines):
     cores = os.cpu_count() or 1
     for jobs in (1, 2, 4, cores):
         assert jobs * threads_per_worker(jobs) <= max(cores, jobs)
+    source = read_source(EDGE / "joint_types.urdf")
+    for jobs in (1, 2):
+        outcome = run_isolated([CaseSpec(source, "x", "threads", n_poses=2)] * jobs, jobs=jobs)
+        expected = threads_per_worker(jobs)
+        for result in outcome.results:
+            numba_threads, torch_threads = (int(part.split("=")[1]) for part in result.reason.split())
+            assert numba_threads == expected and torch_threads in (0, expected), (jobs, result.reason)

@@ -147,6 +147,9 @@ def _die_with_parent(lifeline: Connection) -> None:
 
 
 def _limit_threads(threads: int) -> None:
+    # Engines imported later read these at import (torch's intra-op pool, OpenMP).
+    for variable in ("OMP_NUM_THREADS", "MKL_NUM_THREADS"):
+        os.environ[variable] = str(threads)
     try:
         import numba
 
@@ -288,7 +291,7 @@ def run_isolated(
                     if worker.conn in ready:
                         try:
                             kind, payload = worker.conn.recv()
-                        except EOFError:  # died without a word: segfault, abort, os._exit
+                        except (EOFError, OSError):  # died without a word: segfault, abort, os._exit
                             worker.process.join(5)
                             finish(worker, _crashed(spec, _death_reason(worker.process.exitcode), now - worker.started))
                             worker.conn.close()
