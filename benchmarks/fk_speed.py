@@ -155,21 +155,51 @@ def bench_scaling(name: str, batches: tuple[int, ...], min_time: float) -> list[
     return rows
 
 
+def bench_adapters(name: str, batch: int, min_time: float) -> dict[str, Any]:
+    """Every installed engine through its fkref adapter (`EngineModel.link_poses`: the
+    configuration translated, the engine's FK, every link's pose read back), per pose,
+    beside fkref's own batched FK, on the same poses. Engines that cost milliseconds per
+    pose are timed on `SLOW_POSES` of them."""
+    robot = robots.get(name).load()
+    source = robots.get(name).model_source
+    q = robot.random_configuration(rng=0, batch_size=batch)
+    values, _ = robot.joint_values(q)
+    times: dict[str, float | str] = {"fkref": best_time(lambda: robot.fk(q), min_time) * 1e6 / batch}
+    for engine_name, engine in adapters.available_engines().items():
+        if isinstance(engine, str):
+            continue
+        try:
+            model = engine.load(robot, source)
+        except adapters.EngineError as exc:
+            times[engine_name] = f"{type(exc).__name__}"
+            continue
+        first = time.perf_counter()
+        model.link_poses({k: v[:1] for k, v in values.items()}, 1)
+        n = batch if time.perf_counter() - first < 1e-3 else min(batch, SLOW_POSES)
+        part = {k: v[:n] for k, v in values.items()}
+        times[engine_name] = best_time(lambda: model.link_poses(part, n), min_time, repeats=2) * 1e6 / n
+        print(f"  {name} adapter {engine_name}: {times[engine_name]:.3g} us/pose", file=sys.stderr, flush=True)
+    return {"robot": name, "links": len(robot.link_names), "dof": robot.nq, "batch": batch, "us_per_pose": times}
+
+
 def bench_corpus(jobs: int) -> dict[str, Any]:
-    """Time `fkref corpus` (every robot, four engines, 256 poses), split engine/harness."""
+    """Time `fkref corpus` (every robot, every installed engine, 256 poses), split
+    engine/harness, and each engine's time inside its calls."""
     with tempfile.TemporaryDirectory() as tmp:
-        out = Path(tmp) / "report.json"
         start = time.perf_counter()
-        subprocess.run([sys.executable, "-m", "fkref", "corpus", "--jobs", str(jobs), "--json", str(out)],
+        subprocess.run([sys.executable, "-m", "fkref", "corpus", "--jobs", str(jobs), "--out", tmp],
                        check=False, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
         wall = time.perf_counter() - start
-        report = json.loads(out.read_text())
-    cases = report["results"]
+        cases = json.loads((Path(tmp) / "timings.json").read_text())["cases"]
     engine = sum(r.get("engine_time_s") or 0.0 for r in cases)
     total = sum(r.get("total_time_s") or 0.0 for r in cases)
+    per_engine: dict[str, float] = {}
+    for r in cases:
+        per_engine[r["engine"]] = per_engine.get(r["engine"], 0.0) + (r.get("engine_time_s") or 0.0)
     return {"jobs": jobs, "cases": len(cases), "wall_s": wall, "case_time_s": total, "engine_time_s": engine,
             "harness_share_of_case_time": (total - engine) / total if total else 0.0,
-            "harness_share_of_wall_x_jobs": (wall * jobs - engine) / (wall * jobs)}
+            "harness_share_of_wall_x_jobs": (wall * jobs - engine) / (wall * jobs),
+            "engine_time_by_engine_s": dict(sorted(per_engine.items()))}
 
 
 def table(rows: list[dict[str, Any]]) -> str:
@@ -184,12 +214,25 @@ def table(rows: list[dict[str, Any]]) -> str:
     return "\n".join(lines)
 
 
+def adapter_table(rows: list[dict[str, Any]]) -> str:
+    engines = [k for k in rows[0]["us_per_pose"] if k != "fkref"]
+    lines = ["| model | fkref | " + " | ".join(engines) + " |", "|---|---|" + "---|" * len(engines)]
+    for r in rows:
+        t = r["us_per_pose"]
+        cells = [f"{t[e]:.3g} ({t[e] / t['fkref']:.2g}x)" if isinstance(t.get(e), float) else str(t.get(e, "-"))
+                 for e in engines]
+        lines.append(f"| {r['robot']} ({r['dof']} dof, {r['links']} links) | {t['fkref']:.3g} | " + " | ".join(cells) + " |")
+    return "\n".join(lines)
+
+
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--robots", nargs="*", default=list(ROBOTS))
     parser.add_argument("--batches", nargs="*", type=int, default=list(BATCHES))
     parser.add_argument("--min-time", type=float, default=0.2, help="seconds per repeat (default 0.2)")
     parser.add_argument("--corpus", action="store_true", help="also time a whole fkref corpus run")
+    parser.add_argument("--adapters", action="store_true",
+                        help="also time every installed engine through its adapter, at B = 100")
     parser.add_argument("--scaling", action="store_true", help="also time fkref on panda at B = 10 000 and 1 000 000")
     parser.add_argument("--jobs", type=int, default=2, help="workers for the corpus run (default 2)")
     parser.add_argument("--json", type=Path, help="write the figures here")
@@ -211,12 +254,17 @@ def main(argv: list[str] | None = None) -> int:
         print("\nfkref alone, panda: " + "; ".join(
             f"B = {r['batch']:,}: {r['us_per_pose']:.3g} us/pose, peak {r['peak_bytes_per_pose_link']:.0f} bytes per pose and link"
             for r in scaling))
+    if args.adapters:
+        result["adapters"] = rows_a = [bench_adapters(name, 100, args.min_time) for name in args.robots]
+        print("\nEvery engine through its adapter, microseconds per pose (ratio: engine / fkref), B = 100:\n")
+        print(adapter_table(rows_a))
     if args.corpus:
         result["corpus"] = c = bench_corpus(args.jobs)
         print(f"\nfkref corpus --jobs {c['jobs']}: {c['cases']} cases in {c['wall_s']:.1f} s wall; "
               f"inside engine calls {c['engine_time_s']:.1f} s of {c['case_time_s']:.1f} s case time "
               f"(harness {100 * c['harness_share_of_case_time']:.0f}% of case time, "
-              f"{100 * c['harness_share_of_wall_x_jobs']:.0f}% of wall x jobs)")
+              f"{100 * c['harness_share_of_wall_x_jobs']:.0f}% of wall x jobs); inside each engine: "
+              + ", ".join(f"{e} {s:.1f} s" for e, s in c["engine_time_by_engine_s"].items() if e != "fkref"))
     if args.json:
         args.json.write_text(json.dumps(result, indent=1) + "\n")
     return 0

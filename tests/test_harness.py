@@ -191,3 +191,21 @@ def test_committed_report_is_valid_and_covers_the_registry():
             assert (model.name, engine) in cases, (model.name, engine)
     for name in ("report.md", "report.html", "junit.xml"):
         assert (REPORTS / name).stat().st_size > 0
+
+
+def test_no_engine_is_imported_by_fkref_fk_or_the_parent_of_check(tmp_path):
+    # Engines are heavy (torch alone takes seconds): `import fkref`, `fkref fk`,
+    # `fkref engines` and the parent process of `fkref check` import none of them.
+    probe = (
+        "import sys\n"
+        "from fkref import adapters\n"
+        "from fkref.cli import main\n"
+        f"main(['fk', {str(EDGE / 'joint_types.urdf')!r}, 'rev_joint=0.3'])\n"
+        "main(['engines'])\n"
+        f"main(['check', {str(EDGE / 'joint_types.urdf')!r}, '--poses', '2', '--jobs', '1'])\n"
+        "modules = [e.module for e in adapters.available_engines().values() if not isinstance(e, str)]\n"
+        "print('IMPORTED', [m for m in modules if m in sys.modules])\n"
+    )
+    done = __import__("subprocess").run([__import__("sys").executable, "-c", probe], capture_output=True, text=True,
+                                        timeout=600, cwd=tmp_path)
+    assert "IMPORTED []" in done.stdout, done.stdout[-2000:] + done.stderr[-2000:]
