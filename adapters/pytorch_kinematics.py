@@ -63,6 +63,11 @@ FINDINGS = (
                 message="planar")
     ),
     Finding(
+        "pytorch-kinematics", "edge/kinpy_link_origin", "disagree",
+        "its parser reads an <origin> directly under <link> (not part of URDF; urdfdom ignores it) and moves that "
+        "link and its children by it", _PK, links=("offset_link", "tip"),
+    ),
+    Finding(
         "pytorch-kinematics", "icub", "load_failed",
         "its parser rejects a <material><texture> without a filename", _PK, message="texture",
     ),

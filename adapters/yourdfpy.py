@@ -61,6 +61,10 @@ FINDINGS = (
             links=("l2", "l3", "l4", "l5"),
         )
     ),
+    Finding(
+        "yourdfpy", "edge/pybullet_prismatic_axis", "disagree",
+        "prismatic motion scales with |axis|: a non-unit axis is not normalized", _YOURDFPY, links=("slider",),
+    ),
     *with_floating_base(
         Finding(
             "yourdfpy", "edge/floating_inside", "disagree",

@@ -368,7 +368,7 @@ def _print_check(report: Report, robot: Robot, source: ModelSource, args: argpar
             print(f"  {r['engine']}: {text}")
         rep = r.get("reproducer")
         if rep:
-            print(f"    minimal reproducer: {rep.get('command', '')}  -> {rep['link']} off by "
+            print(f"    minimal reproducer ({r['engine']}): {rep.get('command', '')}  -> {rep['link']} off by "
                   f"{rep['position_error']:.3g} m, {rep['rotation_error']:.3g} rad")
     if robot.warnings:
         print()

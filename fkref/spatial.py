@@ -203,10 +203,12 @@ def plane_basis(normal: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     n = np.asarray(normal, dtype=np.float64)
     z = np.array([0.0, 0.0, 1.0])
     c = float(n @ z)
-    if c < -1.0 + 1e-12:
-        R = np.diag([1.0, -1.0, -1.0])
+    v = np.cross(z, n)
+    s = float(np.linalg.norm(v))
+    # Only an exactly (anti)parallel normal lacks a rotation axis: a normal 1e-9 rad from
+    # -z still has one, and the special case there would tilt the plane off its normal.
+    if s == 0.0:
+        R = np.eye(3) if c > 0 else np.diag([1.0, -1.0, -1.0])
     else:
-        v = np.cross(z, n)
-        s = float(np.linalg.norm(v))
-        R = np.eye(3) if s == 0.0 else axis_angle_to_matrix(v / s, np.arctan2(s, c))
+        R = axis_angle_to_matrix(v / s, np.arctan2(s, c))
     return R[:, 0].copy(), R[:, 1].copy()

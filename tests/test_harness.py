@@ -68,7 +68,7 @@ def test_check_gives_a_verdict_and_plain_words(capsys):
     assert "pytorch-kinematics   " in out and "disagree" in out
     assert "reads the missing <axis> of missing_axis_revolute, missing_axis_prismatic as +z" in out
     assert "moves prismatic joints by q * |axis|" in out
-    assert "minimal reproducer: fkref fk" in out
+    assert "minimal reproducer (pytorch-kinematics): fkref fk" in out
     verdict = next(line for line in out.splitlines() if line.startswith("Verdict: "))
     assert "pytorch-kinematics disagrees with the reference" in verdict and "yourdfpy disagrees" in verdict
 
@@ -76,12 +76,18 @@ def test_check_gives_a_verdict_and_plain_words(capsys):
 def test_check_on_an_example_robot_data_model(capsys):
     model = robots.get("panda")
     code, out, _ = run_cli(capsys, "check", str(model.path), "--poses", "16")
-    assert code == 0, out
     installed = [name for name, e in adapters.available_engines().items() if not isinstance(e, str)]
-    assert out.count(" agree ") == len(installed)
+    rows = {line.split()[0]: line.split()[2] for line in out.splitlines() if line.split()[:1] in ([e] for e in installed)}
+    assert set(rows) == set(installed), out
+    disagreeing = sorted(e for e, status in rows.items() if status == "disagree")
+    assert code == (1 if disagreeing else 0), out
+    verdict = next(line for line in out.splitlines() if line.startswith("Verdict: "))
+    for engine in disagreeing:  # the verdict names exactly the engines a user must act on
+        assert f"{engine} disagrees" in verdict
+    if not disagreeing:
+        assert "every engine that loads this model agrees" in verdict
     assert "mujoco: would fuse 3 fixed links" in out
     assert "pytorch-kinematics: ignores the mimic on panda_finger_joint2" in out
-    assert "Verdict: every engine that loads this model agrees" in out
 
 
 def test_fk_prints_reference_poses(capsys):

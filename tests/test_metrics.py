@@ -80,3 +80,16 @@ def test_rotation_angle_batched():
     angles = np.array(ANGLES)
     R = axis_angle_to_matrix(np.array([0.0, 0.0, 1.0]), angles)
     np.testing.assert_allclose(rotation_angle(R), angles, atol=METRIC, rtol=0)
+
+
+@pytest.mark.parametrize("tilt", [0.0, 1e-12, 1e-9, 1e-6, 1e-3])
+def test_plane_basis_spans_the_plane_near_minus_z(tilt):
+    # The planar joint's plane: e1, e2 orthonormal and both normal to the axis, even a
+    # hair away from -z (a special case there once tilted the plane by the tilt itself).
+    from fkref.spatial import plane_basis
+
+    n = np.array([0.0, tilt, -1.0]) / np.hypot(tilt, 1.0)
+    e1, e2 = plane_basis(n)
+    assert abs(e1 @ n) < 1e-15 and abs(e2 @ n) < 1e-15
+    assert abs(e1 @ e2) < 1e-15 and np.isclose(e1 @ e1, 1.0) and np.isclose(e2 @ e2, 1.0)
+    np.testing.assert_allclose(np.cross(e1, e2), n, atol=1e-15)

@@ -274,8 +274,8 @@ def test_a_printed_reproducer_is_safe_to_paste(tmp_path, capsys):
     path.write_text(text)
     code, out, _ = run_cli(capsys, "check", str(path), "--engines", "pytorch-kinematics", "--poses", "8")
     assert code == 1
-    line = next(line for line in out.splitlines() if "minimal reproducer:" in line)
-    command = line.split("minimal reproducer: ", 1)[1].split("  -> ")[0]
+    line = next(line for line in out.splitlines() if "minimal reproducer (pytorch-kinematics):" in line)
+    command = line.split("): ", 1)[1].split("  -> ")[0]
     argv = shlex.split(command)
     assert argv[:3] == ["fkref", "fk", str(path)]
     subprocess.run(command, shell=True, cwd=tmp_path, capture_output=True, timeout=60)

@@ -136,11 +136,14 @@ def _cell(r: ResultJSON | None, strict: bool) -> str:
         return "<td></td>"
     label, errors, note = cell_text(r)
     fails = is_failure(r, strict)
-    text = " ".join(p for p in (label, errors, note) if p)
+    # One line per part (status, metres, radians, note): narrow columns, so eleven
+    # engines fit a screen beside the robot names.
+    parts = [label, *errors.split(", "), note]
+    text = "<br>".join(esc(p) for p in parts if p)
     title = failure_reason(r, strict) if fails else (r.get("reason") or STATUS_LABELS.get(str(r["status"]), ""))
     color = _COLORS.get(str(r["status"]), "#fff")
     cls = ' class="fail"' if fails else ""
-    return f'<td{cls} style="background:{color}" title="{esc(title)}">{esc(text)}</td>'
+    return f'<td{cls} style="background:{color}" title="{esc(title)}">{text}</td>'
 
 
 def _finding_item(r: ResultJSON, strict: bool) -> str:

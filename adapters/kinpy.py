@@ -1,0 +1,184 @@
+"""kinpy: ``build_chain_from_urdf``, ``Chain.forward_kinematics`` per pose.
+
+How it is driven, and why:
+- as its users do: ``kinpy.build_chain_from_urdf(text)``, then per pose
+  ``chain.forward_kinematics({joint: value})``, which returns every link's
+  ``Transform`` (position, quaternion w, x, y, z) in the root link's frame, made a
+  matrix with ``Transform.matrix()``; float64 throughout (numpy and ``transformations``);
+- mimic joints are parsed but not followed: they are ordinary joint parameters, and
+  the adapter drives them;
+- it has no floating base: the adapter composes the base pose onto its link poses.
+Not adapted, so measured: a missing ``<axis>`` defaults to (0, 0, 1), not the
+specification's (1, 0, 0); prismatic motion is ``q * axis``, not normalized; an
+``<origin>`` under ``<link>`` (not URDF) moves that link. Its parser rejects a
+``<texture>`` without filename and unknown transmissions, and a URDF without joints
+crashes it. Unsupported: planar and floating joints (its joint map knows neither).
+The engine is imported by `KinpyEngine.load` only.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Mapping
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+
+import fkref
+from fkref.model import JointType
+from fkref.source import ModelSource
+
+from .base import (
+    FLOATING_BASE_COMPOSED,
+    Adaptation,
+    Engine,
+    EngineModel,
+    LoadFailed,
+    Unsupported,
+    compose_floating_base,
+    names,
+    one_line,
+)
+from .findings import Finding, with_floating_base
+
+__all__ = ["KinpyEngine"]
+
+_UNSUPPORTED = (JointType.PLANAR, JointType.FLOATING)
+
+_KINPY = "kinpy 0.6.1"
+FINDINGS: tuple[Finding, ...] = (
+    Finding("kinpy", "edge/floating_then_mimic", "unsupported", "floating joints are not supported", _KINPY,
+            message="floating"),
+    *with_floating_base(
+        Finding("kinpy", "edge/floating_inside", "unsupported", "floating joints are not supported", _KINPY,
+                message="floating")
+    ),
+    *with_floating_base(
+        Finding("kinpy", "edge/planar_tilted", "unsupported", "planar joints are not supported", _KINPY,
+                message="planar")
+    ),
+    # frame.py, Joint.__init__: a joint without axis gets [0, 0, 1]; Frame.get_transform:
+    # prismatic is ``pos=theta * self.joint.axis`` (the revolute quaternion normalizes).
+    *with_floating_base(
+        Finding(
+            "kinpy", "edge/axes", "disagree",
+            "a missing <axis> defaults to (0, 0, 1), not the specification's (1, 0, 0) (l4, l5); and prismatic "
+            "motion is q * axis, a non-unit axis is not normalized (l2, l3): the specification is right on both",
+            _KINPY, links=("l2", "l3", "l4", "l5"),
+        )
+    ),
+    # urdf.py, build_chain_from_urdf: the link's own <origin> (its parser reads one under
+    # <link>) becomes Link.offset, which chain.py's _forward_kinematics applies to that
+    # link's pose only; URDF has no link origin (urdfdom ignores the element).
+    Finding(
+        "kinpy", "edge/kinpy_link_origin", "disagree",
+        "an <origin> under <link>, which URDF does not have, moves that link's frame (not its children): "
+        "the specification (and urdfdom) ignore it",
+        _KINPY, links=("offset_link",),
+    ),
+    Finding(
+        "kinpy", "edge/pybullet_prismatic_axis", "disagree",
+        "prismatic motion is q * axis: a non-unit axis is not normalized (the specification moves q metres)",
+        _KINPY, links=("slider",),
+    ),
+    Finding("kinpy", "icub", "load_failed", "its parser rejects a <material><texture> without a filename", _KINPY,
+            message="texture"),
+    Finding("kinpy", "icub_reduced", "load_failed", "its parser rejects a <material><texture> without a filename",
+            _KINPY, message="texture"),
+    Finding("kinpy", "romeo_laas_small", "load_failed",
+            "its parser rejects a <material><texture> without a filename", _KINPY, message="texture"),
+    Finding("kinpy", "pr2", "load_failed",
+            "its parser fails on a <transmission> it does not know (pr2_mechanism_model)", _KINPY,
+            message="transmission"),
+    Finding("kinpy", "quadrotor_base", "load_failed",
+            "a URDF with no joint at all crashes build_chain_from_urdf (UnboundLocalError: no root link found)",
+            _KINPY, message="UnboundLocalError"),
+)
+
+
+@dataclass
+class KinpyModel(EngineModel):
+    chain: Any = None  # kinpy.chain.Chain
+    joint_order: list[str] = field(default_factory=list)
+    link_order: list[str] = field(default_factory=list)
+
+    def link_poses(self, values: Mapping[str, np.ndarray], batch_size: int) -> dict[str, np.ndarray]:
+        out = {name: np.empty((batch_size, 4, 4)) for name in self.link_order}
+        columns = [(name, values[name][:, 0]) for name in self.joint_order]
+        chain = self.chain
+        for b in range(batch_size):
+            th = {name: float(column[b]) for name, column in columns}
+            poses = chain.forward_kinematics(th)
+            for link in self.link_order:
+                out[link][b] = poses[link].matrix()
+        return compose_floating_base(self.robot, values, out)
+
+
+class KinpyEngine(Engine):
+    name = "kinpy"
+    distribution = "kinpy"
+    module = "kinpy"
+    extra = "kinpy"
+    findings = FINDINGS
+    # Its random models leave out planar and floating joints (unsupported), missing axes
+    # (+z there) and non-unit axes (prismatic not normalized): edge/axes.
+    random_models = dict(
+        joint_types=(JointType.REVOLUTE, JointType.FIXED, JointType.PRISMATIC, JointType.CONTINUOUS),
+        missing_axes=False, non_unit_axes=False,
+    )
+    driven = "`build_chain_from_urdf`, `Chain.forward_kinematics` per pose"
+    adapts = "mimic joints driven by the adapter, floating base composed"
+
+    def notes(self, robot: fkref.Robot) -> list[str]:
+        mimics = sorted(robot.mimics)
+        missing_axis = [j.name for j in robot.joints if j.type.has_axis and j.axis_written is None]
+        long_prismatic = [
+            j.name for j in robot.joints
+            if j.type is JointType.PRISMATIC and j.axis_written is not None
+            and abs(math.sqrt(sum(v * v for v in j.axis_written)) - 1) > 1e-9
+        ]
+        lacking = [j.name for j in robot.joints if j.type in _UNSUPPORTED]
+        notes = []
+        if missing_axis:
+            notes.append(f"reads the missing <axis> of {names(missing_axis)} as +z, not the specification's +x")
+        if long_prismatic:
+            notes.append(f"moves prismatic joints by q * axis, not normalized: {names(long_prismatic)}")
+        if mimics:
+            notes.append(f"ignores the mimic on {names(mimics)} (the adapter drives them)")
+        if lacking:
+            notes.append(f"does not support planar or floating joints ({names(lacking)})")
+        if not robot.joints:
+            notes.append("crashes on a URDF with no joint at all")
+        return notes
+
+    def load(self, robot: fkref.Robot, source: ModelSource) -> KinpyModel:
+        import kinpy
+
+        lacking = sorted({j.type.value for j in robot.joints if j.type in _UNSUPPORTED})
+        if lacking:
+            raise Unsupported(f"{' and '.join(lacking)} joints are not supported by kinpy")
+        try:
+            chain = kinpy.build_chain_from_urdf(source.text)
+            joint_order = list(chain.get_joint_parameter_names())
+            links = {frame.link.name for frame in chain}
+        except Exception as exc:  # noqa: BLE001 - its parser raises many kinds
+            raise LoadFailed(one_line(f"{type(exc).__name__}: {exc}")) from None
+        unknown = [n for n in joint_order if n not in robot.joint_names and n not in robot.mimics]
+        if unknown:
+            raise LoadFailed(f"kinpy chain has joints fkref does not know: {names(unknown)}")
+        adaptations = []
+        if robot.mimics:
+            adaptations.append(Adaptation("mimic_driven_by_adapter", "mimic joints driven by the adapter"))
+        if robot.floating_base:
+            adaptations.append(FLOATING_BASE_COMPOSED)
+        present = [link for link in robot.link_names if link in links]
+        missing = {link: "no link of that name in the chain" for link in robot.link_names if link not in links}
+        return KinpyModel(
+            robot=robot,
+            adaptations=adaptations,
+            missing_links=missing,
+            chain=chain,
+            joint_order=joint_order,
+            link_order=present,
+        )
