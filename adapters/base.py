@@ -24,6 +24,7 @@ from __future__ import annotations
 import abc
 import importlib.metadata
 import importlib.util
+import xml.etree.ElementTree as ET
 from collections.abc import Mapping
 from dataclasses import dataclass, field
 from typing import Any, ClassVar
@@ -49,7 +50,11 @@ __all__ = [
     "names",
     "mimic_chains",
     "compose_floating_base",
+    "strip_geometry",
+    "ignored_mimics",
     "FLOATING_BASE_COMPOSED",
+    "MIMIC_DRIVEN",
+    "GEOMETRY_STRIPPED",
 ]
 
 
@@ -82,6 +87,26 @@ class Unsupported(EngineError):
 
 # For engines without a floating base: the adapter moves every link by the base pose.
 FLOATING_BASE_COMPOSED = Adaptation("floating_base_composed", "floating base pose composed by the adapter")
+# For engines that ignore <mimic>: the adapter sets each mimic joint from its master.
+MIMIC_DRIVEN = Adaptation("mimic_driven_by_adapter", "mimic joints driven by the adapter")
+# For engines that load meshes they cannot find: link frames do not depend on geometry.
+GEOMETRY_STRIPPED = Adaptation("geometry_stripped", "visual and collision geometry stripped")
+
+
+def strip_geometry(urdf: str, tags: tuple[str, ...] = ("visual", "collision")) -> ET.Element:
+    """The URDF's root element with each link's ``tags`` removed (`GEOMETRY_STRIPPED`)."""
+    root = ET.fromstring(urdf)
+    for link in root.iter("link"):
+        for tag in tags:
+            for element in link.findall(tag):
+                link.remove(element)
+    return root
+
+
+def ignored_mimics(robot: fkref.Robot) -> list[str]:
+    """The note of an engine that reads mimic joints as ordinary joints."""
+    mimics = sorted(robot.mimics)
+    return [f"ignores the mimic on {names(mimics)} (the adapter drives them)"] if mimics else []
 
 
 def compose_floating_base(

@@ -39,7 +39,7 @@ from fkref.model import JointType
 from fkref.source import ModelSource
 from fkref.spatial import normalize_quaternion
 
-from .base import Adaptation, Engine, EngineModel, LoadFailed, Unsupported, names, one_line
+from .base import MIMIC_DRIVEN, Engine, EngineModel, LoadFailed, Unsupported, ignored_mimics, names, one_line
 from .findings import Finding, with_floating_base
 
 __all__ = ["IdyntreeEngine"]
@@ -135,14 +135,12 @@ class IdyntreeEngine(Engine):
     adapts = "mimic joints driven by the adapter"
 
     def notes(self, robot: fkref.Robot) -> list[str]:
-        mimics = sorted(robot.mimics)
         lacking = [j.name for j in robot.joints if j.type in _UNSUPPORTED]
         notes = []
         if lacking:
             notes.append(f"does not support planar or floating joints ({names(lacking)}); its loader then "
                          "reports success with an empty model")
-        if mimics:
-            notes.append(f"ignores the mimic on {names(mimics)} (the adapter drives them)")
+        notes += ignored_mimics(robot)
         return notes
 
     def load(self, robot: fkref.Robot, source: ModelSource) -> IdyntreeModel:
@@ -178,7 +176,7 @@ class IdyntreeEngine(Engine):
                    if not model.isFrameNameUsed(link)}
         adaptations = []
         if robot.mimics:
-            adaptations.append(Adaptation("mimic_driven_by_adapter", "mimic joints driven by the adapter"))
+            adaptations.append(MIMIC_DRIVEN)
         return IdyntreeModel(
             robot=robot,
             adaptations=adaptations,

@@ -38,12 +38,14 @@ from fkref.source import ModelSource
 
 from .base import (
     FLOATING_BASE_COMPOSED,
+    MIMIC_DRIVEN,
     Adaptation,
     Engine,
     EngineModel,
     LoadFailed,
     Unsupported,
     compose_floating_base,
+    ignored_mimics,
     names,
     one_line,
 )
@@ -137,7 +139,6 @@ class IkpyEngine(Engine):
     adapts = "one chain per root-to-leaf path, mimic joints driven by the adapter, floating base composed"
 
     def notes(self, robot: fkref.Robot) -> list[str]:
-        mimics = sorted(robot.mimics)
         lacking = [j.name for j in robot.joints if j.type in _UNSUPPORTED]
         non_unit = [
             f"{j.name} (|axis| = {math.sqrt(sum(v * v for v in j.axis_written)):.3g})"
@@ -148,8 +149,7 @@ class IkpyEngine(Engine):
         notes = []
         if non_unit:
             notes.append(f"uses axes as written, not normalized: {names(non_unit)}")
-        if mimics:
-            notes.append(f"ignores the mimic on {names(mimics)} (the adapter drives them)")
+        notes += ignored_mimics(robot)
         if lacking:
             notes.append(f"does not support planar or floating joints ({names(lacking)})")
         notes.append(f"a serial-chain engine: {len(root_to_leaf_paths(robot))} chains, one per root-to-leaf path")
@@ -194,7 +194,7 @@ class IkpyEngine(Engine):
                 chains.append((chain, drivers, provided))
         adaptations = [ONE_CHAIN_PER_PATH]
         if robot.mimics:
-            adaptations.append(Adaptation("mimic_driven_by_adapter", "mimic joints driven by the adapter"))
+            adaptations.append(MIMIC_DRIVEN)
         if robot.floating_base:
             adaptations.append(FLOATING_BASE_COMPOSED)
         missing = {link: "on no root-to-leaf chain" for link in robot.link_names if link not in seen}

@@ -31,12 +31,13 @@ from fkref.source import ModelSource
 
 from .base import (
     FLOATING_BASE_COMPOSED,
-    Adaptation,
+    MIMIC_DRIVEN,
     Engine,
     EngineModel,
     LoadFailed,
     Unsupported,
     compose_floating_base,
+    ignored_mimics,
     names,
     one_line,
 )
@@ -131,7 +132,6 @@ class KinpyEngine(Engine):
     adapts = "mimic joints driven by the adapter, floating base composed"
 
     def notes(self, robot: fkref.Robot) -> list[str]:
-        mimics = sorted(robot.mimics)
         missing_axis = [j.name for j in robot.joints if j.type.has_axis and j.axis_written is None]
         long_prismatic = [
             j.name for j in robot.joints
@@ -144,8 +144,7 @@ class KinpyEngine(Engine):
             notes.append(f"reads the missing <axis> of {names(missing_axis)} as +z, not the specification's +x")
         if long_prismatic:
             notes.append(f"moves prismatic joints by q * axis, not normalized: {names(long_prismatic)}")
-        if mimics:
-            notes.append(f"ignores the mimic on {names(mimics)} (the adapter drives them)")
+        notes += ignored_mimics(robot)
         if lacking:
             notes.append(f"does not support planar or floating joints ({names(lacking)})")
         if not robot.joints:
@@ -169,7 +168,7 @@ class KinpyEngine(Engine):
             raise LoadFailed(f"kinpy chain has joints fkref does not know: {names(unknown)}")
         adaptations = []
         if robot.mimics:
-            adaptations.append(Adaptation("mimic_driven_by_adapter", "mimic joints driven by the adapter"))
+            adaptations.append(MIMIC_DRIVEN)
         if robot.floating_base:
             adaptations.append(FLOATING_BASE_COMPOSED)
         present = [link for link in robot.link_names if link in links]

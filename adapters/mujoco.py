@@ -32,12 +32,22 @@ from fkref.robots.registry import FLOATING_BASE_SUFFIX
 from fkref.source import ModelSource
 from fkref.spatial import normalize_quaternion
 
-from .base import Adaptation, Engine, EngineModel, LoadFailed, Unsupported, names, one_line
+from .base import (
+    GEOMETRY_STRIPPED,
+    MIMIC_DRIVEN,
+    Adaptation,
+    Engine,
+    EngineModel,
+    LoadFailed,
+    Unsupported,
+    names,
+    one_line,
+    strip_geometry,
+)
 from .findings import Finding, with_floating_base
 
 __all__ = ["MujocoEngine"]
 
-_STRIP = ("visual", "collision", "inertial")
 _INERTIAL = '<inertial><mass value="1"/><inertia ixx="0.01" iyy="0.01" izz="0.01" ixy="0" ixz="0" iyz="0"/></inertial>'
 _PLANAR_SUFFIXES = ("_TX", "_TY", "_RZ")
 _WORLD = "world"  # a URDF link of this name is merged into MuJoCo's world body
@@ -45,11 +55,8 @@ _WORLD = "world"  # a URDF link of this name is merged into MuJoCo's world body
 
 def prepare_urdf(urdf: str) -> str:
     """The URDF as the adapter feeds it to MuJoCo (see the module docstring)."""
-    root = ET.fromstring(urdf)
+    root = strip_geometry(urdf, ("visual", "collision", "inertial"))
     for link in root.iter("link"):
-        for tag in _STRIP:
-            for element in link.findall(tag):
-                link.remove(element)
         link.append(ET.fromstring(_INERTIAL))
     for element in root.findall("mujoco"):
         root.remove(element)
@@ -58,7 +65,7 @@ def prepare_urdf(urdf: str) -> str:
 
 
 ADAPTATIONS = [
-    Adaptation("geometry_stripped", "visual and collision geometry stripped"),
+    GEOMETRY_STRIPPED,
     Adaptation("inertias_replaced", "inertias replaced by valid ones (body frames do not depend on them)"),
     Adaptation("fusestatic_disabled", "fusestatic disabled, so fixed-joint children keep their frames"),
 ]
@@ -176,7 +183,7 @@ class MujocoEngine(Engine):
         driven = list(robot.joint_names)
         if robot.mimics:
             driven += list(robot.mimics)
-            adaptations.append(Adaptation("mimic_driven_by_adapter", "mimic joints driven by the adapter"))
+            adaptations.append(MIMIC_DRIVEN)
         slots = []
         for name in driven:
             kind = types[name]

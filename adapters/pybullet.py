@@ -48,12 +48,23 @@ from fkref.model import JointType
 from fkref.source import ModelSource
 from fkref.spatial import make_transform, quat_wxyz_to_matrix
 
-from .base import Adaptation, Engine, EngineModel, LoadFailed, Unsupported, names, one_line
+from .base import (
+    GEOMETRY_STRIPPED,
+    MIMIC_DRIVEN,
+    Adaptation,
+    Engine,
+    EngineModel,
+    LoadFailed,
+    Unsupported,
+    ignored_mimics,
+    names,
+    one_line,
+    strip_geometry,
+)
 from .findings import Finding, with_floating_base
 
 __all__ = ["PybulletEngine"]
 
-_STRIP = ("visual", "collision")
 # getJointInfo's jointType values (pybullet.JOINT_*), without importing pybullet.
 _REVOLUTE, _PRISMATIC, _FIXED = 0, 1, 4
 
@@ -102,12 +113,7 @@ LINK_FRAME_FLOAT32 = Finding(
 
 def prepare_urdf(urdf: str) -> str:
     """The URDF as the adapter feeds it to PyBullet: without visual and collision geometry."""
-    root = ET.fromstring(urdf)
-    for link in root.iter("link"):
-        for tag in _STRIP:
-            for element in link.findall(tag):
-                link.remove(element)
-    return ET.tostring(root, encoding="unicode")
+    return ET.tostring(strip_geometry(urdf), encoding="unicode")
 
 
 @contextlib.contextmanager
@@ -228,12 +234,10 @@ class PybulletEngine(Engine):
     )
 
     def notes(self, robot: fkref.Robot) -> list[str]:
-        mimics = sorted(robot.mimics)
         floating = [j.name for j in robot.joints if j.type is JointType.FLOATING]
         planar = [j.name for j in robot.joints if j.type is JointType.PLANAR]
         notes = []
-        if mimics:
-            notes.append(f"ignores the mimic on {names(mimics)} (the adapter drives them)")
+        notes += ignored_mimics(robot)
         if floating:
             notes.append(f"replaces floating joints by fixed joints ({names(floating)})")
         if planar:
@@ -296,7 +300,7 @@ class PybulletEngine(Engine):
             if error is not None:
                 raise LoadFailed(f"{error} {_errors(printed[0])}".strip()) from None
         adaptations = [
-            Adaptation("geometry_stripped", "visual and collision geometry stripped"),
+            GEOMETRY_STRIPPED,
             Adaptation(
                 "link_frames_from_com",
                 "URDF link frames composed in float64 from PyBullet's centre-of-mass "
@@ -316,7 +320,7 @@ class PybulletEngine(Engine):
                 )
             )
         if robot.mimics:
-            adaptations.append(Adaptation("mimic_driven_by_adapter", "mimic joints driven by the adapter"))
+            adaptations.append(MIMIC_DRIVEN)
         if client.getNumJoints(body) >= _MAX_LINKS:
             raise Unsupported(
                 f"PyBullet cannot report the state of a body with 128 links or more (MAX_DEGREE_OF_FREEDOM): "

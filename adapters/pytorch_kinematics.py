@@ -26,12 +26,13 @@ from fkref.source import ModelSource
 
 from .base import (
     FLOATING_BASE_COMPOSED,
-    Adaptation,
+    MIMIC_DRIVEN,
     Engine,
     EngineModel,
     LoadFailed,
     Unsupported,
     compose_floating_base,
+    ignored_mimics,
     names,
     one_line,
 )
@@ -131,14 +132,12 @@ class PytorchKinematicsEngine(Engine):
     adapts = "mimic joints driven by the adapter, floating base composed"
 
     def notes(self, robot: fkref.Robot) -> list[str]:
-        mimics = sorted(robot.mimics)
         missing_axis = [j.name for j in robot.joints if j.type.has_axis and j.axis_written is None]
         lacking = [j.name for j in robot.joints if j.type in _UNSUPPORTED]
         notes = []
         if missing_axis:
             notes.append(f"reads the missing <axis> of {names(missing_axis)} as +z, not the specification's +x")
-        if mimics:
-            notes.append(f"ignores the mimic on {names(mimics)} (the adapter drives them)")
+        notes += ignored_mimics(robot)
         if lacking:
             notes.append(f"does not support planar or floating joints ({names(lacking)})")
         if not robot.joints:
@@ -162,7 +161,7 @@ class PytorchKinematicsEngine(Engine):
             raise LoadFailed(one_line(f"{type(exc).__name__}: {exc}")) from None
         adaptations = []
         if robot.mimics:
-            adaptations.append(Adaptation("mimic_driven_by_adapter", "mimic joints driven by the adapter"))
+            adaptations.append(MIMIC_DRIVEN)
         if robot.floating_base:
             adaptations.append(FLOATING_BASE_COMPOSED)
         unknown = [n for n in joint_order if n not in robot.joint_names and n not in robot.mimics]

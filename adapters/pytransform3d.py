@@ -38,12 +38,14 @@ from fkref.source import ModelSource
 
 from .base import (
     FLOATING_BASE_COMPOSED,
+    MIMIC_DRIVEN,
     Adaptation,
     Engine,
     EngineModel,
     LoadFailed,
     Unsupported,
     compose_floating_base,
+    ignored_mimics,
     names,
     one_line,
 )
@@ -204,7 +206,6 @@ class Pytransform3dEngine(Engine):
     adapts = "matrix checks off (speed), mimic joints driven by the adapter, floating base composed"
 
     def notes(self, robot: fkref.Robot) -> list[str]:
-        mimics = sorted(robot.mimics)
         lacking = [j.name for j in robot.joints if j.type in _UNSUPPORTED]
         continuous = [j.name for j in robot.joints if j.type is JointType.CONTINUOUS]
         clipped_mimics = [j.name for j in robot.joints if _mimic_leaves_limits(robot, j)]
@@ -212,8 +213,7 @@ class Pytransform3dEngine(Engine):
         notes = []
         if lacking:
             notes.append(f"does not support planar or floating joints ({names(lacking)})")
-        if mimics:
-            notes.append(f"ignores the mimic on {names(mimics)} (the adapter drives them)")
+        notes += ignored_mimics(robot)
         if clipped_mimics:
             notes.append(f"clips the mimic joints {names(clipped_mimics)} to their own limits, which their "
                          "master's range leaves")
@@ -242,7 +242,7 @@ class Pytransform3dEngine(Engine):
             raise LoadFailed(f"pytransform3d has no joint named {names(unknown)}")
         adaptations = [Adaptation("checks_disabled", "UrdfTransformManager(check=False): no per-matrix validation")]
         if robot.mimics:
-            adaptations.append(Adaptation("mimic_driven_by_adapter", "mimic joints driven by the adapter"))
+            adaptations.append(MIMIC_DRIVEN)
         if robot.floating_base:
             adaptations.append(FLOATING_BASE_COMPOSED)
         present = [link for link in robot.link_names if tm.has_frame(link)]

@@ -42,14 +42,17 @@ from fkref.source import ModelSource
 
 from .base import (
     FLOATING_BASE_COMPOSED,
-    Adaptation,
+    GEOMETRY_STRIPPED,
+    MIMIC_DRIVEN,
     Engine,
     EngineModel,
     LoadFailed,
     Unsupported,
     compose_floating_base,
+    ignored_mimics,
     names,
     one_line,
+    strip_geometry,
 )
 from .findings import Finding, with_floating_base
 
@@ -57,17 +60,11 @@ __all__ = ["RoboticstoolboxEngine"]
 
 _UNSUPPORTED = (JointType.PLANAR, JointType.FLOATING)
 
-_GEOMETRY_STRIPPED = Adaptation("geometry_stripped", "visual and collision geometry stripped")
 
 
 def prepare_urdf(urdf: str) -> str:
     """The URDF without visual and collision geometry (see the module docstring)."""
-    root = ET.fromstring(urdf)
-    for link in root.iter("link"):
-        for tag in ("visual", "collision"):
-            for element in link.findall(tag):
-                link.remove(element)
-    return ET.tostring(root, encoding="unicode")
+    return ET.tostring(strip_geometry(urdf), encoding="unicode")
 
 
 _RTB = "roboticstoolbox-python 1.5.0"
@@ -137,7 +134,6 @@ class RoboticstoolboxEngine(Engine):
     adapts = "geometry stripped, mimic joints driven by the adapter, floating base composed"
 
     def notes(self, robot: fkref.Robot) -> list[str]:
-        mimics = sorted(robot.mimics)
         lacking = [j.name for j in robot.joints if j.type in _UNSUPPORTED]
         oblique = [j.name for j in robot.joints if j.axis_written is not None
                    and sum(1 for v in j.axis_written if v != 0) >= 2]
@@ -145,8 +141,7 @@ class RoboticstoolboxEngine(Engine):
         if oblique:
             notes.append(f"turns the child of {names(oblique)} by 1 rad and moves it about the wrong axis "
                          "(an axis off x, y and z)")
-        if mimics:
-            notes.append(f"ignores the mimic on {names(mimics)} (the adapter drives them)")
+        notes += ignored_mimics(robot)
         if lacking:
             notes.append(f"does not support planar or floating joints ({names(lacking)}): it loads them as fixed")
         return notes
@@ -193,9 +188,9 @@ class RoboticstoolboxEngine(Engine):
         wanted = {link: numbers[link] for link in robot.link_names if link in numbers}
         missing = {link: "no link of that name in the roboticstoolbox robot" for link in robot.link_names
                    if link not in numbers}
-        adaptations = [_GEOMETRY_STRIPPED]
+        adaptations = [GEOMETRY_STRIPPED]
         if robot.mimics:
-            adaptations.append(Adaptation("mimic_driven_by_adapter", "mimic joints driven by the adapter"))
+            adaptations.append(MIMIC_DRIVEN)
         if robot.floating_base:
             adaptations.append(FLOATING_BASE_COMPOSED)
         return RoboticstoolboxModel(
