@@ -11,6 +11,7 @@ from numpy.typing import ArrayLike
 
 from . import compiled
 from . import config as _config
+from . import jacobian as _jacobian
 from .compiled import CompiledFK
 from .config import Configuration, Coordinate
 from .errors import ConfigurationError, UnknownNameError, URDFStructureError, format_choices
@@ -93,6 +94,23 @@ class Robot:
     def nq(self) -> int:
         """Length of the flat configuration vector."""
         return sum(c.nq for c in self._coords)
+
+    @property
+    def velocity_names(self) -> tuple[str, ...]:
+        """The velocity coordinates (Jacobian columns), in ``coordinates`` order: each
+        joint's ``JOINT_KINDS[type].velocity_names(name)``, the floating base first.
+        Equal to ``joint_names`` when every joint has one coordinate."""
+        return _jacobian.velocity_names(self)
+
+    @property
+    def nv(self) -> int:
+        """Length of the velocity vector (a floating joint has nq 7 but nv 6)."""
+        return sum(c.type.nv for c in self._coords)
+
+    @property
+    def mass(self) -> float:
+        """Total mass [kg]: the sum of ``<inertial><mass>`` (links without one weigh 0)."""
+        return _jacobian.mass(self)
 
     @property
     def coordinates(self) -> tuple[Coordinate, ...]:
@@ -214,6 +232,37 @@ class Robot:
             for link in self.links
             if link.inertial_origin is not None
         }
+
+    def jacobian(
+        self,
+        q: Configuration | None,
+        link: str,
+        frame: str = "world_aligned",
+        point: ArrayLike | None = None,
+        batch_size: int | None = None,
+    ) -> np.ndarray:
+        """Geometric Jacobian of ``link``: ``(6, nv)``, or ``(B, 6, nv)`` for a batch.
+
+        Rows ``[linear; angular]``, columns in ``velocity_names`` order; "world" is
+        ``self.frame``. ``frame``: ``"world_aligned"`` (velocity of the link's origin, or
+        of ``point``, and angular velocity, in world axes), ``"local"`` (the same in the
+        link's axes) or ``"world"`` (the spatial twist at the world origin, which
+        ``point`` does not change). ``point``: ``(3,)`` in the link's frame. Mimic joints
+        add to their master's column times the multiplier. ``batch_size`` as in `fk`.
+        See `fkref.jacobian`.
+        """
+        return _jacobian.jacobian(self, q, link, frame, point, batch_size)
+
+    def center_of_mass(self, q: Configuration | None = None, batch_size: int | None = None) -> np.ndarray:
+        """World position ``(3,)`` or ``(B, 3)`` [m] of the robot's centre of mass:
+        each link's ``<inertial>`` origin weighted by its mass. Zero total mass raises
+        `ConfigurationError`."""
+        return _jacobian.center_of_mass(self, q, batch_size)
+
+    def center_of_mass_jacobian(self, q: Configuration | None = None, batch_size: int | None = None) -> np.ndarray:
+        """``(3, nv)`` or ``(B, 3, nv)``: the centre of mass's velocity in world axes
+        per velocity coordinate (``velocity_names`` order)."""
+        return _jacobian.center_of_mass_jacobian(self, q, batch_size)
 
     @cached_property
     def _compiled_fk(self) -> CompiledFK:

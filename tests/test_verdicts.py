@@ -105,6 +105,12 @@ def test_check_exits_1_when_an_engine_fails_to_load(test_engines, capsys):
     assert "refusing fails to load it" in out
 
 
+def test_check_exits_1_when_an_engine_crashes(test_engines, capsys):
+    code, out, _ = run_cli(capsys, "check", str(EDGE / "joint_types.urdf"), "--engines", "self-killing", "--poses", "2")
+    assert code == 1, out
+    assert "self-killing crashed" in out and "SIGKILL" in out
+
+
 def test_check_says_unsupported_plainly_and_exits_0(test_engines, capsys):
     code, out, _ = run_cli(capsys, "check", str(EDGE / "joint_types.urdf"), "--engines", "mujoco,unsupporting",
                            "--poses", "2")

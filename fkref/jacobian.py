@@ -1,0 +1,290 @@
+"""Reference geometric Jacobians and the centre of mass, computed from the FK poses.
+
+Velocity coordinates (``robot.velocity_names``, ``nv`` of them) follow the joint-type
+table (`fkref.joints`): a one-coordinate joint contributes the rate of its value;
+planar ``(x, y, theta)`` the rates of its coordinates; floating (and the floating base)
+``(vx, vy, vz, wx, wy, wz)``, the linear velocity of the child's origin then the angular
+velocity, both in the joint frame (for the floating base the joint frame is the world).
+Mimic joints have no column: their motion adds to their master's column times the
+multiplier.
+
+A Jacobian has rows ``[linear (3); angular (3)]``; "world" is the frame FK poses are in
+(``robot.frame``: the root link's, or the world with a floating base). For a link with
+pose ``T = (R, x)`` and a point ``p_link`` fixed in it (default its origin) at
+``p = x + R p_link`` in the world:
+
+- ``"world_aligned"``: ``[v_p; omega]``, the velocity of the point and the angular
+  velocity, both in world axes (Pinocchio's LOCAL_WORLD_ALIGNED);
+- ``"local"``: ``[R^T v_p; R^T omega]``, the same in the link's axes (LOCAL);
+- ``"world"``: the spatial twist ``[v_p - omega x p; omega]``: the velocity of the
+  (link-fixed) point passing through the world origin (WORLD). It is the same for
+  every point of the link, so ``point`` does not change it.
+
+How: each joint on the path from the root to the link moves the subtree beyond it. For
+each of its velocity coordinates k the joint gives, in the world, an angular velocity
+``w_k`` and the velocity ``u_k`` of a reference point ``c_k``; a point ``p`` of the
+subtree then moves at ``u_k + w_k x (p - c_k)``. Revolute and continuous: ``w = R_J a``
+(the axis in the world, ``R_J`` the joint frame's rotation), ``u = 0`` at the joint
+frame's origin; prismatic: ``w = 0``, ``u = R_J a``; planar: x and y translate along
+``R_J e1``, ``R_J e2`` (`fkref.spatial.plane_basis`), theta turns about ``R_J n``
+through the URDF child's origin; floating: ``u = R_J e_i`` and ``w = R_J e_i`` at the
+URDF child's origin. These are the velocities of the URDF child relative to the URDF
+parent; an edge walked backwards (after `Robot.reroot`) moves its subtree, the URDF
+parent's side, relative to the URDF child's: the same velocity field negated.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import TYPE_CHECKING
+
+import numpy as np
+from numpy.typing import ArrayLike
+
+from .errors import ConfigurationError, format_choices
+from .model import JointType
+from .spatial import plane_basis
+
+if TYPE_CHECKING:
+    from .config import Configuration
+    from .robot import Robot
+
+__all__ = ["FRAMES", "velocity_names", "jacobian", "mass", "center_of_mass", "center_of_mass_jacobian"]
+
+FRAMES = ("world_aligned", "local", "world")
+
+
+@dataclass(frozen=True)
+class _Column:
+    """One velocity coordinate's effect on the subtree beyond a tree edge, in the world.
+
+    ``column`` indexes the robot's velocity vector, ``weight`` is the mimic multiplier
+    times the edge's direction (+1, or -1 for an edge walked backwards); ``w``, ``u``,
+    ``c`` are ``(B, 3)``: angular velocity, velocity of the reference point, its position.
+    """
+
+    column: int
+    weight: float
+    w: np.ndarray
+    u: np.ndarray
+    c: np.ndarray
+
+
+def velocity_names(robot: Robot) -> tuple[str, ...]:
+    """Every velocity coordinate, in ``robot.coordinates`` order (floating base first)."""
+    return tuple(name for c in robot.coordinates for name in c.kind.velocity_names(c.name))
+
+
+def _offsets(robot: Robot) -> dict[str, int]:
+    """The first column of each independent joint."""
+    offsets, n = {}, 0
+    for c in robot.coordinates:
+        offsets[c.name] = n
+        n += c.type.nv
+    return offsets
+
+
+def _poses(robot: Robot, q: Configuration | None, batch_size: int | None) -> tuple[np.ndarray, tuple[int, ...]]:
+    """FK poses as ``(B, n_links, 4, 4)`` and the batch shape."""
+    poses = robot.fk(q, batch_size)
+    batch_shape = poses.batch_shape
+    return poses.array.reshape((-1,) + poses.array.shape[-3:]), batch_shape
+
+
+def _edge_columns(robot: Robot, T: np.ndarray, keys: set[str] | None = None) -> dict[str, list[_Column]]:
+    """The columns each tree edge contributes, keyed by the edge's child link; the
+    floating base under the key ``""`` (it moves every link). Only ``keys`` if given."""
+    index = {name: i for i, name in enumerate(robot.link_names)}
+    offsets = _offsets(robot)
+    B = T.shape[0]
+    out: dict[str, list[_Column]] = {}
+    if robot.floating_base is not None and (keys is None or "" in keys):
+        base = offsets[robot.floating_base]
+        root = T[:, index[robot.root_link], :3, 3]
+        zero = np.zeros((B, 3))
+        cols = []
+        for i in range(3):
+            e = np.zeros((B, 3))
+            e[:, i] = 1.0
+            cols.append(_Column(base + i, 1.0, zero, e, root))
+            cols.append(_Column(base + 3 + i, 1.0, e, zero, root))
+        out[""] = cols
+    for edge in robot._tree.edges:
+        joint = edge.joint
+        if joint.type.nq == 0 or (keys is not None and edge.child not in keys):
+            continue
+        if joint.mimic is not None:
+            mimic = robot.mimics.get(joint.name)
+            if mimic is None:  # pragma: no cover - resolve_mimics resolves every moving mimic joint
+                continue
+            first, multiplier = offsets[mimic.master], mimic.multiplier
+        else:
+            first, multiplier = offsets[joint.name], 1.0
+        weight = -multiplier if edge.reversed else multiplier
+        # The joint frame and the URDF child, whichever way the edge is walked.
+        T_parent = T[:, index[joint.parent]]
+        T_joint = T_parent @ joint.origin.matrix
+        R_J, p_J = T_joint[:, :3, :3], T_joint[:, :3, 3]
+        p_child = T[:, index[joint.child], :3, 3]
+        zero = np.zeros((B, 3))
+        axis = R_J @ np.array(joint.axis)
+        cols = []
+        if joint.type in (JointType.REVOLUTE, JointType.CONTINUOUS):
+            cols.append(_Column(first, weight, axis, zero, p_J))
+        elif joint.type is JointType.PRISMATIC:
+            cols.append(_Column(first, weight, zero, axis, p_J))
+        elif joint.type is JointType.PLANAR:
+            e1, e2 = plane_basis(np.array(joint.axis))
+            cols.append(_Column(first, weight, zero, R_J @ e1, p_child))
+            cols.append(_Column(first + 1, weight, zero, R_J @ e2, p_child))
+            cols.append(_Column(first + 2, weight, axis, zero, p_child))
+        elif joint.type is JointType.FLOATING:
+            for i in range(3):
+                cols.append(_Column(first + i, weight, zero, R_J[:, :, i], p_child))
+            for i in range(3):
+                cols.append(_Column(first + 3 + i, weight, R_J[:, :, i], zero, p_child))
+        else:  # pragma: no cover - a new joint type needs its columns here
+            raise NotImplementedError(f"no Jacobian columns for {joint.type.value} joints")
+        out[edge.child] = cols
+    return out
+
+
+def _path(robot: Robot, link: str) -> list[str]:
+    """Keys of `_edge_columns` whose motion moves ``link``: the edges from the root."""
+    parent = {edge.child: edge.parent for edge in robot._tree.edges}
+    keys = []
+    while link in parent:
+        keys.append(link)
+        link = parent[link]
+    if robot.floating_base is not None:
+        keys.append("")
+    return keys
+
+
+def _check_link(robot: Robot, link: str) -> None:
+    robot.link(link)  # UnknownNameError listing the links
+
+
+def _check_frame(robot: Robot, frame: str) -> None:
+    if frame not in FRAMES:
+        raise ConfigurationError(
+            f"{robot.source}: Jacobian frame {frame!r} ({format_choices(str(frame), FRAMES)})"
+        )
+
+
+def _point(robot: Robot, point: ArrayLike | None) -> np.ndarray:
+    if point is None:
+        return np.zeros(3)
+    p = np.asarray(point, dtype=np.float64)
+    if p.shape != (3,) or not np.all(np.isfinite(p)):
+        raise ConfigurationError(f"{robot.source}: point of shape {p.shape}, expected 3 finite numbers in the link frame")
+    return p
+
+
+def jacobian(
+    robot: Robot,
+    q: Configuration | None,
+    link: str,
+    frame: str = "world_aligned",
+    point: ArrayLike | None = None,
+    batch_size: int | None = None,
+) -> np.ndarray:
+    """The geometric Jacobian of ``link`` (module docstring), ``(6, nv)`` or ``(B, 6, nv)``."""
+    _check_link(robot, link)
+    _check_frame(robot, frame)
+    p_link = _point(robot, point)
+    T, batch_shape = _poses(robot, q, batch_size)
+    B = T.shape[0]
+    i = robot.link_names.index(link)
+    R, x = T[:, i, :3, :3], T[:, i, :3, 3]
+    p = x + R @ p_link  # (B, 3) the point in the world
+    nv = len(velocity_names(robot))
+    J = np.zeros((B, 6, nv))
+    path = _path(robot, link)
+    columns = _edge_columns(robot, T, set(path))
+    for key in path:
+        for col in columns.get(key, ()):
+            J[:, :3, col.column] += col.weight * (col.u + np.cross(col.w, p - col.c))
+            J[:, 3:, col.column] += col.weight * col.w
+    if frame == "local":
+        Rt = np.swapaxes(R, -1, -2)
+        J = np.concatenate([Rt @ J[:, :3], Rt @ J[:, 3:]], axis=1)
+    elif frame == "world":
+        # v at the world origin: v_p - w x p = v_p + p x w.
+        J[:, :3] += np.cross(p[:, None, :], np.swapaxes(J[:, 3:], -1, -2)).swapaxes(-1, -2)
+    return J.reshape(batch_shape + (6, nv))
+
+
+def _masses(robot: Robot) -> list[tuple[str, float, np.ndarray]]:
+    """``(link, mass, com in the link frame)`` for links with ``<inertial>`` and a mass."""
+    return [
+        (link.name, float(link.mass), np.array(link.inertial_origin.xyz, dtype=np.float64))
+        for link in robot.links
+        if link.inertial_origin is not None and link.mass is not None
+    ]
+
+
+def mass(robot: Robot) -> float:
+    """Total mass [kg]: the sum of ``<inertial><mass>`` (links without one weigh 0)."""
+    return float(sum(m for _, m, _ in _masses(robot)))
+
+
+def _total_mass(robot: Robot) -> float:
+    total = mass(robot)
+    if not total > 0.0:
+        raise ConfigurationError(
+            f"{robot.source}: total mass is {total} kg, so the centre of mass is undefined "
+            "(no link has a positive <inertial><mass>)"
+        )
+    return total
+
+
+def _weighted_positions(robot: Robot, T: np.ndarray) -> dict[str, tuple[float, np.ndarray]]:
+    """Per link with mass: ``(m, m * p_com_world (B, 3))``."""
+    index = {name: i for i, name in enumerate(robot.link_names)}
+    out = {}
+    for name, m, c in _masses(robot):
+        Ti = T[:, index[name]]
+        out[name] = (m, m * (Ti[:, :3, 3] + Ti[:, :3, :3] @ c))
+    return out
+
+
+def center_of_mass(robot: Robot, q: Configuration | None, batch_size: int | None = None) -> np.ndarray:
+    """World position ``(3,)`` or ``(B, 3)`` [m] of the centre of mass."""
+    total = _total_mass(robot)
+    T, batch_shape = _poses(robot, q, batch_size)
+    moments = np.zeros((T.shape[0], 3))
+    for _, mp in _weighted_positions(robot, T).values():
+        moments += mp
+    return (moments / total).reshape(batch_shape + (3,))
+
+
+def center_of_mass_jacobian(robot: Robot, q: Configuration | None, batch_size: int | None = None) -> np.ndarray:
+    """``d com / d v``, ``(3, nv)`` or ``(B, 3, nv)``, in world axes.
+
+    Each joint moves the mass beyond it: with subtree mass ``M_k`` and moment
+    ``S_k = sum m_i p_i`` over that subtree, its column is ``M_k u + w x (S_k - M_k c)``,
+    over the total mass.
+    """
+    total = _total_mass(robot)
+    T, batch_shape = _poses(robot, q, batch_size)
+    B = T.shape[0]
+    weighted = _weighted_positions(robot, T)
+    # Subtree sums, children before parents: reverse canonical order.
+    sub_m = {name: 0.0 for name in robot.link_names}
+    sub_s = {name: np.zeros((B, 3)) for name in robot.link_names}
+    for name, (m, mp) in weighted.items():
+        sub_m[name] += m
+        sub_s[name] = sub_s[name] + mp
+    for edge in reversed(robot._tree.edges):
+        sub_m[edge.parent] += sub_m[edge.child]
+        sub_s[edge.parent] = sub_s[edge.parent] + sub_s[edge.child]
+    nv = len(velocity_names(robot))
+    J = np.zeros((B, 3, nv))
+    for key, cols in _edge_columns(robot, T).items():
+        link = key or robot.root_link
+        M_k, S_k = sub_m[link], sub_s[link]
+        for col in cols:
+            J[:, :, col.column] += col.weight * (M_k * col.u + np.cross(col.w, S_k - M_k * col.c))
+    return (J / total).reshape(batch_shape + (3, nv))
+
