@@ -17,6 +17,7 @@ from .errors import (
     URDFError,
     URDFStructureError,
     URDFSyntaxError,
+    XacroError,
 )
 from .frames import LinkPoses
 from .lint import LintWarning
@@ -53,6 +54,7 @@ __all__ = [
     "URDFError",
     "URDFStructureError",
     "URDFSyntaxError",
+    "XacroError",
     "load_urdf",
     "read_source",
     "parse_urdf",

@@ -20,6 +20,7 @@ from pathlib import Path
 from typing import TYPE_CHECKING, Any, NoReturn
 
 from .errors import FkrefError, LintError, format_choices
+from .source import ModelSource
 
 if TYPE_CHECKING:
     from .adapters.tolerances import Tolerance
@@ -27,7 +28,6 @@ if TYPE_CHECKING:
     from .harness.runner import CaseResult
     from .harness.schema import Report
     from .robot import Robot
-    from .source import ModelSource
 
 EXIT_OK, EXIT_FOUND, EXIT_USAGE = 0, 1, 2
 EXIT_SIGNAL = {"SIGINT": 130, "SIGTERM": 143}  # 128 + the signal's number, as shells report it
@@ -213,16 +213,38 @@ def _value_text(value: Any) -> str:
     return ",".join(repr(float(v)) for v in value) if isinstance(value, list) else repr(float(value))
 
 
-def _reproducer_command(model_arg: str, floating_base: bool, configuration: dict[str, Any]) -> str:
-    """A command a user can paste: every argument shell-quoted (names are data)."""
-    argv = ["fkref", "fk", model_arg] + [f"{k}={_value_text(v)}" for k, v in configuration.items()]
+def _reproducer_command(model_argv: list[str], floating_base: bool, configuration: dict[str, Any]) -> str:
+    """A command a user can paste: every argument shell-quoted (names are data);
+    ``model_argv`` is the model's own arguments (the file, xacro's ``name:=value``...)."""
+    argv = ["fkref", "fk", *model_argv] + [f"{k}={_value_text(v)}" for k, v in configuration.items()]
     return shlex.join(argv + (["--floating-base"] if floating_base else []))
+
+
+def _read_model(args: argparse.Namespace, xacro_items: list[str]) -> tuple[ModelSource, list[str]]:
+    """The model named on the command line, read once (a xacro file expanded with its
+    ``name:=value`` arguments and ``--package-path`` folders), and the arguments that
+    name it again in a reproducer."""
+    from .source import read_source
+    from .xacro_source import parse_package_path, split_xacro_args
+
+    try:
+        package_paths = dict(parse_package_path(text) for text in args.package_path)
+    except ValueError as exc:
+        raise UsageError(f"fkref: {exc}") from None
+    xacro_args, rest = split_xacro_args(xacro_items)
+    if rest:
+        raise UsageError(f"fkref: {rest[0]!r} is not a xacro argument name:=value")
+    source = read_source(args.urdf, xacro_args=xacro_args, package_paths=package_paths)
+    argv = ["-" if source.name == "<stdin>" else args.urdf, *(f"{k}:={v}" for k, v in xacro_args.items())]
+    for name, folder in package_paths.items():
+        argv += ["--package-path", f"{name}={folder}"]
+    return source, argv
 
 
 def _report(
     results: list[CaseResult], outcome: RunOutcome, args: argparse.Namespace, engines: dict[str, dict[str, str]],
     tols: dict[str, Tolerance], warnings: dict[str, list[dict[str, str]]], planned: int, started: float,
-    model_args: dict[str, str],
+    model_args: dict[str, list[str]],
 ) -> Report:
     from .harness.report import build_report
 
@@ -319,10 +341,11 @@ def _parse_value(robot: Robot, item: str, seen: set[str]) -> tuple[str, Any]:
 
 def cmd_fk(args: argparse.Namespace) -> int:
     from .finite import check_finite
-    from .source import read_source
     from .spatial import matrix_to_quat_wxyz
+    from .xacro_source import split_xacro_args
 
-    robot = read_source(args.urdf).load()
+    xacro_args, args.values = split_xacro_args(args.values)
+    robot = _read_model(args, [f"{k}:={v}" for k, v in xacro_args.items()])[0].load()
     if args.floating_base:
         robot = robot.with_floating_base()
     seen: set[str] = set()
@@ -403,9 +426,8 @@ def _print_check(report: Report, robot: Robot, source: ModelSource, args: argpar
 
 def cmd_check(args: argparse.Namespace) -> int:
     from .harness.isolation import CaseSpec
-    from .source import read_source
 
-    source = read_source(args.urdf)  # bad input stops here, exit 2
+    source, model_argv = _read_model(args, args.xacro_args)  # bad input stops here, exit 2
     robot = source.load()
     if args.floating_base:
         robot = robot.with_floating_base()
@@ -420,9 +442,8 @@ def cmd_check(args: argparse.Namespace) -> int:
     specs = [CaseSpec(source, name, e, args.floating_base, args.poses, args.seed, tols[e], use_findings=False)
              for e in args.engines]
     outcome = _run(specs, args)
-    model_arg = "-" if source.name == "<stdin>" else source.name
     report = _report(outcome.results, outcome, args, engines, tols, {name: _warnings_json(robot)}, len(specs),
-                     started, {name: model_arg})
+                     started, {name: model_argv})
     _write(report, targets, args.strict)
     _print_check(report, robot, source, args)
     return _exit_code(report, args.strict)
@@ -455,7 +476,7 @@ def cmd_corpus(args: argparse.Namespace) -> int:
     fkref_results: list[CaseResult] = []
     specs: list[CaseSpec] = []
     warnings: dict[str, list[dict[str, str]]] = {}
-    model_args: dict[str, str] = {}
+    model_args: dict[str, list[str]] = {}
     for m in models:
         known = finding_for("fkref", m.name)
         if m.invalid:
@@ -477,7 +498,7 @@ def cmd_corpus(args: argparse.Namespace) -> int:
             except FkrefError as exc:
                 fkref_results.append(invalid_result(name, exc, finding_for("fkref", name)))
                 continue
-            model_args[name] = str(m.path)
+            model_args[name] = [str(m.path)]
             specs += [CaseSpec(source, name, e, fb, args.poses, args.seed, tols[e]) for e in args.engines]
     outcome = _run(specs, args)
     report = _report(fkref_results + outcome.results, outcome, args, engines, tols, warnings,
@@ -513,14 +534,21 @@ def cmd_corpus(args: argparse.Namespace) -> int:
     return _exit_code(report, args.strict, extra_failure=regression or lint_failure)
 
 
+def _add_package_path(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--package-path", action="append", default=[], metavar="NAME=DIR",
+                   help="where xacro's $(find NAME) is (repeatable; also ROS_PACKAGE_PATH)")
+
+
 def build_parser() -> argparse.ArgumentParser:
     from .harness.baseline import DEFAULT_FACTOR
 
     parser = _Parser(prog="fkref", description="Cross-check robot forward kinematics against a reference.")
     sub = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
 
-    p = sub.add_parser("check", help="is my new model safe? every engine on one URDF")
-    p.add_argument("urdf", help="the URDF file, or - for standard input")
+    p = sub.add_parser("check", help="is my new model safe? every engine on one URDF (or xacro)")
+    p.add_argument("urdf", help="the URDF or xacro file, or - for standard input")
+    p.add_argument("xacro_args", nargs="*", metavar="name:=value", help="xacro arguments, ROS-style")
+    _add_package_path(p)
     p.add_argument("--floating-base", action="store_true", help="attach the root to the world by a free joint")
     _add_run_options(p)
     p.set_defaults(func=cmd_check)
@@ -536,12 +564,18 @@ def build_parser() -> argparse.ArgumentParser:
     p.set_defaults(func=cmd_corpus)
 
     p = sub.add_parser("fk", help="link poses from the reference")
-    p.add_argument("urdf", help="the URDF file, or - for standard input")
-    p.add_argument("values", nargs="*", metavar="joint=value", help="planar: x,y,theta; floating: x,y,z,qw,qx,qy,qz")
+    p.add_argument("urdf", help="the URDF or xacro file, or - for standard input")
+    p.add_argument("values", nargs="*", metavar="joint=value",
+                   help="planar: x,y,theta; floating: x,y,z,qw,qx,qy,qz; xacro arguments as name:=value")
+    _add_package_path(p)
     p.add_argument("--link", action="append", help="only this link (repeatable)")
     p.add_argument("--matrix", action="store_true", help="also print each 4x4 matrix")
     p.add_argument("--floating-base", action="store_true", help="the root on a free joint named root_joint")
     p.set_defaults(func=cmd_fk)
+
+    from .diff import add_parser as _add_diff
+
+    _add_diff(sub)
 
     p = sub.add_parser("engines", help="installed engines and their versions")
     p.set_defaults(func=cmd_engines)

@@ -14,6 +14,7 @@ __all__ = [
     "URDFError",
     "URDFSyntaxError",
     "URDFStructureError",
+    "XacroError",
     "ConfigurationError",
     "UnknownNameError",
     "NonFiniteError",
@@ -36,6 +37,11 @@ class URDFSyntaxError(URDFError):
 
 class URDFStructureError(URDFError):
     """Well-formed elements that do not make one kinematic tree (cycles, roots, names)."""
+
+
+class XacroError(URDFError):
+    """A xacro file the xacro processor cannot expand (undefined property or macro, bad
+    include, unknown ``$(find pkg)``, ...), or xacro itself missing."""
 
 
 class ConfigurationError(FkrefError):

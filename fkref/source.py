@@ -21,6 +21,7 @@ import codecs
 import os
 import re
 import sys
+from collections.abc import Mapping
 from dataclasses import dataclass
 from functools import cached_property
 from pathlib import Path
@@ -240,11 +241,21 @@ class ModelSource:
         return parse_urdf(self.data, source=self.name)
 
 
-def read_source(path: str | bytes | os.PathLike, format: str = "urdf") -> ModelSource:
+def read_source(
+    path: str | bytes | os.PathLike,
+    format: str = "urdf",
+    xacro_args: Mapping[str, str] | None = None,
+    package_paths: Mapping[str, str | os.PathLike] | None = None,
+) -> ModelSource:
     """Read a model file once: a path, or ``-`` for stdin.
 
+    A xacro file (see `fkref.xacro_source.is_xacro`) is expanded by the xacro processor,
+    with ``xacro_args`` (``name:=value``) and ``package_paths`` (``$(find NAME)`` -> DIR,
+    ahead of ``ROS_PACKAGE_PATH``); the source keeps the xacro file's name. From stdin,
+    relative includes resolve from the working directory. Both are ignored otherwise.
+
     Raises `URDFError` ``"<name>: cannot read: <reason>"`` on any OS error, and when
-    ``path`` is not a path at all.
+    ``path`` is not a path at all; `XacroError` when xacro cannot expand the file.
     """
     if path is None or not isinstance(path, (str, bytes, os.PathLike)):
         raise URDFError(
@@ -256,7 +267,7 @@ def read_source(path: str | bytes | os.PathLike, format: str = "urdf") -> ModelS
             data = sys.stdin.buffer.read()
         except (OSError, AttributeError, ValueError) as exc:  # closed, or no binary buffer
             raise URDFError(f"{name}: cannot read: {getattr(exc, 'strerror', None) or exc}") from None
-        return ModelSource(data, name, format)
+        return _maybe_expand(ModelSource(data, name, format), None, xacro_args, package_paths)
     try:
         fspath = os.fspath(path)
     except TypeError as exc:  # an os.PathLike whose __fspath__ returns neither str nor bytes
@@ -266,4 +277,20 @@ def read_source(path: str | bytes | os.PathLike, format: str = "urdf") -> ModelS
         data = Path(os.fsdecode(fspath)).read_bytes()
     except OSError as exc:
         raise URDFError(f"{name}: cannot read: {exc.strerror or exc}") from None
-    return ModelSource(data, name, format)
+    return _maybe_expand(ModelSource(data, name, format), fspath, xacro_args, package_paths)
+
+
+def _maybe_expand(
+    source: ModelSource,
+    path: str | bytes | None,
+    xacro_args: Mapping[str, str] | None,
+    package_paths: Mapping[str, str | os.PathLike] | None,
+) -> ModelSource:
+    """The source itself, or its xacro expansion when it is xacro (and read as URDF)."""
+    if source.format != "urdf":
+        return source
+    from .xacro_source import expand_xacro, is_xacro  # builds on this module
+
+    if not is_xacro(path, source.data):
+        return source
+    return expand_xacro(source.data, source.name, xacro_args, package_paths, filename=path)
