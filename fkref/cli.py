@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import argparse
 import math
+import os
 import re
 import shlex
 import sys
@@ -498,6 +499,10 @@ def cmd_corpus(args: argparse.Namespace) -> int:
             except FkrefError as exc:
                 fkref_results.append(invalid_result(name, exc, finding_for("fkref", name)))
                 continue
+            except Exception as exc:  # noqa: BLE001 - fkref's own failure on one model: recorded, the run goes on
+                fkref_results.append(CaseResult(name, "fkref", Status.FKREF_ERROR,
+                                                reason=f"fkref failed before any engine ran: {type(exc).__name__}: {exc}"))
+                continue
             model_args[name] = [str(m.path)]
             specs += [CaseSpec(source, name, e, fb, args.poses, args.seed, tols[e]) for e in args.engines]
     outcome = _run(specs, args)
@@ -603,6 +608,13 @@ def main(argv: Sequence[str] | None = None) -> int:
     except Interrupted as exc:
         print(f"fkref: interrupted ({exc.name})", file=sys.stderr)
         return EXIT_SIGNAL.get(exc.name, 130)
+    except Exception as exc:  # noqa: BLE001 - fkref's own bug: one line and a failing status, not a traceback
+        if os.environ.get("FKREF_DEBUG"):
+            raise
+        text = " ".join(str(exc).split())[:300]
+        print(f"fkref: internal error: {type(exc).__name__}: {text} (a bug in fkref: FKREF_DEBUG=1 shows the "
+              "traceback)", file=sys.stderr)
+        return EXIT_FOUND
 
 
 if __name__ == "__main__":

@@ -356,3 +356,16 @@ def test_workers_and_threads_do_not_multiply(test_engines):
         for result in outcome.results:
             numba_threads, torch_threads = (int(part.split("=")[1]) for part in result.reason.split())
             assert numba_threads == expected and torch_threads in (0, expected), (jobs, result.reason)
+
+
+def test_an_internal_error_is_one_line_and_fails(monkeypatch, capsys):
+    # fkref's own bug must neither print a traceback nor exit 0.
+    import fkref.cli
+
+    def broken(args):
+        raise RuntimeError("boom\nsecond line")
+
+    monkeypatch.setattr(fkref.cli, "cmd_engines", broken)
+    code, _, err = run_cli(capsys, "engines")
+    assert code == 1 and "internal error: RuntimeError: boom second line" in err
+    assert err.count("\n") == 1 and "Traceback" not in err
