@@ -54,6 +54,15 @@ FINDINGS = (
 )
 
 
+# Found by the Jacobian cross-check (tests/test_jacobian_pinocchio.py reproduces it in a
+# child process): not an FK finding, so outside the corpus's FK cases.
+NO_DOF_JACOBIAN = Finding(
+    "pinocchio", "edge/no_moving_joint", "outside_corpus",
+    "getFrameJacobian crashes the process (SIGSEGV) on a model without a degree of freedom (nv = 0); the URDF "
+    "is valid and its Jacobian is the empty 6 x 0 matrix", _PIN,
+)
+
+
 @dataclass
 class PinocchioModel(EngineModel):
     model: Any = None  # pinocchio.Model
@@ -101,6 +110,7 @@ class PinocchioEngine(Engine):
     module = "pinocchio"
     extra = "pinocchio"
     findings = FINDINGS
+    findings_outside_corpus = (NO_DOF_JACOBIAN,)
     # Its random models leave out planar joints (JointModelPlanar ignores the axis:
     # edge/planar_tilted) and mimics of continuous joints (edge/mimic_continuous).
     random_models = dict(

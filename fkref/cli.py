@@ -365,6 +365,13 @@ def cmd_fk(args: argparse.Namespace) -> int:
 
             with np.printoptions(precision=12, suppress=True):
                 print(T)
+    for link in args.jacobian or []:
+        J = robot.jacobian(q, link, frame=args.frame)
+        print(f"# Jacobian of {link!r}, frame {args.frame!r}: rows vx vy vz [m/s] wx wy wz [rad/s], "
+              "one column per velocity coordinate")
+        width = max([len(n) for n in robot.velocity_names] + [8])
+        for name, column in zip(robot.velocity_names, J.T):
+            print(f"{name:<{width}} " + " ".join(f"{v: .9f}" for v in column))
     return EXIT_OK
 
 
@@ -575,6 +582,10 @@ def build_parser() -> argparse.ArgumentParser:
     _add_package_path(p)
     p.add_argument("--link", action="append", help="only this link (repeatable)")
     p.add_argument("--matrix", action="store_true", help="also print each 4x4 matrix")
+    p.add_argument("--jacobian", action="append", metavar="LINK",
+                   help="also print this link's Jacobian, one row per velocity coordinate (repeatable)")
+    p.add_argument("--frame", choices=("world_aligned", "local", "world"), default="world_aligned",
+                   help="the Jacobian's frame (default world_aligned: Pinocchio's LOCAL_WORLD_ALIGNED)")
     p.add_argument("--floating-base", action="store_true", help="the root on a free joint named root_joint")
     p.set_defaults(func=cmd_fk)
 

@@ -47,7 +47,7 @@ def findings_table() -> str:
     grouped: dict[tuple[str, str, str, str], list[str]] = {}
     for f in all_findings(outside_corpus=True):
         if f.status == "outside_corpus":  # found outside a corpus run: its reproducer is a test
-            robots = ["tests/test_adapters.py"]
+            robots = [f"`{f.robot}` (outside the corpus run: a test in tests/ reproduces it)"]
         else:
             robots = [f"`{f.robot.removesuffix(FLOATING_BASE)}`" + (" (floating base)" if f.robot.endswith(FLOATING_BASE)
                                                                     else "")]

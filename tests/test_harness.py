@@ -215,3 +215,18 @@ def test_no_engine_is_imported_by_fkref_fk_or_the_parent_of_check(tmp_path):
     done = __import__("subprocess").run([__import__("sys").executable, "-c", probe], capture_output=True, text=True,
                                         timeout=600, cwd=tmp_path)
     assert "IMPORTED []" in done.stdout, done.stdout[-2000:] + done.stderr[-2000:]
+
+
+def test_fk_prints_a_jacobian(capsys):
+    path = EDGE / "joint_types.urdf"
+    code, out, _ = run_cli(capsys, "fk", str(path), "rev_joint=0.4", "--link", "slide_tip", "--jacobian", "slide_tip",
+                           "--frame", "local")
+    assert code == 0, out
+    robot = fkref.load_urdf(path)
+    J = robot.jacobian({"rev_joint": 0.4}, "slide_tip", frame="local")
+    rows = {line.split()[0]: [float(v) for v in line.split()[1:]] for line in out.splitlines()
+            if line.split() and line.split()[0] in robot.velocity_names}
+    assert list(rows) == list(robot.velocity_names)
+    np.testing.assert_allclose(np.array(list(rows.values())).T, J, atol=1e-9)  # printed to 9 decimals
+    code, _, err = run_cli(capsys, "fk", str(path), "--jacobian", "nope")
+    assert code == 2 and "no link 'nope'" in err
