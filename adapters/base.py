@@ -32,6 +32,7 @@ from typing import Any, ClassVar
 import numpy as np
 
 import fkref
+from fkref.model import JointType
 from fkref.source import ModelSource
 from fkref.spatial import make_transform, quat_wxyz_to_matrix
 
@@ -51,6 +52,8 @@ __all__ = [
     "mimic_chains",
     "compose_floating_base",
     "strip_geometry",
+    "require_joint_types",
+    "PLANAR_AND_FLOATING",
     "ignored_mimics",
     "FLOATING_BASE_COMPOSED",
     "MIMIC_DRIVEN",
@@ -101,6 +104,19 @@ def strip_geometry(urdf: str, tags: tuple[str, ...] = ("visual", "collision")) -
             for element in link.findall(tag):
                 link.remove(element)
     return root
+
+
+# The joint types engines most often lack (every serial-chain and tree engine here but
+# Pinocchio, MuJoCo and Drake).
+PLANAR_AND_FLOATING = (JointType.PLANAR, JointType.FLOATING)
+
+
+def require_joint_types(robot: fkref.Robot, engine: str, lacking: tuple[JointType, ...], why: str = "") -> None:
+    """Raise `Unsupported` when ``robot`` has a joint of a type in ``lacking``; called
+    first in `Engine.load`, before the engine is imported or reads anything."""
+    found = sorted({j.type.value for j in robot.joints if j.type in lacking})
+    if found:
+        raise Unsupported(f"{' and '.join(found)} joints are not supported by {engine}" + (f" ({why})" if why else ""))
 
 
 def ignored_mimics(robot: fkref.Robot) -> list[str]:

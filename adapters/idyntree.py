@@ -39,12 +39,22 @@ from fkref.model import JointType
 from fkref.source import ModelSource
 from fkref.spatial import normalize_quaternion
 
-from .base import MIMIC_DRIVEN, Engine, EngineModel, LoadFailed, Unsupported, ignored_mimics, names, one_line
+from .base import (
+    MIMIC_DRIVEN,
+    PLANAR_AND_FLOATING,
+    Engine,
+    EngineModel,
+    LoadFailed,
+    Unsupported,
+    ignored_mimics,
+    names,
+    one_line,
+)
 from .findings import Finding, with_floating_base
 
 __all__ = ["IdyntreeEngine"]
 
-_UNSUPPORTED = (JointType.PLANAR, JointType.FLOATING)
+_UNSUPPORTED = PLANAR_AND_FLOATING
 _NOT_SUPPORTED = "not currently supported by iDynTree"  # its parser's message for a joint type it lacks
 
 

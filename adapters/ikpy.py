@@ -39,21 +39,22 @@ from fkref.source import ModelSource
 from .base import (
     FLOATING_BASE_COMPOSED,
     MIMIC_DRIVEN,
+    PLANAR_AND_FLOATING,
     Adaptation,
     Engine,
     EngineModel,
     LoadFailed,
-    Unsupported,
     compose_floating_base,
     ignored_mimics,
     names,
     one_line,
+    require_joint_types,
 )
 from .findings import Finding, with_floating_base
 
 __all__ = ["IkpyEngine"]
 
-_UNSUPPORTED = (JointType.PLANAR, JointType.FLOATING)
+_UNSUPPORTED = PLANAR_AND_FLOATING
 
 _IKPY = "ikpy 4.2.1"
 _UNSUPPORTED_SUMMARY = "planar and floating joints are not supported: its parser raises 'Unknown joint type'"
@@ -156,10 +157,8 @@ class IkpyEngine(Engine):
         return notes
 
     def load(self, robot: fkref.Robot, source: ModelSource) -> IkpyModel:
-        lacking = sorted({j.type.value for j in robot.joints if j.type in _UNSUPPORTED})
-        if lacking:
-            raise Unsupported(f"{' and '.join(lacking)} joints are not supported by ikpy (a serial chain of "
-                              "revolute, continuous, prismatic and fixed joints)")
+        require_joint_types(robot, self.name, _UNSUPPORTED,
+                            "a serial chain of revolute, continuous, prismatic and fixed joints")
         import ikpy.chain
         import ikpy.logs
 

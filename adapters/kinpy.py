@@ -32,20 +32,21 @@ from fkref.source import ModelSource
 from .base import (
     FLOATING_BASE_COMPOSED,
     MIMIC_DRIVEN,
+    PLANAR_AND_FLOATING,
     Engine,
     EngineModel,
     LoadFailed,
-    Unsupported,
     compose_floating_base,
     ignored_mimics,
     names,
     one_line,
+    require_joint_types,
 )
 from .findings import Finding, with_floating_base
 
 __all__ = ["KinpyEngine"]
 
-_UNSUPPORTED = (JointType.PLANAR, JointType.FLOATING)
+_UNSUPPORTED = PLANAR_AND_FLOATING
 
 _KINPY = "kinpy 0.6.1"
 FINDINGS: tuple[Finding, ...] = (
@@ -152,11 +153,9 @@ class KinpyEngine(Engine):
         return notes
 
     def load(self, robot: fkref.Robot, source: ModelSource) -> KinpyModel:
+        require_joint_types(robot, self.name, _UNSUPPORTED)
         import kinpy
 
-        lacking = sorted({j.type.value for j in robot.joints if j.type in _UNSUPPORTED})
-        if lacking:
-            raise Unsupported(f"{' and '.join(lacking)} joints are not supported by kinpy")
         try:
             chain = kinpy.build_chain_from_urdf(source.text)
             joint_order = list(chain.get_joint_parameter_names())

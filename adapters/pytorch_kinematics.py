@@ -27,21 +27,22 @@ from fkref.source import ModelSource
 from .base import (
     FLOATING_BASE_COMPOSED,
     MIMIC_DRIVEN,
+    PLANAR_AND_FLOATING,
     Engine,
     EngineModel,
     LoadFailed,
-    Unsupported,
     compose_floating_base,
     ignored_mimics,
     names,
     one_line,
+    require_joint_types,
 )
 from .findings import Finding, with_floating_base
 from .tolerances import Tolerance
 
 __all__ = ["PytorchKinematicsEngine"]
 
-_UNSUPPORTED = (JointType.PLANAR, JointType.FLOATING)
+_UNSUPPORTED = PLANAR_AND_FLOATING
 
 
 _PK = "pytorch-kinematics 0.10.0"
@@ -146,13 +147,11 @@ class PytorchKinematicsEngine(Engine):
         return notes
 
     def load(self, robot: fkref.Robot, source: ModelSource) -> PytorchKinematicsModel:
+        require_joint_types(robot, self.name, _UNSUPPORTED)
         import pytorch_kinematics as pk
         import torch
 
         urdf = source.text
-        lacking = sorted({j.type.value for j in robot.joints if j.type in _UNSUPPORTED})
-        if lacking:
-            raise Unsupported(f"{' and '.join(lacking)} joints are not supported by pytorch-kinematics")
         try:
             chain = pk.build_chain_from_urdf(urdf.encode("utf-8")).to(dtype=torch.float64)
             joint_order = list(chain.get_joint_parameter_names())

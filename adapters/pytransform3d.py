@@ -39,21 +39,22 @@ from fkref.source import ModelSource
 from .base import (
     FLOATING_BASE_COMPOSED,
     MIMIC_DRIVEN,
+    PLANAR_AND_FLOATING,
     Adaptation,
     Engine,
     EngineModel,
     LoadFailed,
-    Unsupported,
     compose_floating_base,
     ignored_mimics,
     names,
     one_line,
+    require_joint_types,
 )
 from .findings import Finding, with_floating_base
 
 __all__ = ["Pytransform3dEngine"]
 
-_UNSUPPORTED = (JointType.PLANAR, JointType.FLOATING)
+_UNSUPPORTED = PLANAR_AND_FLOATING
 
 _PT3D = "pytransform3d 3.18.0"
 
@@ -226,11 +227,9 @@ class Pytransform3dEngine(Engine):
         return notes
 
     def load(self, robot: fkref.Robot, source: ModelSource) -> Pytransform3dModel:
+        require_joint_types(robot, self.name, _UNSUPPORTED)
         from pytransform3d.urdf import UrdfTransformManager
 
-        lacking = sorted({j.type.value for j in robot.joints if j.type in _UNSUPPORTED})
-        if lacking:
-            raise Unsupported(f"{' and '.join(lacking)} joints are not supported by pytransform3d")
         tm = UrdfTransformManager(check=False)
         try:
             tm.load_urdf(source.text)

@@ -44,21 +44,22 @@ from .base import (
     FLOATING_BASE_COMPOSED,
     GEOMETRY_STRIPPED,
     MIMIC_DRIVEN,
+    PLANAR_AND_FLOATING,
     Engine,
     EngineModel,
     LoadFailed,
-    Unsupported,
     compose_floating_base,
     ignored_mimics,
     names,
     one_line,
+    require_joint_types,
     strip_geometry,
 )
 from .findings import Finding, with_floating_base
 
 __all__ = ["RoboticstoolboxEngine"]
 
-_UNSUPPORTED = (JointType.PLANAR, JointType.FLOATING)
+_UNSUPPORTED = PLANAR_AND_FLOATING
 
 
 
@@ -147,11 +148,7 @@ class RoboticstoolboxEngine(Engine):
         return notes
 
     def load(self, robot: fkref.Robot, source: ModelSource) -> RoboticstoolboxModel:
-        lacking = sorted({j.type.value for j in robot.joints if j.type in _UNSUPPORTED})
-        if lacking:
-            raise Unsupported(
-                f"{' and '.join(lacking)} joints are not supported by roboticstoolbox (its loader makes them fixed)"
-            )
+        require_joint_types(robot, self.name, _UNSUPPORTED, "its loader makes them fixed")
         with warnings.catch_warnings(), contextlib.redirect_stdout(io.StringIO()):
             warnings.simplefilter("ignore")
             import roboticstoolbox as rtb
