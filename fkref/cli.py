@@ -84,14 +84,22 @@ def _engine_list(text: str) -> list[str]:
     return names
 
 
-def _tolerance_override(text: str) -> tuple[str, float, float]:
-    try:
-        engine, values = text.split("=", 1)
-        pos_text, rot_text = values.split(",")
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"{text!r}: expected ENGINE=POSITION_M,ROTATION_RAD") from None
+def position_rotation(text: str, expected: str = "POSITION_M,ROTATION_RAD", shown: str | None = None
+                      ) -> tuple[float, float]:
+    """``POS,ROT`` [m] and [rad], both positive and finite (``--tolerance`` values);
+    ``shown`` is the whole argument, for the message."""
+    parts = text.split(",")
+    if len(parts) != 2:
+        raise argparse.ArgumentTypeError(f"{shown or text!r}: expected {expected}")
     positive = _float_above(0.0, "tolerances must be positive and finite")
-    return engine, positive(pos_text), positive(rot_text)
+    return positive(parts[0]), positive(parts[1])
+
+
+def _tolerance_override(text: str) -> tuple[str, float, float]:
+    engine, sep, values = text.partition("=")
+    if not sep:
+        raise argparse.ArgumentTypeError(f"{text!r}: expected ENGINE=POSITION_M,ROTATION_RAD")
+    return (engine, *position_rotation(values, "ENGINE=POSITION_M,ROTATION_RAD", shown=text))
 
 
 def _add_run_options(p: argparse.ArgumentParser) -> None:

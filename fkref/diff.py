@@ -37,7 +37,8 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
-from .cli import EXIT_FOUND, EXIT_OK, EXIT_USAGE, MAX_SEED, UsageError, _float_above, _int_in
+from .cli import EXIT_FOUND, EXIT_OK, EXIT_USAGE, MAX_SEED, UsageError, _int_in, position_rotation
+from .cli import _value_text as joint_value_text
 from .errors import FkrefError, format_choices
 
 if TYPE_CHECKING:  # numpy and the model load when the command runs, not when the parser is built
@@ -387,7 +388,7 @@ def _pose_text(result: DiffResult, index: int) -> str:
     pose = result.pose_of(index)
     if not pose:
         return f"{result.pose_kind(index)} (every joint neutral)"
-    parts = [f"{k}={','.join(repr(x) for x in v) if isinstance(v, list) else repr(v)}" for k, v in pose.items()]
+    parts = [f"{k}={joint_value_text(v)}" for k, v in pose.items()]  # as `fkref fk` reads them
     return f"{result.pose_kind(index)}: " + " ".join(parts)
 
 
@@ -546,14 +547,6 @@ def _map_item(text: str) -> tuple[str, str]:
     return m.group(1), m.group(2)
 
 
-def _tolerance(text: str) -> tuple[float, float]:
-    parts = text.split(",")
-    if len(parts) != 2:
-        raise argparse.ArgumentTypeError(f"{text!r}: expected POSITION_M,ROTATION_RAD")
-    positive = _float_above(0.0, "tolerances must be positive and finite")
-    return positive(parts[0]), positive(parts[1])
-
-
 def add_parser(subparsers: Any) -> argparse.ArgumentParser:
     """Register ``diff`` on ``subparsers`` (of `fkref.cli.build_parser`)."""
     from .harness.runner import MAX_POSES
@@ -563,7 +556,7 @@ def add_parser(subparsers: Any) -> argparse.ArgumentParser:
     p.add_argument("new", help="the new URDF file, or - for standard input")
     p.add_argument("--map", type=_map_item, action="append", default=[], metavar="OLD=NEW",
                    help="joint OLD in the old model is joint NEW in the new one (repeatable)")
-    p.add_argument("--tolerance", type=_tolerance, default=DEFAULT_TOLERANCE, metavar="POS,ROT",
+    p.add_argument("--tolerance", type=position_rotation, default=DEFAULT_TOLERANCE, metavar="POS,ROT",
                    help="equivalent within POS [m] and ROT [rad] (default 1e-9,1e-9)")
     p.add_argument("--poses", type=_int_in(1, MAX_POSES), default=DEFAULT_POSES,
                    help=f"random poses, on top of 5 edge cases (default {DEFAULT_POSES}, at most {MAX_POSES})")
