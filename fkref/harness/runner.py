@@ -156,15 +156,16 @@ def _reference(robot: Robot, q: dict[str, np.ndarray], B: int, result: CaseResul
     raise _Stop
 
 
-def _engine_poses(model: EngineModel, robot: Robot, q: dict[str, np.ndarray], B: int, result: CaseResult) -> dict:
-    """The engine's part: every link's pose of one batch, checked for shape."""
+def _engine_poses(model: EngineModel, links: frozenset[str], q: dict[str, np.ndarray], B: int,
+                  result: CaseResult) -> dict:
+    """The engine's part: the pose of each of ``links`` it returns for one batch, checked for shape."""
     t0 = time.perf_counter()
     try:
         got = model.fk(q, batch_size=B)
         for link, T in got.items():
             if np.shape(T) != (B, 4, 4):
                 raise ValueError(f"pose of link {link!r} has shape {np.shape(T)}, expected ({B}, 4, 4)")
-        return {link: np.asarray(T, dtype=np.float64) for link, T in got.items() if link in robot.link_names}
+        return {link: np.asarray(T, dtype=np.float64) for link, T in got.items() if link in links}
     except Exception as exc:  # noqa: BLE001 - an engine raising mid-run is recorded, not fatal
         result.status, result.reason = Status.CRASHED, f"raised during FK: {_one_line(exc)}"
         raise _Stop from None
@@ -181,12 +182,13 @@ def _compare(robot: Robot, model: EngineModel, q: dict[str, np.ndarray], n: int,
     rot: dict[str, list[np.ndarray]] = {}
     ratio: dict[str, list[np.ndarray]] = {}
     absent: set[str] = set()
+    links = frozenset(robot.link_names)
     for start in range(0, n, BATCH):
         stop = min(n, start + BATCH)
         qb = _slice(q, start, stop)
         ref = _reference(robot, qb, stop - start, result)
-        got = _engine_poses(model, robot, qb, stop - start, result)
-        absent |= set(robot.link_names) - set(got)
+        got = _engine_poses(model, links, qb, stop - start, result)
+        absent |= links - set(got)
         for link, err in compare_poses(ref, got).items():
             pos.setdefault(link, []).append(err.position)
             rot.setdefault(link, []).append(err.rotation)
