@@ -503,12 +503,12 @@ def cmd_corpus(args: argparse.Namespace) -> int:
             apply_finding(resolved, known)
             fkref_results.append(resolved)
         source = m.model_source
+        fixed_base = source.load()  # parsed once; the floating variant shares it
+        if fixed_base.warnings:
+            warnings[m.name] = _warnings_json(fixed_base)
         for fb in (False, True) if (m.floating_base_variant and not args.no_floating_base) else (False,):
             name = robots.Case(m, "", fb).name
-            robot = source.load()
-            robot = robot.with_floating_base() if fb else robot
-            if robot.warnings and not fb:
-                warnings[m.name] = _warnings_json(robot)
+            robot = fixed_base.with_floating_base() if fb else fixed_base
             try:
                 _preflight(robot, args.poses, args.seed)
             except FkrefError as exc:
