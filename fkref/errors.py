@@ -11,7 +11,10 @@ from collections.abc import Iterable
 
 __all__ = [
     "FkrefError",
+    "ModelError",
     "URDFError",
+    "MJCFError",
+    "SDFError",
     "URDFSyntaxError",
     "URDFStructureError",
     "XacroError",
@@ -27,8 +30,20 @@ class FkrefError(Exception):
     """Root of every error fkref raises on bad input."""
 
 
-class URDFError(FkrefError):
-    """A URDF file or text that fkref cannot accept."""
+class ModelError(FkrefError):
+    """A model file or text, of any format, that fkref cannot accept."""
+
+
+class URDFError(ModelError):
+    """A URDF file or text that fkref cannot accept (also: a file that cannot be read)."""
+
+
+class MJCFError(ModelError):
+    """An MJCF (MuJoCo XML) file that fkref's MJCF reader cannot accept."""
+
+
+class SDFError(ModelError):
+    """An SDFormat file that fkref's SDFormat reader cannot accept."""
 
 
 class URDFSyntaxError(URDFError):
