@@ -10,19 +10,22 @@ Microseconds per pose for panda and talos_reduced:
   talos_reduced's 60 links x 6 x 32 at B = 10 000 would be 0.9 GB); Pinocchio per pose
   from Python: ``computeJointJacobians``, ``updateFramePlacements``, then
   ``getFrameJacobian`` for every link's BODY frame;
-- the centre of mass and its Jacobian: fkref's ``center_of_mass`` and
-  ``center_of_mass_jacobian`` batched; Pinocchio's ``centerOfMass`` and
-  ``jacobianCenterOfMass`` per pose.
-The ratio is Pinocchio time / fkref time (above 1: fkref is faster). Each figure is the
-best of 3 repeats of at least ``--min-time`` seconds (`benchmarks.fk_speed.best_time`).
+- the centre of mass and its Jacobian: fkref's ``center_of_mass_and_jacobian`` batched
+  (one call); Pinocchio's ``centerOfMass`` and ``jacobianCenterOfMass`` per pose.
+fkref runs on every core (numba's threads, as ``robot.fk``), and again on one thread
+(the "1 thread" column), Pinocchio on one. The ratio is Pinocchio time / fkref time
+(above 1: fkref is faster), for every core and for one thread. Each figure is the best
+of 3 repeats of at least ``--min-time`` seconds (`benchmarks.fk_speed.best_time`).
 """
 
 from __future__ import annotations
 
 import argparse
+import contextlib
 import json
 import platform
 import sys
+from collections.abc import Iterator
 from pathlib import Path
 from typing import Any
 
@@ -33,6 +36,19 @@ from .fk_speed import best_time
 ROBOTS = ("panda", "talos_reduced")
 BATCH = 10_000
 PINOCCHIO_POSES = 200  # per-pose loops are timed on this many distinct poses
+
+
+@contextlib.contextmanager
+def one_thread() -> Iterator[None]:
+    """numba's compiled kernels on one thread (its count is per calling thread)."""
+    import numba
+
+    before = numba.get_num_threads()
+    numba.set_num_threads(1)
+    try:
+        yield
+    finally:
+        numba.set_num_threads(before)
 
 
 def bench(name: str, block: int, min_time: float) -> list[dict[str, Any]]:
@@ -63,8 +79,7 @@ def bench(name: str, block: int, min_time: float) -> list[dict[str, Any]]:
                 pin.getFrameJacobian(model, data, fid, aligned)
 
     def fkref_com() -> None:
-        robot.center_of_mass(q, batch_size=BATCH)
-        robot.center_of_mass_jacobian(q, batch_size=BATCH)
+        robot.center_of_mass_and_jacobian(q, batch_size=BATCH)
 
     def pinocchio_com() -> None:
         for qq in qs:
@@ -75,18 +90,24 @@ def bench(name: str, block: int, min_time: float) -> list[dict[str, Any]]:
     for what, ours, theirs in (("jacobians, every link", fkref_jacobians, pinocchio_jacobians),
                                ("centre of mass + its Jacobian", fkref_com, pinocchio_com)):
         t_ours = best_time(ours, min_time) / BATCH * 1e6
+        with one_thread():
+            t_one = best_time(ours, min_time) / BATCH * 1e6
         t_theirs = best_time(theirs, min_time) / PINOCCHIO_POSES * 1e6
         rows.append({"robot": name, "links": len(robot.link_names), "nv": robot.nv, "quantity": what,
-                     "fkref_us": t_ours, "pinocchio_us": t_theirs, "ratio": t_theirs / t_ours})
+                     "fkref_us": t_ours, "fkref_one_thread_us": t_one, "pinocchio_us": t_theirs,
+                     "ratio": t_theirs / t_ours, "ratio_one_thread": t_theirs / t_one})
     return rows
 
 
 def table(rows: list[dict[str, Any]], block: int) -> str:
-    lines = [f"| robot (links, nv) | quantity | fkref [us/pose], B = {BATCH:,} in blocks of {block} "
-             "| Pinocchio per pose [us] | ratio |", "|---|---|---|---|---|"]
+    lines = [f"| robot (links, nv) | quantity | fkref [us/pose], B = {BATCH:,} | fkref, 1 thread "
+             "| Pinocchio per pose [us] | ratio | ratio, 1 thread |", "|---|---|---|---|---|---|---|"]
     for r in rows:
         lines.append(f"| {r['robot']} ({r['links']}, {r['nv']}) | {r['quantity']} | {r['fkref_us']:.2f} "
-                     f"| {r['pinocchio_us']:.2f} | {r['ratio']:.1f}x |")
+                     f"| {r['fkref_one_thread_us']:.2f} | {r['pinocchio_us']:.2f} | {r['ratio']:.1f}x "
+                     f"| {r['ratio_one_thread']:.1f}x |")
+    lines.append("")
+    lines.append(f"(Jacobians: fkref in blocks of {block} poses.)")
     return "\n".join(lines)
 
 

@@ -387,7 +387,8 @@ def cmd_fk(args: argparse.Namespace) -> int:
     q = dict(_parse_value(robot, item, seen) for item in args.values)
     poses = robot.fk(q)
     check_finite(robot, poses)
-    com = robot.center_of_mass(q) if args.com else None  # a massless model: exit 2 before any output
+    # A massless model: exit 2 before any output.
+    com, com_jacobian = robot.center_of_mass_and_jacobian(q) if args.com else (None, None)
     links = args.link or list(robot.link_names)
     print(f"# link poses in the {poses.frame!r} frame: x y z [m], qw qx qy qz")
     for link in links:
@@ -408,7 +409,7 @@ def cmd_fk(args: argparse.Namespace) -> int:
         print(f"{'com':<32} {c[0]: .9f} {c[1]: .9f} {c[2]: .9f}")
         print("# centre of mass Jacobian: rows vx vy vz [m/s], one column per velocity coordinate")
         width = max([len(n) for n in robot.velocity_names] + [8])
-        for name, column in zip(robot.velocity_names, np.asarray(robot.center_of_mass_jacobian(q)).T):
+        for name, column in zip(robot.velocity_names, np.asarray(com_jacobian).T):
             print(f"{name:<{width}} " + " ".join(f"{v: .9f}" for v in column))
     for link in args.jacobian or []:
         J = robot.jacobian(q, link, frame=args.frame)

@@ -12,6 +12,7 @@ from numpy.typing import ArrayLike
 from . import compiled
 from . import config as _config
 from . import jacobian as _jacobian
+from . import mass as _mass
 from .compiled import CompiledFK
 from .config import Configuration, Coordinate
 from .errors import ConfigurationError, UnknownNameError, URDFStructureError, format_choices
@@ -110,7 +111,7 @@ class Robot:
     @property
     def mass(self) -> float:
         """Total mass [kg]: the sum of ``<inertial><mass>`` (links without one weigh 0)."""
-        return _jacobian.mass(self)
+        return _mass.mass(self)
 
     @property
     def coordinates(self) -> tuple[Coordinate, ...]:
@@ -268,12 +269,22 @@ class Robot:
         """World position ``(3,)`` or ``(B, 3)`` [m] of the robot's centre of mass:
         each link's ``<inertial>`` origin weighted by its mass. Zero total mass raises
         `ConfigurationError`."""
-        return _jacobian.center_of_mass(self, q, batch_size)
+        return _mass.center_of_mass(self, q, batch_size)
 
     def center_of_mass_jacobian(self, q: Configuration | None = None, batch_size: int | None = None) -> np.ndarray:
         """``(3, nv)`` or ``(B, 3, nv)``: the centre of mass's velocity in world axes
         per velocity coordinate (``velocity_names`` order)."""
-        return _jacobian.center_of_mass_jacobian(self, q, batch_size)
+        return _mass.center_of_mass_jacobian(self, q, batch_size)
+
+    def center_of_mass_and_jacobian(
+        self, q: Configuration | None = None, batch_size: int | None = None
+    ) -> tuple[np.ndarray, np.ndarray]:
+        """`center_of_mass` and `center_of_mass_jacobian` from one pass (`fkref.mass`)."""
+        return _mass.center_of_mass_and_jacobian(self, q, batch_size)
+
+    @cached_property
+    def _folded_mass(self) -> _mass._Folded:
+        return _mass._fold(self)
 
     @cached_property
     def _compiled_fk(self) -> CompiledFK:

@@ -172,12 +172,8 @@ class CenterOfMass(Quantity):
 
     def reference(self, robot: Robot, q: Values, B: int, entries: frozenset[str]) -> tuple[Values, Values]:
         check_finite(robot, robot.fk(q, batch_size=B))
-        ref = {}
-        if "com" in entries:
-            ref["com"] = robot.center_of_mass(q, batch_size=B)
-        if "com_jacobian" in entries:
-            ref["com_jacobian"] = robot.center_of_mass_jacobian(q, batch_size=B)
-        com = ref["com"] if "com" in ref else robot.center_of_mass(q, batch_size=B)
+        com, jacobian = robot.center_of_mass_and_jacobian(q, batch_size=B)
+        ref = {key: value for key, value in (("com", com), ("com_jacobian", jacobian)) if key in entries}
         return ref, dict.fromkeys(ref, np.linalg.norm(com, axis=-1))
 
     def engine(self, robot: Robot, model: EngineModel, q: Values, B: int, entries: frozenset[str]) -> Values:

@@ -1,0 +1,306 @@
+"""The mass, the centre of mass and its Jacobian, from the ``<inertial>`` elements.
+
+``com = sum m_i p_i / M`` with ``p_i = x_i + R_i c_i`` each link's centre of mass in the
+world. Each joint moves the mass beyond it: with subtree mass ``M_k`` and moment
+``S_k = sum m_i p_i`` over that subtree, a joint's column of ``d com / d v`` is
+``M_k u + w x (S_k - M_k c)`` over ``M``, for a column that turns about ``w`` through
+``c`` or translates along ``u`` (the Jacobians' columns, `fkref.jacobian`).
+
+The compiled path computes both in one pass per pose, on a folded tree: links fixed to
+their parent are merged into it (their masses and centres moved into its frame), so the
+FK walks only the links a joint moves, as rigid-body engines do. Poses are spread over
+the cores (``numba.prange``). Without numba, the NumPy path (`_numpy_com`): FK of every
+link, then array operations; the tests hold the two equal.
+"""
+
+from __future__ import annotations
+
+import copy
+from dataclasses import dataclass
+from typing import TYPE_CHECKING
+
+import numpy as np
+
+from . import compiled
+from .compiled import FIXED
+from .compiled import _poses as _fk_poses  # the njit'd FK of one range of poses
+from .config import Configuration
+from .errors import ConfigurationError
+from .fk import FREE_BASE, joint_motion
+from .fk_numpy import rodrigues_terms
+from .jacobian import _static_columns, velocity_names
+from .spatial import invert_transform, make_transform
+
+if TYPE_CHECKING:
+    from .robot import Robot
+
+__all__ = ["mass", "center_of_mass", "center_of_mass_jacobian", "center_of_mass_and_jacobian"]
+
+
+def _masses(robot: Robot) -> list[tuple[str, float, np.ndarray]]:
+    """``(link, mass, com in the link frame)`` for links with ``<inertial>`` and a mass."""
+    return [
+        (link.name, float(link.mass), np.array(link.inertial_origin.xyz, dtype=np.float64))
+        for link in robot.links
+        if link.inertial_origin is not None and link.mass is not None
+    ]
+
+
+def mass(robot: Robot) -> float:
+    """Total mass [kg]: the sum of ``<inertial><mass>`` (links without one weigh 0)."""
+    return float(sum(m for _, m, _ in _masses(robot)))
+
+
+def _total_mass(robot: Robot) -> float:
+    total = mass(robot)
+    if not total > 0.0:
+        raise ConfigurationError(
+            f"{robot.source}: total mass is {total} kg, so the centre of mass is undefined "
+            "(no link has a positive <inertial><mass>)"
+        )
+    return total
+
+
+@dataclass(frozen=True)
+class _Folded:
+    """The robot prepared once for `_com_kernel`: the FK of the kept links (`fk`, a
+    `CompiledFK` over them), each kept link's mass and first moment ``m c`` in its own
+    frame, its subtree mass, and one row per Jacobian column (`fkref.jacobian._StaticColumns`
+    re-expressed on the kept links, the constant parts pre-multiplied)."""
+
+    fk: compiled.CompiledFK
+    mass: np.ndarray  # (k,)
+    moment: np.ndarray  # (k, 3)
+    subtree_mass: np.ndarray  # (k,)
+    parent: np.ndarray  # (m,) kept link of the column's joint frame, -1: the world
+    direction: np.ndarray  # (m, 3) the direction in that link's frame
+    point: np.ndarray  # (m, 3) the joint frame's origin in that link's frame
+    child: np.ndarray  # (m,) kept link whose origin is the reference point when at_child
+    rotational: np.ndarray  # (m,) bool
+    at_child: np.ndarray  # (m,) bool
+    moved: np.ndarray  # (m,) kept link whose subtree the column moves
+    column: np.ndarray  # (m,) velocity column
+    weight: np.ndarray  # (m,) mimic multiplier x edge direction, over the total mass
+    total: float
+    nv: int
+
+
+def _fold(robot: Robot) -> _Folded:
+    full = robot._compiled_fk
+    n_links = full.n_links
+    # Kept: the root, every link a joint moves, and the parent of a joint walked backwards
+    # (its constant part cannot be folded into the joint's origin, which comes first).
+    kept = {0}
+    for s in range(len(full._kind)):
+        if full._kind[s] != FIXED:
+            kept.add(int(full._child[s]))
+            if full._reverse[s]:
+                kept.add(int(full._parent[s]))
+    anchor = np.zeros(n_links, np.int64)  # each link's kept ancestor-or-self (new index)
+    T_anchor = np.zeros((n_links, 4, 4))  # the link's pose in it
+    T_anchor[0] = np.eye(4)
+    steps: list[int] = []
+    origins: list[np.ndarray] = []
+    n_kept = 1
+    for s in range(len(full._kind)):
+        p, c = int(full._parent[s]), int(full._child[s])
+        if full._kind[s] == FIXED:
+            constant = invert_transform(full._origin[s]) if full._reverse[s] else full._origin[s]
+            if c not in kept:
+                anchor[c], T_anchor[c] = anchor[p], T_anchor[p] @ constant
+                continue
+            origin = T_anchor[p] @ constant  # a kept fixed link: one constant step
+        else:  # reversed joints have a kept parent: T_anchor[p] is the identity
+            origin = T_anchor[p] @ full._origin[s]
+        anchor[c], T_anchor[c] = n_kept, np.eye(4)
+        n_kept += 1
+        steps.append(s)
+        origins.append(origin)
+    fk = copy.copy(full)
+    idx = np.array(steps, np.int64)
+    fk.n_links = n_kept
+    fk._kind = full._kind[idx]
+    fk._parent = anchor[full._parent[idx]]
+    fk._child = anchor[full._child[idx]]
+    fk._reverse = full._reverse[idx] & (full._kind[idx] != FIXED)
+    fk._col = full._col[idx]
+    fk._origin = np.array(origins).reshape(-1, 4, 4)
+    fk._axis = full._axis[idx]
+    fk._rod = np.array([rodrigues_terms(o[:3, :3], a) for o, a in zip(fk._origin, fk._axis)]).reshape(-1, 3, 3, 3)
+    fk._e1, fk._e2 = full._e1[idx], full._e2[idx]
+    # Masses moved into their kept link: m and m c (c in the kept link's frame).
+    index = {name: i for i, name in enumerate(robot.link_names)}
+    m_kept, moment = np.zeros(n_kept), np.zeros((n_kept, 3))
+    for name, m, c in _masses(robot):
+        i = index[name]
+        m_kept[anchor[i]] += m
+        moment[anchor[i]] += m * (T_anchor[i, :3, :3] @ c + T_anchor[i, :3, 3])
+    subtree = m_kept.copy()
+    for s in reversed(range(len(steps))):  # children before parents
+        subtree[fk._parent[s]] += subtree[fk._child[s]]
+    static = _static_columns(robot)
+    parent = np.where(static.parent < 0, -1, anchor[np.maximum(static.parent, 0)])
+    frame = np.where((static.parent < 0)[:, None, None], np.eye(4), T_anchor[np.maximum(static.parent, 0)]) @ static.origin
+    order = {name: i for i, name in enumerate(robot.link_names)}
+    total = mass(robot)  # 0 for a massless model, which the callers reject first
+    return _Folded(
+        fk=fk, mass=m_kept, moment=moment, subtree_mass=subtree,
+        parent=parent.astype(np.int64),
+        direction=np.einsum("mij,mj->mi", frame[:, :3, :3], static.direction),
+        point=np.ascontiguousarray(frame[:, :3, 3]),
+        child=anchor[static.child].astype(np.int64),
+        rotational=static.rotational, at_child=static.at_child,
+        moved=np.array([anchor[order[key or robot.root_link]] for key in static.keys], np.int64),
+        column=static.column.astype(np.int64),
+        weight=static.weight / total if total > 0 else static.weight,
+        total=total, nv=len(velocity_names(robot)),
+    )
+
+
+def _com_kernel(kind, parent, child, reverse, col, origin, rod, axis, e1, e2, q, T_base,  # pragma: no cover - compiled
+                m, moment, subtree_mass, c_parent, c_direction, c_point, c_child, c_rotational, c_at_child,
+                c_moved, c_column, c_weight, total, com, J):
+    """Fill ``com`` (B, 3) and ``J`` (B, 3, nv, zeroed) pose by pose: the kept links'
+    FK (`fkref.compiled._poses`), subtree moments, then each column's contribution."""
+    B, k, n_cols = q.shape[0], m.shape[0], c_parent.shape[0]
+    chunk = 64
+    n_chunks = (B + chunk - 1) // chunk
+    for block in numba.prange(n_chunks):
+        start = block * chunk
+        stop = min(B, start + chunk)
+        T = np.empty((stop - start, k, 4, 4))
+        base = T_base[start:stop] if T_base.shape[0] > 1 else T_base
+        _fk_poses(kind, parent, child, reverse, col, origin, rod, axis, e1, e2, q[start:stop], base, T,
+                        0, stop - start)
+        S = np.empty((k, 3))
+        for b in range(stop - start):
+            Tb = T[b]
+            for i in range(k):
+                for r in range(3):
+                    S[i, r] = (m[i] * Tb[i, r, 3] + Tb[i, r, 0] * moment[i, 0] + Tb[i, r, 1] * moment[i, 1]
+                               + Tb[i, r, 2] * moment[i, 2])
+            for s in range(kind.shape[0] - 1, -1, -1):  # children before parents
+                for r in range(3):
+                    S[parent[s], r] += S[child[s], r]
+            for r in range(3):
+                com[start + b, r] = S[0, r] / total
+            for j in range(n_cols):
+                p = c_parent[j]
+                if p < 0:  # the world: the direction and point as they are
+                    d0, d1, d2 = c_direction[j, 0], c_direction[j, 1], c_direction[j, 2]
+                    x0, x1, x2 = c_point[j, 0], c_point[j, 1], c_point[j, 2]
+                else:
+                    R = Tb[p]
+                    f0, f1, f2 = c_direction[j, 0], c_direction[j, 1], c_direction[j, 2]
+                    d0 = R[0, 0] * f0 + R[0, 1] * f1 + R[0, 2] * f2
+                    d1 = R[1, 0] * f0 + R[1, 1] * f1 + R[1, 2] * f2
+                    d2 = R[2, 0] * f0 + R[2, 1] * f1 + R[2, 2] * f2
+                    o0, o1, o2 = c_point[j, 0], c_point[j, 1], c_point[j, 2]
+                    x0 = R[0, 0] * o0 + R[0, 1] * o1 + R[0, 2] * o2 + R[0, 3]
+                    x1 = R[1, 0] * o0 + R[1, 1] * o1 + R[1, 2] * o2 + R[1, 3]
+                    x2 = R[2, 0] * o0 + R[2, 1] * o1 + R[2, 2] * o2 + R[2, 3]
+                if c_at_child[j]:
+                    ch = c_child[j]
+                    x0, x1, x2 = Tb[ch, 0, 3], Tb[ch, 1, 3], Tb[ch, 2, 3]
+                k_j = c_moved[j]
+                M_k = subtree_mass[k_j]
+                w = c_weight[j]
+                col_j = c_column[j]
+                if c_rotational[j]:  # w x (S_k - M_k c)
+                    a0 = S[k_j, 0] - M_k * x0
+                    a1 = S[k_j, 1] - M_k * x1
+                    a2 = S[k_j, 2] - M_k * x2
+                    J[start + b, 0, col_j] += w * (d1 * a2 - d2 * a1)
+                    J[start + b, 1, col_j] += w * (d2 * a0 - d0 * a2)
+                    J[start + b, 2, col_j] += w * (d0 * a1 - d1 * a0)
+                else:
+                    J[start + b, 0, col_j] += w * M_k * d0
+                    J[start + b, 1, col_j] += w * M_k * d1
+                    J[start + b, 2, col_j] += w * M_k * d2
+
+
+if compiled.AVAILABLE:
+    import numba
+
+    _compiled_com = numba.njit(cache=True, nogil=True, parallel=True)(_com_kernel)
+else:  # pragma: no cover - numba is a dependency
+    _compiled_com = None
+
+
+def _base_poses(robot: Robot, values: dict[str, np.ndarray]) -> np.ndarray:
+    if not robot.floating_base:
+        return np.eye(4)[None]
+    R, p = joint_motion(FREE_BASE, values[robot.floating_base])
+    return np.ascontiguousarray(make_transform(R, p), dtype=np.float64)
+
+
+def center_of_mass_and_jacobian(robot: Robot, q: Configuration | None = None, batch_size: int | None = None,
+                                method: str = "compiled") -> tuple[np.ndarray, np.ndarray]:
+    """The centre of mass ``(3,)`` / ``(B, 3)`` [m] and its Jacobian ``(3, nv)`` /
+    ``(B, 3, nv)`` in world axes, from one pass (``method="numpy"``: the NumPy path)."""
+    total = _total_mass(robot)
+    if method not in ("compiled", "numpy"):
+        raise ConfigurationError(f"{robot.source}: method {method!r}, expected 'compiled' or 'numpy'")
+    if method == "numpy" or _compiled_com is None:
+        return _numpy_com(robot, q, batch_size, total)
+    folded = robot._folded_mass
+    with np.errstate(over="ignore", invalid="ignore"):
+        values, batch_shape = robot.joint_values(robot.neutral_configuration() if q is None else q, batch_size)
+        B = int(np.prod(batch_shape)) if batch_shape else 1
+        fk = folded.fk
+        qm = np.empty((B, max(fk._width, 1)))
+        start = 0
+        for name, nq in fk._columns:
+            qm[:, start:start + nq] = values[name]
+            start += nq
+        com, J = np.empty((B, 3)), np.zeros((B, 3, folded.nv))
+        _compiled_com(fk._kind, fk._parent, fk._child, fk._reverse, fk._col, fk._origin, fk._rod, fk._axis, fk._e1,
+                      fk._e2, qm, _base_poses(robot, values), folded.mass, folded.moment, folded.subtree_mass,
+                      folded.parent, folded.direction, folded.point, folded.child, folded.rotational, folded.at_child,
+                      folded.moved, folded.column, folded.weight, total, com, J)
+    return com.reshape(batch_shape + (3,)), J.reshape(batch_shape + (3, folded.nv))
+
+
+def center_of_mass(robot: Robot, q: Configuration | None = None, batch_size: int | None = None) -> np.ndarray:
+    """World position ``(3,)`` or ``(B, 3)`` [m] of the centre of mass."""
+    return center_of_mass_and_jacobian(robot, q, batch_size)[0]
+
+
+def center_of_mass_jacobian(robot: Robot, q: Configuration | None = None, batch_size: int | None = None) -> np.ndarray:
+    """``d com / d v``, ``(3, nv)`` or ``(B, 3, nv)``, in world axes."""
+    return center_of_mass_and_jacobian(robot, q, batch_size)[1]
+
+
+def _numpy_com(robot: Robot, q: Configuration | None, batch_size: int | None, total: float
+               ) -> tuple[np.ndarray, np.ndarray]:
+    """The NumPy path: every link's pose, then the same sums as array operations."""
+    from .jacobian import _flat_columns
+
+    poses = robot.fk(q, batch_size, method="numpy")
+    batch_shape = poses.batch_shape
+    T = poses.array.reshape((-1,) + poses.array.shape[-3:])
+    order = {name: i for i, name in enumerate(robot.link_names)}
+    items = _masses(robot)
+    idx = np.array([order[name] for name, _, _ in items], dtype=np.intp)
+    m = np.array([mass for _, mass, _ in items], dtype=np.float64).reshape(-1)
+    c = np.array([c for _, _, c in items], dtype=np.float64).reshape(-1, 3)
+    n = len(robot.link_names)
+    S = np.zeros((n, T.shape[0], 3))
+    Ti = np.swapaxes(T[:, idx], 0, 1)  # (k, B, 4, 4)
+    S[idx] = m[:, None, None] * (np.einsum("kbij,kj->kbi", Ti[:, :, :3, :3], c) + Ti[:, :, :3, 3])
+    sub_mass = np.zeros(n)
+    sub_mass[idx] = m
+    for edge in reversed(robot._tree.edges):  # children before parents
+        S[order[edge.parent]] += S[order[edge.child]]
+        sub_mass[order[edge.parent]] += sub_mass[order[edge.child]]
+    com = S[0] / total
+    static = _static_columns(robot)
+    nv = len(velocity_names(robot))
+    moved = np.array([order[key or robot.root_link] for key in static.keys], dtype=np.intp)
+    u, w, point = _flat_columns(static, T)
+    M_k = sub_mass[moved][None, :, None]
+    contribution = M_k * u + np.cross(w, np.swapaxes(S[moved], 0, 1) - M_k * point)  # (B, m, 3)
+    W = np.zeros((len(static.keys), nv))
+    np.add.at(W, (np.arange(len(static.keys)), static.column), static.weight)
+    J = np.swapaxes(contribution, 1, 2) @ W / total
+    return com.reshape(batch_shape + (3,)), J.reshape(batch_shape + (3, nv))
