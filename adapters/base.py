@@ -140,8 +140,8 @@ def strip_geometry(urdf: str, tags: tuple[str, ...] = ("visual", "collision")) -
 
 
 # The joint types engines most often lack (every serial-chain and tree engine here but
-# Pinocchio, MuJoCo and Drake).
-PLANAR_AND_FLOATING = (JointType.PLANAR, JointType.FLOATING)
+# Pinocchio, MuJoCo and Drake); ball joints come from MJCF and SDFormat only.
+PLANAR_AND_FLOATING = (JointType.PLANAR, JointType.FLOATING, JointType.BALL)
 
 
 def require_joint_types(robot: fkref.Robot, engine: str, lacking: tuple[JointType, ...], why: str = "") -> None:

@@ -5,7 +5,7 @@ poses spread over the cores (``numba.prange``; ``NUMBA_NUM_THREADS`` caps them).
 Per joint, from constants prepared once (`CompiledFK` holds the tree as flat arrays):
 ``T_parent_child = T_parent_joint @ M(q)`` with the motion by the type's kernel code
 (`fkref.joints.KernelCode`: fixed, rotation by Rodrigues' formula for revolute and
-continuous, translation, planar, free), inverted for a joint walked backwards after
+continuous, translation, planar, free, ball), inverted for a joint walked backwards after
 re-rooting, then ``T_root_child = T_root_parent @ T_parent_child``.
 ``Robot.fk(method="compiled")`` (the default) runs it when numba is installed;
 `fkref.fk_numpy` is the NumPy fallback and `fkref.fk` the plain oracle, and property
@@ -36,7 +36,8 @@ ROTATION = int(KernelCode.ROTATION)
 TRANSLATION = int(KernelCode.TRANSLATION)
 PLANAR = int(KernelCode.PLANAR)
 FREE = int(KernelCode.FREE)
-BRANCHES = frozenset({FIXED, ROTATION, TRANSLATION, PLANAR, FREE})  # codes `_poses` has a branch for
+BALL = int(KernelCode.BALL)
+BRANCHES = frozenset({FIXED, ROTATION, TRANSLATION, PLANAR, FREE, BALL})  # codes `_poses` has a branch for
 
 
 class CompiledFK:
@@ -151,8 +152,9 @@ def _poses(kind, parent, child, reverse, col, origin, rod, axis, e1, e2, q, T_ba
                     M[2, 2] = c + z * z * v
                     for i in range(3):
                         M[i, 3] = q[b, c0] * e1[s, i] + q[b, c0 + 1] * e2[s, i]
-                elif k == FREE:  # (x, y, z, qw, qx, qy, qz), quaternion normalized
-                    w, x, y, z = q[b, c0 + 3], q[b, c0 + 4], q[b, c0 + 5], q[b, c0 + 6]
+                elif k == FREE or k == BALL:  # FREE (x, y, z, qw, qx, qy, qz), BALL (qw, qx, qy, qz)
+                    cq = c0 + 3 if k == FREE else c0  # where the quaternion starts
+                    w, x, y, z = q[b, cq], q[b, cq + 1], q[b, cq + 2], q[b, cq + 3]
                     # As spatial.normalize_quaternion: scale by the largest component
                     # first, so that squares of huge (tiny) components do not overflow.
                     big = max(abs(w), abs(x), abs(y), abs(z))
@@ -168,8 +170,9 @@ def _poses(kind, parent, child, reverse, col, origin, rod, axis, e1, e2, q, T_ba
                     M[2, 0] = 2 * (x * z - y * w)
                     M[2, 1] = 2 * (y * z + x * w)
                     M[2, 2] = 1 - 2 * (x * x + y * y)
-                    for i in range(3):
-                        M[i, 3] = q[b, c0 + i]
+                    if k == FREE:  # a ball joint only turns: M's translation stays 0
+                        for i in range(3):
+                            M[i, 3] = q[b, c0 + i]
                 for i in range(3):
                     for j in range(4):
                         acc = origin[s, i, 3] if j == 3 else 0.0

@@ -3,10 +3,12 @@
 A configuration maps each independent joint's name (not fixed, not mimic) to its value,
 in its type's coordinates (`fkref.joints` states them: an angle [rad], a displacement
 [m], planar ``(x, y, theta)``, floating and the optional floating base
-``(x, y, z, qw, qx, qy, qz)``). Unbatched values have shapes ``()``, ``(3,)``, ``(7,)``;
-batched ``(B,)``, ``(B, 3)``, ``(B, 7)``. A joint left out takes its neutral value (0,
-or the identity pose). Neutral values, sampling and edge cases are each type's entry in
-`fkref.joints.JOINT_KINDS`; this module applies them joint by joint.
+``(x, y, z, qw, qx, qy, qz)``, ball ``(qw, qx, qy, qz)``). Unbatched values have shapes
+``()``, ``(3,)``, ``(4,)``, ``(7,)``; batched ``(B,)``, ``(B, 3)``, ``(B, 4)``, ``(B, 7)``.
+A joint left out takes its coordinate's ``default`` (the joint's, MJCF's qpos0) or, without
+one, its type's neutral value (0, or the identity pose); so does the neutral
+configuration, and the first edge-case row. Neutral values, sampling and edge cases are
+each type's entry in `fkref.joints.JOINT_KINDS`; this module applies them joint by joint.
 
 The flat vector concatenates the joints' values in ``robot.joint_names`` order.
 """
@@ -47,11 +49,27 @@ Configuration = Mapping[str, ArrayLike]
 
 @dataclass(frozen=True)
 class Coordinate:
-    """One independent joint's coordinates: what the configuration holds for it."""
+    """One independent joint's coordinates: what the configuration holds for it.
+
+    ``default``: the joint's value when a configuration leaves it out, ``nq`` numbers
+    (`fkref.model.Joint.default`); None: the type's neutral value.
+    """
 
     name: str
     type: JointType
     limits: Limits
+    default: tuple[float, ...] | None = None
+
+    def __post_init__(self) -> None:
+        if self.default is not None:
+            if not isinstance(self.default, (tuple, list)):
+                raise ConfigurationError(
+                    f"joint {self.name!r} ({self.type.value}): default {self.default!r} is not a tuple of {self.nq} numbers"
+                )
+            problem = self.kind.default_problem(tuple(self.default))
+            if problem is not None:
+                raise ConfigurationError(f"joint {self.name!r} ({self.type.value}): {problem}")
+            object.__setattr__(self, "default", tuple(float(v) for v in self.default))  # hashable, as Joint's
 
     @property
     def kind(self) -> JointKind:
@@ -63,7 +81,8 @@ class Coordinate:
 
 
 def _neutral_value(coord: Coordinate) -> np.ndarray:
-    return np.array(coord.kind.neutral, dtype=np.float64)
+    """``(nq,)``: the joint's default, or its type's neutral value."""
+    return np.array(coord.kind.neutral if coord.default is None else coord.default, dtype=np.float64)
 
 
 def normalize(
@@ -175,7 +194,8 @@ def _short(raw: object) -> str:
 def neutral(
     coords: tuple[Coordinate, ...], batch_size: int | None = None, robot: str = "fkref"
 ) -> dict[str, np.ndarray]:
-    """Every joint at 0 (floating joints at the identity pose); ``robot`` names it in errors."""
+    """Every joint at its default, or at 0 (floating and ball joints at the identity);
+    ``robot`` names it in errors."""
     batch_size = check_batch_size(batch_size, robot)
     q = {}
     for coord in coords:
@@ -194,9 +214,17 @@ def edge_cases(coords: tuple[Coordinate, ...]) -> dict[str, np.ndarray]:
     limits themselves when they are usable, min and max of inverted ones, and the
     window's ends on a side whose bound is beyond `HUGE_LIMIT` (a joint at 1e308 has no
     meaningful pose). Joints without any limit (continuous) stay at 0 in these rows;
-    planar and floating joints stay neutral in every row (`JointKind.edge_values`).
+    planar, floating and ball joints stay neutral in every row (`JointKind.edge_values`).
+    A joint with a default takes it in the neutral row (its other rows are as without).
     """
-    return {c.name: c.kind.edge_values(c.limits) for c in coords}
+    out = {}
+    for c in coords:
+        rows = c.kind.edge_values(c.limits)
+        if c.default is not None:
+            rows = rows.copy()
+            rows[0] = _neutral_value(c).reshape(c.kind.shape)
+        out[c.name] = rows
+    return out
 
 
 def scalar_range(coord: Coordinate) -> tuple[float, float]:
@@ -220,8 +248,8 @@ def random(
     robot: str = "fkref",
 ) -> dict[str, np.ndarray]:
     """Uniform within `scalar_range` (the limits, when usable); planar and floating
-    joints over ``CONTINUOUS_RANGE`` and ``UNBOUNDED_TRANSLATION``; floating rotations
-    uniform over SO(3) (`JointKind.sample`). ``robot`` names the robot in errors."""
+    joints over ``CONTINUOUS_RANGE`` and ``UNBOUNDED_TRANSLATION``; floating and ball
+    rotations uniform over SO(3) (`JointKind.sample`). ``robot`` names the robot in errors."""
     batch_size = check_batch_size(batch_size, robot)
     try:
         rng = np.random.default_rng(rng)
@@ -239,7 +267,7 @@ def random(
 
 
 def to_vector(coords: tuple[Coordinate, ...], q: Configuration, robot: str) -> np.ndarray:
-    """Flat vector ``(nq,)`` or ``(B, nq)`` in ``joint_names`` order (omitted: neutral)."""
+    """Flat vector ``(nq,)`` or ``(B, nq)`` in ``joint_names`` order (omitted: the default, or neutral)."""
     full, batch_shape = normalize(coords, q, robot)
     if not coords:
         return np.zeros(batch_shape + (0,))

@@ -6,8 +6,9 @@ should be a motion ``M(q)`` of the joint. We project it onto the joint's coordin
 (the angle about the axis, the displacement along it, ...: its type's
 `fkref.joints.JointKind.project`), rebuild the child's pose from that projection, and
 measure what the projection could not explain: the joint point must coincide in parent
-and child (``x_p + R_p p_p = x_c + R_c p_c``) and the relative rotation must be about
-the joint axis. A mimic joint's projection is the value
+and child (``x_p + R_p p_p = x_c + R_c p_c``) and the relative rotation must be one the
+joint allows (about the joint axis; any, for floating and ball joints, whose quaternion
+comes back with ``qw >= 0``). A mimic joint's projection is the value
 its master implies, so breaking a mimic relation shows as a residual too.
 """
 

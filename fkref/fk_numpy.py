@@ -8,7 +8,7 @@ constant ``3 x k`` matrix (``[A B C p_o]`` for a revolute joint, ``[R_o p_o R_o 
 a prismatic one, ``[R_o p_o]`` for a fixed one), done as a single BLAS call, then a few
 element-wise operations: no per-pose Python, no batched 3x3 products. Which of these
 a type takes is its `fkref.joints.JointKind.numpy_step`; the others ("generic": planar,
-floating) and walked-backwards (re-rooted) joints take the plain path's formulas. A
+floating, ball) and walked-backwards (re-rooted) joints take the plain path's formulas. A
 revolute joint whose axis is a frame axis (+-x, y or z, as in most robots) is cheaper
 still: ``R_p R_o`` by one product, then ``Rot(e_k, q)`` mixes two of its columns.
 

@@ -145,6 +145,9 @@ def _edge_columns(robot: Robot, T: np.ndarray, keys: set[str] | None = None) -> 
                 cols.append(_Column(first + i, weight, zero, R_J[:, :, i], p_child))
             for i in range(3):
                 cols.append(_Column(first + 3 + i, weight, R_J[:, :, i], zero, p_child))
+        elif joint.type is JointType.BALL:  # turns about the joint frame's axes, through its origin
+            for i in range(3):
+                cols.append(_Column(first + i, weight, R_J[:, :, i], zero, p_J))
         else:  # pragma: no cover - a new joint type needs its columns here
             raise NotImplementedError(f"no Jacobian columns for {joint.type.value} joints")
         out[edge.child] = cols
@@ -208,6 +211,9 @@ def _static_columns(robot: Robot) -> _StaticColumns:
                 rows.append((edge.child, first + i, weight, parent, origin, child, eye[i], False, True))
             for i in range(3):
                 rows.append((edge.child, first + 3 + i, weight, parent, origin, child, eye[i], True, True))
+        elif joint.type is JointType.BALL:  # as in _edge_columns: at the joint frame's origin
+            for i in range(3):
+                rows.append((edge.child, first + i, weight, parent, origin, child, eye[i], True, False))
         else:  # pragma: no cover - a new joint type needs its columns here
             raise NotImplementedError(f"no Jacobian columns for {joint.type.value} joints")
     m = len(rows)

@@ -10,17 +10,26 @@ Conventions:
   unit axis; prismatic: displacement [m] along it; fixed: none; planar: ``(x, y, theta)``,
   x, y [m] along ``plane_basis(axis)`` in the plane normal to the axis, then theta [rad]
   about it; floating: ``(x, y, z, qw, qx, qy, qz)``, [m] then a quaternion, scalar first
-  (normalized before use; a zero one is an error). A one-coordinate value is a scalar,
+  (normalized before use; a zero one is an error); ball (MJCF's and SDFormat's):
+  ``(qw, qx, qy, qz)``, a quaternion as floating's. A one-coordinate value is a scalar,
   shape ``()``; others have shape ``(nq,)``; batched, ``(B,)`` and ``(B, nq)``.
+- Neutral value: the type's ``neutral`` (0, the identity), which a joint left out of a
+  configuration takes unless the joint has its own ``default`` (`fkref.model.Joint`,
+  MJCF's qpos0).
 - Velocity (``nv`` values per joint, for Jacobians): one-coordinate joints: the rate of
   their value [rad/s or m/s]; planar ``(x, y, theta)``: the rates of its coordinates
   [m/s, m/s, rad/s]; floating ``(vx, vy, vz, wx, wy, wz)``: the linear velocity [m/s] of
   the child's origin, then the angular velocity [rad/s], both in the joint frame (the
-  parent-side frame that ``origin`` places). So a floating joint has nq 7 but nv 6.
+  parent-side frame that ``origin`` places); ball ``(wx, wy, wz)``: the angular
+  velocity in the joint frame, as floating's. So a floating joint has nq 7 but nv 6, a
+  ball joint nq 4 but nv 3.
 - Motion: the child's frame is the joint frame moved by ``M(q)``; `JointKind.motion`
   gives it for a batch as rotations ``(B, 3, 3)`` and translations ``(B, 3)``, from
   values ``(B, nq)``; `JointKind.project` is its inverse on motions: the coordinates
-  that best explain a motion (`fkref.constraints`).
+  that best explain a motion (`fkref.constraints`). A ball joint's motion is the
+  quaternion's rotation about the joint frame's origin (no translation, no axis).
+- URDF has six of these types (`fkref.urdf.URDF_JOINT_TYPES`); ball comes from MJCF
+  and SDFormat only.
 """
 
 from __future__ import annotations
@@ -53,7 +62,8 @@ __all__ = [
 
 
 class JointType(str, enum.Enum):
-    """URDF joint types; what each one means is its `JointKind` (``JOINT_KINDS[t]``)."""
+    """Joint types: URDF's six, then ball (MJCF, SDFormat); what each one means is its
+    `JointKind` (``JOINT_KINDS[t]``)."""
 
     REVOLUTE = "revolute"
     CONTINUOUS = "continuous"
@@ -61,6 +71,7 @@ class JointType(str, enum.Enum):
     FIXED = "fixed"
     FLOATING = "floating"
     PLANAR = "planar"
+    BALL = "ball"
 
     @property
     def kind(self) -> JointKind:
@@ -92,12 +103,14 @@ class KernelCode(enum.IntEnum):
     TRANSLATION = 2  # along the axis
     PLANAR = 3  # in the plane, then about the normal
     FREE = 4  # translation, then a quaternion
+    BALL = 5  # a quaternion alone
 
 
 # -- sampling ranges -----------------------------------------------------------------
 # Random configurations draw joints without finite limits from these ranges.
 CONTINUOUS_RANGE = np.pi  # continuous joints, planar theta: uniform in [-pi, pi] rad
 UNBOUNDED_TRANSLATION = 1.0  # planar x, y and floating x, y, z: uniform in [-1, 1] m
+# (floating and ball rotations: uniform over SO(3))
 # A limit beyond this magnitude [rad or m] counts as no limit on its side. No robot
 # turns 1e4 rad (1600 turns) or travels 1e4 m; larger bounds are exporters' stand-ins
 # for "unlimited" (1e16, 3.4e38, 1.8e308). Sampling them would overflow the range
@@ -196,7 +209,7 @@ class JointKind:
             the motion ``(R, p)``; ``project(motion(q)) == q`` up to 2 pi for angles and
             the quaternion's sign (it returns ``qw >= 0``).
         sample: ``sample(limits, rng, n) -> (n,) + shape``, uniform random values
-            (within the sampling window; floating rotations uniform over SO(3)).
+            (within the sampling window; floating and ball rotations uniform over SO(3)).
         edge_values: ``edge_values(limits) -> (N_EDGE_CASES,) + shape``, the value in
             each edge-case row (neutral, lower, upper, `LARGE_ANGLES`).
         strategy: ``strategy(limits, mode)``, a Hypothesis strategy for one value, mode
@@ -236,6 +249,21 @@ class JointKind:
     def velocity_names(self, joint_name: str) -> tuple[str, ...]:
         """Names of the joint's ``nv`` velocity coordinates, e.g. ``base:vx``."""
         return tuple(joint_name + suffix for suffix in self.velocity_suffixes)
+
+    def default_problem(self, default: tuple[float, ...]) -> str | None:
+        """Why ``default`` cannot stand for a left-out joint's value (`fkref.model.Joint`'s
+        ``default``: ``nq`` finite real numbers the type accepts), or None."""
+        if len(default) != self.nq:
+            return f"default has {len(default)} values, a {self.type.value} joint takes {self.nq}"
+        # bool is an int subclass; strings and None would only fail later, inside FK.
+        if not all(isinstance(v, (int, float, np.integer, np.floating)) and not isinstance(v, (bool, np.bool_))
+                   for v in default):
+            return f"default {default!r} is not {self.nq} real numbers"
+        values = np.array(default, dtype=np.float64)
+        if not np.all(np.isfinite(values)):
+            return f"default {default!r} is not finite"
+        problem = self.problem(values[None])
+        return None if problem is None else f"default: {problem}"
 
 
 # -- motions and their projections ------------------------------------------------------
@@ -285,11 +313,28 @@ def _floating_project(axis: np.ndarray, R: np.ndarray, p: np.ndarray) -> np.ndar
     return np.concatenate([p, matrix_to_quat_wxyz(R)], axis=-1)
 
 
-def _zero_quaternion(values: np.ndarray) -> str | None:
-    # Zero test, not the norm: the norm of a tiny quaternion (1e-200) underflows to 0.
-    if np.any(np.all(values[..., 3:] == 0.0, axis=-1)):
-        return "quaternion (qw, qx, qy, qz) is zero: it has no rotation (the identity is 1, 0, 0, 0)"
-    return None
+def _ball_motion(axis: np.ndarray, q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    return quat_wxyz_to_matrix(q), np.zeros((q.shape[0], 3))
+
+
+def _ball_project(axis: np.ndarray, R: np.ndarray, p: np.ndarray) -> np.ndarray:
+    return matrix_to_quat_wxyz(R)  # the translation cannot be explained: constraints measure it
+
+
+def _zero_quaternion_from(start: int) -> Callable[[np.ndarray], str | None]:
+    """The ``problem`` of a type whose values end in a quaternion at ``start``."""
+
+    def problem(values: np.ndarray) -> str | None:
+        # Zero test, not the norm: the norm of a tiny quaternion (1e-200) underflows to 0.
+        if np.any(np.all(values[..., start:] == 0.0, axis=-1)):
+            return "quaternion (qw, qx, qy, qz) is zero: it has no rotation (the identity is 1, 0, 0, 0)"
+        return None
+
+    return problem
+
+
+_zero_quaternion = _zero_quaternion_from(3)  # floating: (x, y, z, qw, qx, qy, qz)
+_zero_ball_quaternion = _zero_quaternion_from(0)  # ball: (qw, qx, qy, qz)
 
 
 # -- sampling of the multi-coordinate and the zero-coordinate kinds ---------------------
@@ -325,9 +370,19 @@ def _planar_strategy(limits: Limits, mode: str) -> Any:
     return st.tuples(_translation(), _translation(), angle)
 
 
-def _floating_sample(limits: Limits, rng: np.random.Generator, n: int) -> np.ndarray:
+def _random_quaternions(rng: np.random.Generator, n: int) -> np.ndarray:
     quat = rng.normal(size=(n, 4))  # a normalized Gaussian is uniform over SO(3)
     quat /= np.linalg.norm(quat, axis=-1, keepdims=True)
+    return quat
+
+
+def _quaternion() -> Any:
+    """Hypothesis: quaternions of norm above 0.1, not normalized (FK normalizes them)."""
+    return _hypothesis().tuples(*[_finite(-1.0, 1.0)] * 4).filter(lambda v: math.sqrt(sum(c * c for c in v)) > 0.1)
+
+
+def _floating_sample(limits: Limits, rng: np.random.Generator, n: int) -> np.ndarray:
+    quat = _random_quaternions(rng, n)  # drawn before the translation: seeds keep their poses
     return np.concatenate([rng.uniform(-UNBOUNDED_TRANSLATION, UNBOUNDED_TRANSLATION, (n, 3)), quat], axis=-1)
 
 
@@ -335,10 +390,20 @@ def _floating_strategy(limits: Limits, mode: str) -> Any:
     st = _hypothesis()
     if mode == "zero":
         return st.just((0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0))
-    quaternion = st.tuples(*[_finite(-1.0, 1.0)] * 4).filter(lambda v: math.sqrt(sum(c * c for c in v)) > 0.1)
+    quaternion = _quaternion()
     return st.tuples(_translation(), _translation(), _translation()).flatmap(
         lambda xyz: quaternion.map(lambda q: xyz + q)
     )
+
+
+def _ball_sample(limits: Limits, rng: np.random.Generator, n: int) -> np.ndarray:
+    return _random_quaternions(rng, n)
+
+
+def _ball_strategy(limits: Limits, mode: str) -> Any:
+    if mode == "zero":
+        return _hypothesis().just((1.0, 0.0, 0.0, 0.0))
+    return _quaternion()
 
 
 # -- the one-coordinate kinds, which share their sampling ---------------------------------
@@ -393,9 +458,11 @@ def _one_coordinate(
 
 # -- the table ----------------------------------------------------------------------------
 _FLOATING_NEUTRAL = (0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0)
+_BALL_NEUTRAL = (1.0, 0.0, 0.0, 0.0)
 
 # Registration order is the order generated models draw types from
-# (`fkref.strategies.ALL_JOINT_TYPES`): Hypothesis shrinks towards the first.
+# (`fkref.strategies.ALL_JOINT_TYPES`): Hypothesis shrinks towards the first. Ball, which
+# URDF lacks, comes last, after URDF's six.
 JOINT_KINDS: dict[JointType, JointKind] = {
     kind.type: kind
     for kind in (
@@ -432,6 +499,13 @@ JOINT_KINDS: dict[JointType, JointKind] = {
             motion=_floating_motion, project=_floating_project, sample=_floating_sample,
             edge_values=_constant_edges(_FLOATING_NEUTRAL), strategy=_floating_strategy, kernel=KernelCode.FREE,
             problem=_zero_quaternion,
+        ),
+        JointKind(
+            type=JointType.BALL, nq=4, nv=3, neutral=_BALL_NEUTRAL, velocity_suffixes=(":wx", ":wy", ":wz"),
+            has_axis=False, reads_limit=False, bounded=False, mimic=False, periodic=False, window=None,
+            motion=_ball_motion, project=_ball_project, sample=_ball_sample,
+            edge_values=_constant_edges(_BALL_NEUTRAL), strategy=_ball_strategy, kernel=KernelCode.BALL,
+            problem=_zero_ball_quaternion,
         ),
     )
 }

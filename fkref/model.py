@@ -12,6 +12,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from .errors import ModelError
 from .joints import JointType  # defined with its table of kinds; public here as before
 from .spatial import make_transform, rpy_to_matrix
 
@@ -55,7 +56,15 @@ class Mimic:
 
 @dataclass(frozen=True)
 class Joint:
-    """One URDF joint. ``axis`` is already unit length (parsers normalize it)."""
+    """One joint (URDF's, or MJCF's and SDFormat's). ``axis`` is already unit length
+    (parsers normalize it).
+
+    ``default``: the value the joint takes when a configuration leaves it out (MJCF's
+    qpos0), ``nq`` numbers in the type's coordinates (`fkref.joints`), even for a
+    one-coordinate joint; None: the type's neutral value (0, the identity). A mimic
+    joint takes its master's value, so it has none. A wrong one raises `ModelError`
+    naming the joint (readers check their files first, to name the file too).
+    """
 
     name: str
     type: JointType
@@ -68,6 +77,28 @@ class Joint:
     # The <axis xyz> as written, before normalization (None when the element is missing):
     # engines differ exactly there (a missing axis, a non-unit one), so notes need it.
     axis_written: tuple[float, float, float] | None = None
+    default: tuple[float, ...] | None = None
+
+    def __post_init__(self) -> None:
+        if self.default is None:
+            return
+        if self.mimic is not None:
+            raise ModelError(
+                f"joint {self.name!r}: a mimic joint takes its value from joint {self.mimic.joint!r}: it has no default"
+            )
+        raw: object = self.default
+        if isinstance(raw, np.ndarray) and raw.ndim == 1:
+            raw = raw.tolist()
+        if not isinstance(raw, (tuple, list)):
+            raise ModelError(
+                f"joint {self.name!r} ({self.type.value}): default {self.default!r} is not a tuple of "
+                f"{self.type.nq} numbers"
+            )
+        default = tuple(raw)  # a list would make the joint unhashable
+        problem = self.type.kind.default_problem(default)
+        if problem is not None:
+            raise ModelError(f"joint {self.name!r} ({self.type.value}): {problem}")
+        object.__setattr__(self, "default", tuple(float(v) for v in default))
 
     @property
     def nq(self) -> int:
@@ -77,8 +108,14 @@ class Joint:
 
 @dataclass(frozen=True)
 class Link:
-    """One URDF link; only what kinematics needs: the centre of mass (from ``<inertial>``)."""
+    """One link; only what kinematics needs: the centre of mass (from ``<inertial>``).
+
+    ``auxiliary``: a frame a reader adds that the model file does not name (e.g. between
+    two joints of one MJCF body): FK computes it; comparisons with engines and reports
+    leave it out.
+    """
 
     name: str
     inertial_origin: Origin | None = None
     mass: float | None = None
+    auxiliary: bool = False

@@ -73,7 +73,7 @@ class Robot:
             raise URDFStructureError(f"{source}: floating base joint name {floating_base!r} is already a joint's name")
         coords = [Coordinate(floating_base, JointType.FLOATING, Limits())] if floating_base else []
         coords += [
-            Coordinate(e.joint.name, e.joint.type, e.joint.limits)
+            Coordinate(e.joint.name, e.joint.type, e.joint.limits, e.joint.default)
             for e in self._tree.edges
             if e.joint.nq > 0
         ]
@@ -91,6 +91,14 @@ class Robot:
         )
 
     # -- lookups ---------------------------------------------------------------------
+    @cached_property
+    def named_links(self) -> tuple[str, ...]:
+        """The links the model file names, in ``link_names`` order: all but the
+        auxiliary frames a reader adds (`fkref.model.Link.auxiliary`), which engines
+        do not report and comparisons leave out."""
+        auxiliary = {link.name for link in self.links if link.auxiliary}
+        return tuple(name for name in self.link_names if name not in auxiliary)
+
     @property
     def nq(self) -> int:
         """Length of the flat configuration vector."""
@@ -156,7 +164,8 @@ class Robot:
 
     # -- configurations -------------------------------------------------------------
     def neutral_configuration(self, batch_size: int | None = None) -> dict[str, np.ndarray]:
-        """Every joint at 0 (floating joints at the identity pose)."""
+        """Every joint at its default (`fkref.model.Joint.default`, MJCF's qpos0), else
+        at 0 (floating and ball joints at the identity)."""
         return _config.neutral(self._coords, batch_size, self.source)
 
     def random_configuration(
@@ -187,7 +196,8 @@ class Robot:
 
     # -- kinematics -----------------------------------------------------------------
     def fk(self, q: Configuration | None = None, batch_size: int | None = None, method: str = "compiled") -> LinkPoses:
-        """Every link's pose ``T_frame_link`` for configuration ``q`` (omitted joints: neutral).
+        """Every link's pose ``T_frame_link`` for configuration ``q`` (omitted joints: their
+        default, else neutral: `neutral_configuration`).
 
         Unbatched values give ``poses[link]`` of shape ``(4, 4)``; batched values of
         batch size B (or ``batch_size=B``, which broadcasts unbatched values) give

@@ -25,7 +25,7 @@ from .config import Coordinate
 from .joints import JOINT_KINDS
 from .model import JointType
 from .robot import Robot
-from .urdf import parse_urdf
+from .urdf import URDF_JOINT_TYPES, parse_urdf
 
 __all__ = [
     "ALL_JOINT_TYPES",
@@ -39,7 +39,7 @@ __all__ = [
 
 # The table's order: revolute first, as Hypothesis shrinks sampled_from towards the
 # first element.
-ALL_JOINT_TYPES = tuple(JOINT_KINDS)
+ALL_JOINT_TYPES = tuple(t for t in JOINT_KINDS if t in URDF_JOINT_TYPES)  # what URDF text can hold
 # Gimbal lock (pitch = +-pi/2) and half turns, where rpy conversions go wrong.
 _SPECIAL_ANGLES = (0.0, math.pi / 2, -math.pi / 2, math.pi, -math.pi)
 _UNIT_AXES = ((1.0, 0.0, 0.0), (0.0, 1.0, 0.0), (0.0, 0.0, 1.0), (0.0, 0.0, -1.0))

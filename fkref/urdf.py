@@ -35,12 +35,17 @@ from .source import decode_xml, read_source
 if TYPE_CHECKING:
     from .robot import Robot
 
-__all__ = ["parse_urdf", "load_urdf"]
+__all__ = ["parse_urdf", "load_urdf", "URDF_JOINT_TYPES"]
 
 # [0-9], not \d: \d and float() also take Arabic-Indic or fullwidth digits.
 _NUMBER = re.compile(r"[+-]?(?:[0-9]+\.?[0-9]*|\.[0-9]+)(?:[eE][+-]?[0-9]+)?", re.ASCII)
 _XML_SPACE = re.compile(r"[ \t\r\n]+")
-_JOINT_TYPES = {t.value: t for t in JointType}
+# The specification's six joint types, in `JointType`'s order. Not every `JointType`:
+# ball comes from MJCF and SDFormat, and a URDF that names it is as wrong as any other.
+URDF_JOINT_TYPES = (
+    JointType.REVOLUTE, JointType.CONTINUOUS, JointType.PRISMATIC, JointType.FIXED, JointType.FLOATING, JointType.PLANAR,
+)
+_JOINT_TYPES = {t.value: t for t in URDF_JOINT_TYPES}
 
 
 class _Context:

@@ -7,7 +7,9 @@ Finite differences: column k is ``(log(T(q + h e_k) T(q)^-1) - log(T(q - h e_k) 
 the world (spatial) twist of the link, with ``q +- h e_k`` the velocity coordinate k
 mapped to a configuration increment: ``+-h`` on a one-coordinate joint or a planar
 coordinate, and for a floating joint ``(p, R) -> (p +- h e_i, R)`` or
-``(p, exp(+-h [e_i]) R)`` (a twist in its joint frame, as the convention says).
+``(p, exp(+-h [e_i]) R)`` (a twist in its joint frame, as the convention says); for a
+ball joint ``R -> exp(+-h [e_i]) R`` alike. Random trees are URDF's (its six types);
+tests/test_ball_joint.py reuses these helpers on trees with ball joints.
 """
 
 from __future__ import annotations
@@ -25,6 +27,7 @@ import fkref
 from fkref.errors import ConfigurationError, UnknownNameError
 from fkref.model import JointType, Link, Origin
 from fkref.strategies import as_batch, configurations, urdf_models
+from fkref.urdf import URDF_JOINT_TYPES
 
 # -- tolerances -----------------------------------------------------------------------
 # Closed forms: a handful of float64 operations on values of order 1, a few ulp each.
@@ -45,7 +48,7 @@ H = 1e-6
 FINITE_DIFFERENCE = 1e-7
 
 FRAMES = ("world_aligned", "local", "world")
-models = urdf_models(max_links=6)
+models = urdf_models(max_links=6, joint_types=URDF_JOINT_TYPES)
 _point = st.tuples(*[st.floats(-1.0, 1.0, allow_nan=False)] * 3)
 
 
@@ -79,6 +82,14 @@ def velocity_layout(robot: fkref.Robot) -> list[tuple[str, JointType, int]]:
     return [(c.name, c.type, i) for c in robot.coordinates for i in range(c.type.nv)]
 
 
+def turned(quat_wxyz: np.ndarray, i: int, h: float) -> list[float]:
+    """The rotation ``exp(h [e_i]) R(quat)``, as a quaternion scalar first."""
+    w, x, y, z = quat_wxyz
+    R = Rotation.from_rotvec(h * np.eye(3)[i]) * Rotation.from_quat([x, y, z, w])
+    x, y, z, w = R.as_quat()
+    return [w, x, y, z]
+
+
 def displaced(robot: fkref.Robot, q: dict, k: int, h: float) -> dict[str, np.ndarray]:
     """The configuration ``q`` moved by ``h`` along velocity coordinate ``k``."""
     full = {n: np.array(v, dtype=np.float64) for n, v in robot.neutral_configuration().items()}
@@ -89,10 +100,9 @@ def displaced(robot: fkref.Robot, q: dict, k: int, h: float) -> dict[str, np.nda
         if i < 3:
             v[i] += h  # linear velocity of the child origin in the joint frame
         else:  # angular velocity in the joint frame: R -> exp(h [e]) R
-            w, x, y, z = v[3:]
-            R = Rotation.from_rotvec(h * np.eye(3)[i - 3]) * Rotation.from_quat([x, y, z, w])
-            x, y, z, w = R.as_quat()
-            v[3:] = [w, x, y, z]
+            v[3:] = turned(v[3:], i - 3, h)
+    elif joint_type is JointType.BALL:  # angular velocity in the joint frame, as floating's
+        v[:] = turned(v, i, h)
     elif v.ndim == 0:
         v = v + h
     else:

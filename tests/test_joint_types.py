@@ -1,5 +1,7 @@
 """The table of joint types (fkref.joints): each entry consistent with itself, and the
-parts of fkref that look it up (parser, mimics, configurations, the three FK paths).
+parts of fkref that look it up (parser, mimics, configurations, the three FK paths);
+per-joint default values (`Joint.default`, `Coordinate.default`) and auxiliary links.
+Types URDF lacks (ball) are built as `fkref.Robot` directly where a test reads URDF.
 
 Tolerance: CLOSED_FORM (a few float64 operations on values of order 1).
 """
@@ -12,17 +14,20 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 import fkref
-from fkref import compiled
+from fkref import compiled, config
 from fkref.config import Coordinate
-from fkref.errors import URDFStructureError, URDFSyntaxError
+from fkref.errors import ConfigurationError, ModelError, URDFStructureError, URDFSyntaxError
 from fkref.joints import JOINT_KINDS, N_EDGE_CASES, JointKind, KernelCode
-from fkref.model import Joint, JointType, Limits
+from fkref.model import Joint, JointType, Limits, Link, Mimic, Origin
 from fkref.spatial import make_transform
 from fkref.strategies import MODES, joint_values
+from fkref.urdf import URDF_JOINT_TYPES
 from tests.tolerances import CLOSED_FORM
 
 KINDS = list(JOINT_KINDS.values())
 ids = [k.type.value for k in KINDS]
+URDF_KINDS = [k for k in KINDS if k.type in URDF_JOINT_TYPES]
+urdf_ids = [k.type.value for k in URDF_KINDS]
 
 
 def limits_for(kind: JointKind) -> Limits:
@@ -62,7 +67,13 @@ def test_sizes_are_consistent(kind):
 def test_velocity_names_follow_the_documented_convention():
     assert JointType.PLANAR.kind.velocity_names("base") == ("base:x", "base:y", "base:theta")
     assert JointType.FLOATING.kind.velocity_names("f") == ("f:vx", "f:vy", "f:vz", "f:wx", "f:wy", "f:wz")
+    assert JointType.BALL.kind.velocity_names("b") == ("b:wx", "b:wy", "b:wz")  # floating's angular ones
     assert JointType.FIXED.kind.velocity_names("f") == ()
+
+
+def test_urdf_has_its_six_types_and_no_more():
+    assert [t.value for t in URDF_JOINT_TYPES] == ["revolute", "continuous", "prismatic", "fixed", "floating", "planar"]
+    assert set(JointType) - set(URDF_JOINT_TYPES) == {JointType.BALL}
 
 
 @pytest.mark.parametrize("kind", KINDS, ids=ids)
@@ -121,10 +132,11 @@ def test_projection_recovers_the_coordinates(kind, axis):
     np.testing.assert_allclose(R @ np.swapaxes(R, -1, -2), np.broadcast_to(np.eye(3), R.shape), atol=CLOSED_FORM)
     recovered = kind.project(axis, R, p)
     assert recovered.shape == q.shape
-    if kind.type is JointType.FLOATING:
+    if kind.type in (JointType.FLOATING, JointType.BALL):
         # The projection returns qw >= 0: the sample's quaternion up to sign, normalized.
-        quat = q[:, 3:] / np.linalg.norm(q[:, 3:], axis=-1, keepdims=True)
-        q = np.concatenate([q[:, :3], np.where(quat[:, :1] < 0, -quat, quat)], axis=-1)
+        start = kind.nq - 4
+        quat = q[:, start:] / np.linalg.norm(q[:, start:], axis=-1, keepdims=True)
+        q = np.concatenate([q[:, :start], np.where(quat[:, :1] < 0, -quat, quat)], axis=-1)
     np.testing.assert_allclose(recovered, q, atol=CLOSED_FORM, rtol=0)
     R2, p2 = kind.motion(axis, recovered)
     np.testing.assert_allclose(R2, R, atol=CLOSED_FORM, rtol=0)
@@ -148,7 +160,18 @@ def urdf_with(joint_type: JointType, extra: str) -> str:
     )
 
 
-@pytest.mark.parametrize("kind", KINDS, ids=ids)
+def one_joint_robot(joint_type: JointType) -> fkref.Robot:
+    """``urdf_with(joint_type)`` with a tilted axis and limits; built directly for a type URDF lacks."""
+    if joint_type in URDF_JOINT_TYPES:
+        return fkref.parse_urdf(
+            urdf_with(joint_type, '<axis xyz="0.3 -0.5 0.8"/><limit lower="-1" upper="2" effort="1" velocity="1"/>')
+        )
+    joint = Joint("j", joint_type, "a", "b", origin=Origin((0.1, -0.2, 0.3), (0.4, -0.5, 0.6)),
+                  axis=tuple(unit((0.3, -0.5, 0.8))), limits=Limits(-1.0, 2.0, 1.0, 1.0))
+    return fkref.Robot("t", (Link("a"), Link("b")), (joint,))
+
+
+@pytest.mark.parametrize("kind", URDF_KINDS, ids=urdf_ids)
 def test_parser_reads_axis_and_limit_as_the_table_says(kind):
     limit = '<limit lower="-0.5" upper="0.7" effort="3" velocity="4"/>'
     joint = fkref.parse_urdf(urdf_with(kind.type, '<axis xyz="0 2 0"/>' + limit)).joint("j")
@@ -164,7 +187,7 @@ def test_parser_reads_axis_and_limit_as_the_table_says(kind):
         assert fkref.parse_urdf(urdf_with(kind.type, "")).joint("j").limits == Limits()
 
 
-@pytest.mark.parametrize("kind", [k for k in KINDS if k.nq], ids=[k.type.value for k in KINDS if k.nq])
+@pytest.mark.parametrize("kind", [k for k in URDF_KINDS if k.nq], ids=[k.type.value for k in URDF_KINDS if k.nq])
 def test_mimic_is_allowed_as_the_table_says(kind):
     links = "".join(f'<link name="l{i}"/>' for i in range(3))
     limit = '<limit lower="-1" upper="1" effort="1" velocity="1"/>'
@@ -181,11 +204,11 @@ def test_mimic_is_allowed_as_the_table_says(kind):
             fkref.parse_urdf(text)
 
 
+
 @pytest.mark.parametrize("kind", KINDS, ids=ids)
 def test_three_fk_paths_follow_the_table(kind):
     # One joint, origin and tilted axis: each path equals origin @ the table's motion.
-    text = urdf_with(kind.type, '<axis xyz="0.3 -0.5 0.8"/><limit lower="-1" upper="2" effort="1" velocity="1"/>')
-    robot = fkref.parse_urdf(text)
+    robot = one_joint_robot(kind.type)
     joint = robot.joint("j")
     q = robot.random_configuration(rng=2, batch_size=6)
     values = q["j"].reshape(6, kind.nq) if kind.nq else np.zeros((6, 0))
@@ -206,3 +229,94 @@ def test_configuration_checks_values_with_the_table():
     with pytest.raises(fkref.ConfigurationError, match=r"value of shape \(3,\), expected \(7,\) or \(B, 7\)"):
         robot.fk({"j": [0, 0, 0]})
     assert robot.neutral_configuration()["j"].tolist() == list(JointType.FLOATING.kind.neutral)
+    ball = one_joint_robot(JointType.BALL)
+    with pytest.raises(fkref.ConfigurationError, match=r"value of shape \(7,\), expected \(4,\) or \(B, 4\)"):
+        ball.fk({"j": [0, 0, 0, 1, 0, 0, 0]})
+    assert ball.neutral_configuration()["j"].tolist() == [1.0, 0.0, 0.0, 0.0]
+
+
+# -- per-joint default values ---------------------------------------------------------------
+BALL_DEFAULT = (0.5, -0.5, 0.5, 0.5)
+COORDS = (
+    Coordinate("r", JointType.REVOLUTE, Limits(-1.0, 2.0), default=(0.25,)),
+    Coordinate("c", JointType.CONTINUOUS, Limits()),  # no default: the type's neutral value
+    Coordinate("f", JointType.FLOATING, Limits(), default=(1.0, 2.0, 3.0, 0.0, 1.0, 0.0, 0.0)),
+    Coordinate("b", JointType.BALL, Limits(), default=BALL_DEFAULT),
+)
+
+
+def test_neutral_configuration_is_each_joints_default():
+    q = config.neutral(COORDS)
+    assert q["r"].shape == () and float(q["r"]) == 0.25
+    assert float(q["c"]) == 0.0
+    assert q["f"].tolist() == [1.0, 2.0, 3.0, 0.0, 1.0, 0.0, 0.0]
+    assert q["b"].tolist() == list(BALL_DEFAULT)
+    batched = config.neutral(COORDS, batch_size=3)
+    assert batched["r"].tolist() == [0.25] * 3 and batched["b"].shape == (3, 4)
+    np.testing.assert_array_equal(batched["b"], np.tile(BALL_DEFAULT, (3, 1)))
+
+
+def test_a_left_out_joint_takes_its_default():
+    full, batch_shape = config.normalize(COORDS, {"c": [0.1, 0.2]}, "t")
+    assert batch_shape == (2,)
+    np.testing.assert_array_equal(full["r"], [[0.25], [0.25]])
+    np.testing.assert_array_equal(full["c"], [[0.1], [0.2]])
+    np.testing.assert_array_equal(full["b"], np.tile(BALL_DEFAULT, (2, 1)))
+    # A given value wins over the default.
+    full, _ = config.normalize(COORDS, {"r": -0.5, "b": [1.0, 0.0, 0.0, 0.0]}, "t")
+    assert full["r"].tolist() == [[-0.5]] and full["b"].tolist() == [[1.0, 0.0, 0.0, 0.0]]
+    vector = config.to_vector(COORDS, {}, "t")
+    assert vector.tolist() == [0.25, 0.0, 1.0, 2.0, 3.0, 0.0, 1.0, 0.0, 0.0, *BALL_DEFAULT]
+
+
+def test_edge_cases_take_the_default_in_the_neutral_row_only():
+    edges = config.edge_cases(COORDS)
+    without = config.edge_cases(tuple(Coordinate(c.name, c.type, c.limits) for c in COORDS))
+    for c in COORDS:
+        assert edges[c.name].shape == (N_EDGE_CASES,) + c.kind.shape
+        np.testing.assert_array_equal(edges[c.name][1:], without[c.name][1:])  # the limit and large-angle rows
+    assert edges["r"][0] == 0.25 and edges["c"][0] == 0.0
+    assert edges["b"][0].tolist() == list(BALL_DEFAULT) and without["b"][0].tolist() == [1.0, 0.0, 0.0, 0.0]
+    assert edges["f"][0].tolist() == [1.0, 2.0, 3.0, 0.0, 1.0, 0.0, 0.0]
+
+
+def test_a_joint_carries_its_default():
+    joint = Joint("j", JointType.BALL, "a", "b", default=[0, 1, 0, 0])
+    assert joint.default == (0.0, 1.0, 0.0, 0.0) and isinstance(joint.default, tuple)
+    hash(joint)  # a list would have made the joint unhashable
+    assert Joint("j", JointType.REVOLUTE, "a", "b").default is None
+    assert Joint("j", JointType.REVOLUTE, "a", "b", default=np.array([0.3])).default == (0.3,)
+    assert Joint("j", JointType.FIXED, "a", "b", default=()).default == ()
+
+
+@pytest.mark.parametrize(
+    "joint_type, default, match",
+    [
+        (JointType.REVOLUTE, 0.3, r"joint 'j' \(revolute\): default 0.3 is not a tuple of 1 numbers"),
+        (JointType.REVOLUTE, (0.1, 0.2), r"joint 'j' \(revolute\): default has 2 values, a revolute joint takes 1"),
+        (JointType.BALL, (0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0), r"default has 7 values, a ball joint takes 4"),
+        (JointType.BALL, (0.0, 0.0, 0.0, 0.0), r"joint 'j' \(ball\): default: quaternion .* is zero"),
+        (JointType.FLOATING, (1.0, 2.0, 3.0, 0.0, 0.0, 0.0, 0.0), r"default: quaternion .* is zero"),
+        (JointType.PRISMATIC, (float("nan"),), r"default \(nan,\) is not finite"),
+        (JointType.PRISMATIC, ("0.1",), r"default \('0.1',\) is not 1 real numbers"),
+        (JointType.PRISMATIC, (True,), r"is not 1 real numbers"),
+    ],
+)
+def test_a_wrong_default_is_one_line_naming_the_joint(joint_type, default, match):
+    with pytest.raises(ModelError, match=match):
+        Joint("j", joint_type, "a", "b", default=default)
+    if isinstance(default, tuple):
+        with pytest.raises(ConfigurationError, match=match):
+            Coordinate("j", joint_type, Limits(), default=default)
+
+
+def test_a_mimic_joint_has_no_default():
+    with pytest.raises(ModelError, match=r"joint 'f': a mimic joint takes its value from joint 'm': it has no default"):
+        Joint("f", JointType.REVOLUTE, "a", "b", mimic=Mimic("m"), default=(0.1,))
+
+
+def test_a_link_is_not_auxiliary_unless_a_reader_says_so():
+    assert Link("a").auxiliary is False
+    assert Link("a", auxiliary=True).auxiliary is True
+    robot = fkref.Robot("t", (Link("a"), Link("b", auxiliary=True)), (Joint("j", JointType.FIXED, "a", "b"),))
+    assert robot.link_names == ("a", "b")  # FK computes it like any link
