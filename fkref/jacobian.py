@@ -1,10 +1,12 @@
-"""Reference geometric Jacobians and the centre of mass, computed from the FK poses.
+"""Reference geometric Jacobians, computed from the FK poses (the centre of mass and its
+Jacobian, built on the same columns: `fkref.mass`).
 
 Velocity coordinates (``robot.velocity_names``, ``nv`` of them) follow the joint-type
 table (`fkref.joints`): a one-coordinate joint contributes the rate of its value;
 planar ``(x, y, theta)`` the rates of its coordinates; floating (and the floating base)
 ``(vx, vy, vz, wx, wy, wz)``, the linear velocity of the child's origin then the angular
-velocity, both in the joint frame (for the floating base the joint frame is the world).
+velocity, both in the joint frame (for the floating base the joint frame is the world);
+ball ``(wx, wy, wz)``, the angular velocity in the joint frame.
 Mimic joints have no column: their motion adds to their master's column times the
 multiplier.
 
@@ -28,15 +30,13 @@ subtree then moves at ``u_k + w_k x (p - c_k)``. Revolute and continuous: ``w = 
 frame's origin; prismatic: ``w = 0``, ``u = R_J a``; planar: x and y translate along
 ``R_J e1``, ``R_J e2`` (`fkref.spatial.plane_basis`), theta turns about ``R_J n``
 through the URDF child's origin; floating: ``u = R_J e_i`` and ``w = R_J e_i`` at the
-URDF child's origin. These are the velocities of the URDF child relative to the URDF
+URDF child's origin; ball: ``w = R_J e_i`` at the joint frame's origin. These are the velocities of the URDF child relative to the URDF
 parent; an edge walked backwards (after `Robot.reroot`) moves its subtree, the URDF
 parent's side, relative to the URDF child's: the same velocity field negated.
 """
 
 from __future__ import annotations
 
-import contextlib
-from collections.abc import Iterator
 from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
@@ -51,7 +51,7 @@ if TYPE_CHECKING:
     from .config import Configuration
     from .robot import Robot
 
-__all__ = ["FRAMES", "velocity_names", "jacobian", "link_jacobians", "mass", "center_of_mass", "center_of_mass_jacobian"]
+__all__ = ["FRAMES", "velocity_names", "jacobian", "link_jacobians"]
 
 FRAMES = ("world_aligned", "local", "world")
 
@@ -486,148 +486,3 @@ except ImportError:  # pragma: no cover
 else:
     _compiled_assemble = numba.njit(cache=True, nogil=True, parallel=True)(_assemble)
     _compiled_columns = numba.njit(cache=True, nogil=True)(_columns)
-
-
-def _masses(robot: Robot) -> list[tuple[str, float, np.ndarray]]:
-    """``(link, mass, com in the link frame)`` for links with ``<inertial>`` and a mass."""
-    return [
-        (link.name, float(link.mass), np.array(link.inertial_origin.xyz, dtype=np.float64))
-        for link in robot.links
-        if link.inertial_origin is not None and link.mass is not None
-    ]
-
-
-def mass(robot: Robot) -> float:
-    """Total mass [kg]: the sum of ``<inertial><mass>`` (links without one weigh 0)."""
-    return float(sum(m for _, m, _ in _masses(robot)))
-
-
-def _total_mass(robot: Robot) -> float:
-    total = mass(robot)
-    if not total > 0.0:
-        raise ConfigurationError(
-            f"{robot.source}: total mass is {total} kg, so the centre of mass is undefined "
-            "(no link has a positive <inertial><mass>)"
-        )
-    return total
-
-
-_COM_BLOCK = 1024
-
-
-@contextlib.contextmanager
-def _one_thread() -> Iterator[None]:
-    """The compiled FK on one thread (numba's count is per calling thread): for blocks of
-    this size, called between NumPy steps, waking its parallel workers costs more than
-    they save (measured 4x slower on two cores)."""
-    try:
-        import numba
-    except ImportError:  # pragma: no cover
-        yield
-        return
-    before = numba.get_num_threads()
-    numba.set_num_threads(1)
-    try:
-        yield
-    finally:
-        numba.set_num_threads(before)  # poses per FK pass for the centre of mass: its poses stay in cache, never returned
-
-
-def _blocks(robot: Robot, q: Configuration | None, batch_size: int | None
-            ) -> tuple[Iterator[tuple[int, int, np.ndarray]], int, tuple[int, ...]]:
-    """The FK poses ``(b, n_links, 4, 4)`` of consecutive blocks of the configurations,
-    and the batch shape: the centre of mass needs every link's pose but returns none."""
-    values, batch_shape = robot.joint_values(robot.neutral_configuration() if q is None else q, batch_size)
-    B = int(np.prod(batch_shape)) if batch_shape else 1
-    nq = {c.name: c.nq for c in robot.coordinates}
-
-    def blocks() -> Iterator[tuple[int, int, np.ndarray]]:
-        for start in range(0, B, _COM_BLOCK):
-            stop = min(B, start + _COM_BLOCK)
-            qb = {name: values[name][start:stop, 0] if nq[name] == 1 else values[name][start:stop]
-                  for name in robot.joint_names}
-            with _one_thread():
-                T = robot.fk(qb, batch_size=stop - start).array
-            yield start, stop, T.reshape((-1,) + T.shape[-3:])
-
-    return blocks(), B, batch_shape
-
-
-def _mass_arrays(robot: Robot) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """Links with mass: their indices, masses ``(k,)`` and centres in the link frame ``(k, 3)``."""
-    index = {name: i for i, name in enumerate(robot.link_names)}
-    items = _masses(robot)
-    return (np.array([index[name] for name, _, _ in items], dtype=np.intp),
-            np.array([m for _, m, _ in items], dtype=np.float64).reshape(-1),
-            np.array([c for _, _, c in items], dtype=np.float64).reshape(-1, 3))
-
-
-def _moment_matrix(robot: Robot, groups: np.ndarray) -> np.ndarray:
-    """``G`` with ``T[:, :, :3, :].reshape(b, -1) @ G`` = ``(b, 3 g)``: for each of the ``g``
-    rows of ``groups`` (weights over the links with mass, e.g. subtree membership) the sum
-    of ``m_i p_i``, ``p_i = x_i + R_i c_i`` each link's centre of mass in the world. One
-    matrix product instead of one small product per link."""
-    idx, m, c = _mass_arrays(robot)
-    n = len(robot.link_names)
-    G = np.zeros((n, 3, 4, groups.shape[0], 3))
-    homogeneous = np.hstack([c, np.ones((len(idx), 1))]) * m[:, None]  # m_i [c_i; 1]
-    for r in range(3):
-        # link idx[i], row r, column col contributes groups[g, i] * m_i [c_i; 1][col] to (g, r)
-        G[idx, r, :, :, r] += np.einsum("ic,gi->icg", homogeneous, groups)
-    return G.reshape(n * 12, groups.shape[0] * 3)
-
-
-def _rows(T: np.ndarray) -> np.ndarray:
-    return np.ascontiguousarray(T[:, :, :3, :]).reshape(T.shape[0], -1)
-
-
-def center_of_mass(robot: Robot, q: Configuration | None, batch_size: int | None = None) -> np.ndarray:
-    """World position ``(3,)`` or ``(B, 3)`` [m] of the centre of mass."""
-    total = _total_mass(robot)
-    G = _moment_matrix(robot, np.ones((1, len(_masses(robot))))) / total
-    blocks, B, batch_shape = _blocks(robot, q, batch_size)
-    out = np.empty((B, 3))
-    for start, stop, T in blocks:
-        out[start:stop] = _rows(T) @ G
-    return out.reshape(batch_shape + (3,))
-
-
-def center_of_mass_jacobian(robot: Robot, q: Configuration | None, batch_size: int | None = None) -> np.ndarray:
-    """``d com / d v``, ``(3, nv)`` or ``(B, 3, nv)``, in world axes.
-
-    Each joint moves the mass beyond it: with subtree mass ``M_k`` and moment
-    ``S_k = sum m_i p_i`` over that subtree, its column is ``M_k u + w x (S_k - M_k c)``,
-    over the total mass.
-    """
-    total = _total_mass(robot)
-    idx, m, c = _mass_arrays(robot)
-    n = len(robot.link_names)
-    # Subtree membership of every link with mass: A[l, i] = 1 when link idx[i] is in l's subtree.
-    order = {name: i for i, name in enumerate(robot.link_names)}
-    A = np.zeros((n, len(idx)))
-    A[idx, np.arange(len(idx))] = 1.0
-    for edge in reversed(robot._tree.edges):  # children before parents
-        A[order[edge.parent]] += A[order[edge.child]]
-    sub_mass = A @ m
-    nv = len(velocity_names(robot))
-    static = _static_columns(robot)
-    # Each column moves the subtree beyond its edge (the whole robot for the floating base).
-    moved = np.array([order[key or robot.root_link] for key in static.keys], dtype=np.intp)
-    W = np.zeros((len(static.keys), nv))
-    np.add.at(W, (np.arange(len(static.keys)), static.column), static.weight)
-    blocks, B, batch_shape = _blocks(robot, q, batch_size)
-    out = np.zeros((B, 3, nv))
-    parents = [(order[edge.parent], order[edge.child]) for edge in reversed(robot._tree.edges)]
-    for start, stop, T in blocks:
-        # Subtree moments sum m_i p_i: each link's, then children into parents (link-major: contiguous adds).
-        S = np.zeros((n, T.shape[0], 3))
-        Ti = np.swapaxes(T[:, idx], 0, 1)  # (k, b, 4, 4)
-        S[idx] = m[:, None, None] * (Ti[:, :, :3, 3] + Ti[:, :, :3, 0] * c[:, None, 0:1] + Ti[:, :, :3, 1] * c[:, None, 1:2]
-                                     + Ti[:, :, :3, 2] * c[:, None, 2:3])
-        for parent, child in parents:
-            S[parent] += S[child]
-        u, w, point = _flat_columns(static, T)
-        M_k = sub_mass[moved][None, :, None]
-        contribution = M_k * u + np.cross(w, np.swapaxes(S[moved], 0, 1) - M_k * point)  # (b, m, 3)
-        out[start:stop] = np.swapaxes(contribution, 1, 2) @ W
-    return (out / total).reshape(batch_shape + (3, nv))
