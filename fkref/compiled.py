@@ -28,7 +28,7 @@ except ImportError:  # pragma: no cover - numba is a dependency; this keeps fkre
 
 AVAILABLE = numba is not None
 
-__all__ = ["AVAILABLE", "CompiledFK", "kernel"]
+__all__ = ["AVAILABLE", "CompiledFK", "kernel", "com_kernel"]
 
 # Plain ints for the kernel's branches: numba freezes module-level ints as constants.
 FIXED = int(KernelCode.FIXED)
@@ -202,8 +202,74 @@ def _poses(kind, parent, child, reverse, col, origin, rod, axis, e1, e2, q, T_ba
             T[ch, 3, 3] = 1.0
 
 
+# The centre of mass's kernel (`fkref.mass`) lives here, by the FK it calls: numba's cache
+# is keyed on the file of the cached function, so a change to `_poses` must reach it too.
+def _com_kernel(kind, parent, child, reverse, col, origin, rod, axis, e1, e2, q, T_base,  # pragma: no cover - compiled
+                m, moment, subtree_mass, c_parent, c_direction, c_point, c_child, c_rotational, c_at_child,
+                c_moved, c_column, c_weight, total, com, J):
+    """Fill ``com`` (B, 3) and ``J`` (B, 3, nv, zeroed) pose by pose: the kept links'
+    FK (`fkref.compiled._poses`), subtree moments, then each column's contribution."""
+    B, k, n_cols = q.shape[0], m.shape[0], c_parent.shape[0]
+    chunk = 64
+    n_chunks = (B + chunk - 1) // chunk
+    for block in numba.prange(n_chunks):
+        start = block * chunk
+        stop = min(B, start + chunk)
+        T = np.empty((stop - start, k, 4, 4))
+        base = T_base[start:stop] if T_base.shape[0] > 1 else T_base
+        _poses(kind, parent, child, reverse, col, origin, rod, axis, e1, e2, q[start:stop], base, T,
+                        0, stop - start)
+        S = np.empty((k, 3))
+        for b in range(stop - start):
+            Tb = T[b]
+            for i in range(k):
+                for r in range(3):
+                    S[i, r] = (m[i] * Tb[i, r, 3] + Tb[i, r, 0] * moment[i, 0] + Tb[i, r, 1] * moment[i, 1]
+                               + Tb[i, r, 2] * moment[i, 2])
+            for s in range(kind.shape[0] - 1, -1, -1):  # children before parents
+                for r in range(3):
+                    S[parent[s], r] += S[child[s], r]
+            for r in range(3):
+                com[start + b, r] = S[0, r] / total
+            for j in range(n_cols):
+                p = c_parent[j]
+                if p < 0:  # the world: the direction and point as they are
+                    d0, d1, d2 = c_direction[j, 0], c_direction[j, 1], c_direction[j, 2]
+                    x0, x1, x2 = c_point[j, 0], c_point[j, 1], c_point[j, 2]
+                else:
+                    R = Tb[p]
+                    f0, f1, f2 = c_direction[j, 0], c_direction[j, 1], c_direction[j, 2]
+                    d0 = R[0, 0] * f0 + R[0, 1] * f1 + R[0, 2] * f2
+                    d1 = R[1, 0] * f0 + R[1, 1] * f1 + R[1, 2] * f2
+                    d2 = R[2, 0] * f0 + R[2, 1] * f1 + R[2, 2] * f2
+                    o0, o1, o2 = c_point[j, 0], c_point[j, 1], c_point[j, 2]
+                    x0 = R[0, 0] * o0 + R[0, 1] * o1 + R[0, 2] * o2 + R[0, 3]
+                    x1 = R[1, 0] * o0 + R[1, 1] * o1 + R[1, 2] * o2 + R[1, 3]
+                    x2 = R[2, 0] * o0 + R[2, 1] * o1 + R[2, 2] * o2 + R[2, 3]
+                if c_at_child[j]:
+                    ch = c_child[j]
+                    x0, x1, x2 = Tb[ch, 0, 3], Tb[ch, 1, 3], Tb[ch, 2, 3]
+                k_j = c_moved[j]
+                M_k = subtree_mass[k_j]
+                w = c_weight[j]
+                col_j = c_column[j]
+                if c_rotational[j]:  # w x (S_k - M_k c)
+                    a0 = S[k_j, 0] - M_k * x0
+                    a1 = S[k_j, 1] - M_k * x1
+                    a2 = S[k_j, 2] - M_k * x2
+                    J[start + b, 0, col_j] += w * (d1 * a2 - d2 * a1)
+                    J[start + b, 1, col_j] += w * (d2 * a0 - d0 * a2)
+                    J[start + b, 2, col_j] += w * (d0 * a1 - d1 * a0)
+                else:
+                    J[start + b, 0, col_j] += w * M_k * d0
+                    J[start + b, 1, col_j] += w * M_k * d1
+                    J[start + b, 2, col_j] += w * M_k * d2
+
+
 if AVAILABLE:
     _poses = numba.njit(cache=True, nogil=True)(_poses)
     kernel = numba.njit(cache=True, nogil=True, parallel=True)(_kernel)
+    com_kernel = numba.njit(cache=True, nogil=True, parallel=True)(_com_kernel)
 else:  # pragma: no cover
     kernel = None  # type: ignore[assignment]
+    com_kernel = None

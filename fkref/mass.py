@@ -23,7 +23,6 @@ import numpy as np
 
 from . import compiled
 from .compiled import FIXED
-from .compiled import _poses as _fk_poses  # the njit'd FK of one range of poses
 from .config import Configuration
 from .errors import ConfigurationError
 from .fk import FREE_BASE, joint_motion
@@ -157,76 +156,6 @@ def _fold(robot: Robot) -> _Folded:
     )
 
 
-def _com_kernel(kind, parent, child, reverse, col, origin, rod, axis, e1, e2, q, T_base,  # pragma: no cover - compiled
-                m, moment, subtree_mass, c_parent, c_direction, c_point, c_child, c_rotational, c_at_child,
-                c_moved, c_column, c_weight, total, com, J):
-    """Fill ``com`` (B, 3) and ``J`` (B, 3, nv, zeroed) pose by pose: the kept links'
-    FK (`fkref.compiled._poses`), subtree moments, then each column's contribution."""
-    B, k, n_cols = q.shape[0], m.shape[0], c_parent.shape[0]
-    chunk = 64
-    n_chunks = (B + chunk - 1) // chunk
-    for block in numba.prange(n_chunks):
-        start = block * chunk
-        stop = min(B, start + chunk)
-        T = np.empty((stop - start, k, 4, 4))
-        base = T_base[start:stop] if T_base.shape[0] > 1 else T_base
-        _fk_poses(kind, parent, child, reverse, col, origin, rod, axis, e1, e2, q[start:stop], base, T,
-                        0, stop - start)
-        S = np.empty((k, 3))
-        for b in range(stop - start):
-            Tb = T[b]
-            for i in range(k):
-                for r in range(3):
-                    S[i, r] = (m[i] * Tb[i, r, 3] + Tb[i, r, 0] * moment[i, 0] + Tb[i, r, 1] * moment[i, 1]
-                               + Tb[i, r, 2] * moment[i, 2])
-            for s in range(kind.shape[0] - 1, -1, -1):  # children before parents
-                for r in range(3):
-                    S[parent[s], r] += S[child[s], r]
-            for r in range(3):
-                com[start + b, r] = S[0, r] / total
-            for j in range(n_cols):
-                p = c_parent[j]
-                if p < 0:  # the world: the direction and point as they are
-                    d0, d1, d2 = c_direction[j, 0], c_direction[j, 1], c_direction[j, 2]
-                    x0, x1, x2 = c_point[j, 0], c_point[j, 1], c_point[j, 2]
-                else:
-                    R = Tb[p]
-                    f0, f1, f2 = c_direction[j, 0], c_direction[j, 1], c_direction[j, 2]
-                    d0 = R[0, 0] * f0 + R[0, 1] * f1 + R[0, 2] * f2
-                    d1 = R[1, 0] * f0 + R[1, 1] * f1 + R[1, 2] * f2
-                    d2 = R[2, 0] * f0 + R[2, 1] * f1 + R[2, 2] * f2
-                    o0, o1, o2 = c_point[j, 0], c_point[j, 1], c_point[j, 2]
-                    x0 = R[0, 0] * o0 + R[0, 1] * o1 + R[0, 2] * o2 + R[0, 3]
-                    x1 = R[1, 0] * o0 + R[1, 1] * o1 + R[1, 2] * o2 + R[1, 3]
-                    x2 = R[2, 0] * o0 + R[2, 1] * o1 + R[2, 2] * o2 + R[2, 3]
-                if c_at_child[j]:
-                    ch = c_child[j]
-                    x0, x1, x2 = Tb[ch, 0, 3], Tb[ch, 1, 3], Tb[ch, 2, 3]
-                k_j = c_moved[j]
-                M_k = subtree_mass[k_j]
-                w = c_weight[j]
-                col_j = c_column[j]
-                if c_rotational[j]:  # w x (S_k - M_k c)
-                    a0 = S[k_j, 0] - M_k * x0
-                    a1 = S[k_j, 1] - M_k * x1
-                    a2 = S[k_j, 2] - M_k * x2
-                    J[start + b, 0, col_j] += w * (d1 * a2 - d2 * a1)
-                    J[start + b, 1, col_j] += w * (d2 * a0 - d0 * a2)
-                    J[start + b, 2, col_j] += w * (d0 * a1 - d1 * a0)
-                else:
-                    J[start + b, 0, col_j] += w * M_k * d0
-                    J[start + b, 1, col_j] += w * M_k * d1
-                    J[start + b, 2, col_j] += w * M_k * d2
-
-
-if compiled.AVAILABLE:
-    import numba
-
-    _compiled_com = numba.njit(cache=True, nogil=True, parallel=True)(_com_kernel)
-else:  # pragma: no cover - numba is a dependency
-    _compiled_com = None
-
-
 def _base_poses(robot: Robot, values: dict[str, np.ndarray]) -> np.ndarray:
     if not robot.floating_base:
         return np.eye(4)[None]
@@ -241,7 +170,7 @@ def center_of_mass_and_jacobian(robot: Robot, q: Configuration | None = None, ba
     total = _total_mass(robot)
     if method not in ("compiled", "numpy"):
         raise ConfigurationError(f"{robot.source}: method {method!r}, expected 'compiled' or 'numpy'")
-    if method == "numpy" or _compiled_com is None:
+    if method == "numpy" or compiled.com_kernel is None:
         return _numpy_com(robot, q, batch_size, total)
     folded = robot._folded_mass
     with np.errstate(over="ignore", invalid="ignore"):
@@ -254,7 +183,7 @@ def center_of_mass_and_jacobian(robot: Robot, q: Configuration | None = None, ba
             qm[:, start:start + nq] = values[name]
             start += nq
         com, J = np.empty((B, 3)), np.zeros((B, 3, folded.nv))
-        _compiled_com(fk._kind, fk._parent, fk._child, fk._reverse, fk._col, fk._origin, fk._rod, fk._axis, fk._e1,
+        compiled.com_kernel(fk._kind, fk._parent, fk._child, fk._reverse, fk._col, fk._origin, fk._rod, fk._axis, fk._e1,
                       fk._e2, qm, _base_poses(robot, values), folded.mass, folded.moment, folded.subtree_mass,
                       folded.parent, folded.direction, folded.point, folded.child, folded.rotational, folded.at_child,
                       folded.moved, folded.column, folded.weight, total, com, J)

@@ -7,6 +7,8 @@ re-rooted, floating, with mimic joints, over batches that cross the kernel's chu
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 import numpy as np
 import pytest
 from hypothesis import given
@@ -17,6 +19,7 @@ from fkref import mass
 from fkref.model import JointType, Link, Origin
 from fkref.strategies import as_batch, configurations
 
+from .test_ball_joint import ball_robots, mixed_chain
 from .test_jacobian import massive_robots
 
 # Both paths sum the same float64 products in another order.
@@ -31,6 +34,32 @@ def test_compiled_equals_numpy(data, batch):
     com, J = robot.center_of_mass_and_jacobian(q, batch_size=batch)
     com_np, J_np = mass.center_of_mass_and_jacobian(robot, q, batch_size=batch, method="numpy")
     assert com.shape == (batch, 3) and J.shape == (batch, 3, robot.nv)
+    np.testing.assert_allclose(com, com_np, rtol=0, atol=SAME)
+    np.testing.assert_allclose(J, J_np, rtol=0, atol=SAME)
+
+
+def _weighed(robot: fkref.Robot) -> fkref.Robot:
+    """``robot`` with a mass on every link, off its origin."""
+    links = tuple(replace(link, mass=1.0 + i, inertial_origin=Origin((0.1 * i, -0.05, 0.2)))
+                  for i, link in enumerate(robot.links))
+    return fkref.Robot(robot.name, links, robot.joints, root=robot.root_link, floating_base=robot.floating_base)
+
+
+@given(data=st.data())
+def test_compiled_equals_numpy_with_ball_joints(data):
+    robot = _weighed(data.draw(ball_robots()))
+    q = as_batch([data.draw(configurations(robot)) for _ in range(3)])
+    com, J = robot.center_of_mass_and_jacobian(q, batch_size=3)
+    com_np, J_np = mass.center_of_mass_and_jacobian(robot, q, batch_size=3, method="numpy")
+    np.testing.assert_allclose(com, com_np, rtol=0, atol=SAME)
+    np.testing.assert_allclose(J, J_np, rtol=0, atol=SAME)
+
+
+def test_mixed_chain_compiled_equals_numpy():
+    robot = _weighed(mixed_chain())
+    q = robot.random_configuration(rng=0, batch_size=70)
+    com, J = robot.center_of_mass_and_jacobian(q, batch_size=70)
+    com_np, J_np = mass.center_of_mass_and_jacobian(robot, q, batch_size=70, method="numpy")
     np.testing.assert_allclose(com, com_np, rtol=0, atol=SAME)
     np.testing.assert_allclose(J, J_np, rtol=0, atol=SAME)
 
