@@ -85,6 +85,12 @@ CORPUS_FINDINGS: tuple[Finding, ...] = (
         "fkref", "alex_psyonic_hands", "invalid", "its mimics name a joint, index_q1, that does not exist", _ERD,
         message="<mimic joint='index_q1'>: no such joint",
     ),
+    # Every gearbox joint of cassie.sdf closes a four-bar loop; fkref's SDFormat reader
+    # implements revolute, continuous, prismatic, fixed and ball joints only.
+    Finding(
+        "fkref", "sdf/cassie", "invalid", "fkref's SDFormat reader does not implement gearbox joints", _ERD,
+        message="joint type 'gearbox' is not supported",
+    ),
 )
 
 

@@ -49,7 +49,7 @@ import fkref
 from fkref.model import JointType
 from fkref.robots.registry import FLOATING_BASE_SUFFIX
 from fkref.source import ModelSource
-from fkref.spatial import normalize_quaternion
+from fkref.spatial import normalize_quaternion, quat_wxyz_to_matrix
 
 from .base import (
     COM_ENTRIES,
@@ -110,6 +110,13 @@ INERTIAS_REPLACED = Adaptation(
 FREE_JOINT_VELOCITY = Adaptation(
     "free_joint_velocity_mapped",
     "free joint's angular velocity columns (body axes in MuJoCo) rotated to world axes: J = J_mujoco @ diag(I, R_root^T)",
+)
+
+
+MJCF_QPOS = Adaptation("mjcf_qpos", "MJCF compiled as written; fkref's values are MuJoCo's qpos")
+BALL_VELOCITY = Adaptation(
+    "ball_velocity_mapped",
+    "ball and free joints' angular velocity columns (child axes in MuJoCo) rotated to the joint frame: J @ R(q)^T",
 )
 
 
@@ -262,6 +269,16 @@ FINDINGS = (
         "the origin (the world body's xipos is 0), not at the link's centre of mass", _MUJOCO,
         links=("com",), quantity="com",
     ),
+    # src/xml/xml_util.cc writes numbers at _mjPRIVATE__get_xml_precision(), 6 digits but in
+    # MuJoCo's own tests (xml_numeric_format.h): principal inertias on the triangle
+    # inequality's edge (thin plates) round to values its compiler then rejects.
+    *(Finding(
+        "mujoco", name, "load_failed",
+        "the MJCF MuJoCo saved for this URDF does not load back: its XML writer rounds the principal inertias to 6 "
+        "digits, breaking A + B >= C (model: robots/models/mujoco_saved_inertia.urdf)", _MUJOCO,
+        message="inertia must satisfy A + B >= C",
+    ) for name in ("mjcf/allegro_left_hand", "mjcf/allegro_right_hand", "mjcf/tiago", "mjcf/tiago_dual",
+                   "mjcf/tiago_no_hand")),
 )
 
 
@@ -276,6 +293,9 @@ class MujocoModel(EngineModel):
     # are in the root body's axes: (its first dof, its body, fkref's first column).
     velocity_map: np.ndarray | None = None
     free_joint: tuple[int, int, int] | None = None
+    # Ball joints (MJCF): angular velocity in the child's axes in MuJoCo, in the joint
+    # frame in fkref: (first dof, first qpos, fkref's first column); R from the quaternion.
+    ball_joints: list[tuple[int, int, int]] = field(default_factory=list)
 
     def to_engine(self, values: Mapping[str, np.ndarray], batch_size: int) -> np.ndarray:
         """Canonical values to ``qpos`` rows, ``(B, model.nq)``."""
@@ -285,6 +305,8 @@ class MujocoModel(EngineModel):
             if kind is JointType.FLOATING:
                 qpos[:, adr[0] : adr[0] + 3] = v[:, :3]
                 qpos[:, adr[0] + 3 : adr[0] + 7] = normalize_quaternion(v[:, 3:7])
+            elif kind is JointType.BALL:
+                qpos[:, adr[0] : adr[0] + 4] = normalize_quaternion(v)
             else:  # one qpos per coordinate: scalar joints, and planar's TX, TY, RZ
                 for k, a in enumerate(adr):
                     qpos[:, a] = v[:, k]
@@ -305,15 +327,19 @@ class MujocoModel(EngineModel):
             T[b, :, :3, 3] = d.xpos[ids]
         return {name: T[:, i] for i, name in enumerate(self.body_ids)}
 
-    def _columns(self, J: np.ndarray, R_root: np.ndarray | None) -> np.ndarray:
+    def _columns(self, J: np.ndarray, R_root: np.ndarray | None, qpos: np.ndarray) -> np.ndarray:
         """MuJoCo's ``(B, ..., rows, model.nv)`` as fkref's columns ``(B, ..., rows, robot.nv)``."""
         assert self.velocity_map is not None
         out = J @ self.velocity_map
+        lead = (1,) * (J.ndim - 3) + (3, 3)
         if self.free_joint is not None and R_root is not None:
             dof, _, col = self.free_joint
             # qvel[dof + 3 : dof + 6] = R^T w_world: J_fkref[:, w] = J_mujoco[:, w_body] @ R^T.
-            Rt = np.swapaxes(R_root, -1, -2).reshape((R_root.shape[0],) + (1,) * (J.ndim - 3) + (3, 3))
+            Rt = np.swapaxes(R_root, -1, -2).reshape((R_root.shape[0],) + lead)
             out[..., col + 3 : col + 6] = J[..., dof + 3 : dof + 6] @ Rt
+        for dof, adr, col in self.ball_joints:  # w_child = R(q)^T w_joint
+            Rt = np.swapaxes(quat_wxyz_to_matrix(qpos[:, adr : adr + 4]), -1, -2).reshape((qpos.shape[0],) + lead)
+            out[..., col : col + 3] = J[..., dof : dof + 3] @ Rt
         return out
 
     def link_jacobians(self, values: Mapping[str, np.ndarray], batch_size: int, frame: str) -> dict[str, np.ndarray]:
@@ -335,7 +361,7 @@ class MujocoModel(EngineModel):
                 mujoco.mj_jacBody(m, d, J[b, k, :3], J[b, k, 3:], bid)
             if R_root is not None:
                 R_root[b] = d.xmat[root].reshape(3, 3)
-        out = self._columns(J, R_root)
+        out = self._columns(J, R_root, qpos)
         return {name: out[:, i] for i, name in enumerate(self.body_ids)}
 
     def center_of_mass(self, values: Mapping[str, np.ndarray], batch_size: int) -> dict[str, np.ndarray]:
@@ -355,12 +381,76 @@ class MujocoModel(EngineModel):
             mujoco.mj_jacSubtreeCom(m, d, J[b], 0)
             if R_root is not None:
                 R_root[b] = d.xmat[root].reshape(3, 3)
-        out = {"com": com, "com_jacobian": self._columns(J, R_root)}
+        out = {"com": com, "com_jacobian": self._columns(J, R_root, qpos)}
         return {key: out[key] for key in self.com_entries}
+
+
+def _mjcf_id(model: Any, kind: Any, name: str, prefix: str) -> int:
+    """MuJoCo's id of a body or joint fkref names ``name``: by name, or fkref's name of
+    an unnamed one, ``PREFIX#ID`` (`fkref.mjcf`); -1 when there is none."""
+    import mujoco
+
+    i = mujoco.mj_name2id(model, kind, name)
+    if i >= 0:
+        return int(i)
+    head, _, number = name.partition("#")
+    return int(number) if head == prefix and number.isdigit() else -1
+
+
+def _load_mjcf(robot: fkref.Robot, source: ModelSource) -> MujocoModel:
+    """An MJCF file as MuJoCo compiles it, unchanged: fkref's values are its qpos."""
+    import mujoco
+
+    try:  # from its path when it has one: includes and assets are relative to it
+        model = mujoco.MjModel.from_xml_path(source.path) if source.path else mujoco.MjModel.from_xml_string(source.text)
+    except Exception as exc:  # noqa: BLE001 - MuJoCo raises ValueError with the compiler's text
+        raise LoadFailed(one_line(exc)) from None
+    kinds = {c.name: c.type for c in robot.coordinates}
+    slots, engine_columns, rotated = [], {}, []
+    columns = {name: i for i, name in enumerate(robot.velocity_names)}
+    for name in robot.joint_names:
+        jid = _mjcf_id(model, mujoco.mjtObj.mjOBJ_JOINT, name, "joint")
+        if jid < 0 or jid >= model.njnt:
+            raise LoadFailed(f"MuJoCo model has no joint {name!r}")
+        kind, adr, dof = kinds[name], int(model.jnt_qposadr[jid]), int(model.jnt_dofadr[jid])
+        velocity_names = kind.kind.velocity_names(name)
+        for k, velocity in enumerate(velocity_names):
+            engine_columns[velocity] = dof + k
+        if kind is JointType.BALL:  # angular velocity in the child's axes
+            rotated.append((dof, adr, columns[velocity_names[0]]))
+        elif kind is JointType.FLOATING:  # linear in world axes, as fkref's; angular in the body's
+            rotated.append((dof + 3, adr + 3, columns[velocity_names[3]]))
+        slots.append((name, kind, [adr + k for k in range(kind.nq)]))
+    body_ids, missing = {}, {}
+    for link in robot.named_links:
+        bid = _mjcf_id(model, mujoco.mjtObj.mjOBJ_BODY, link, "body")
+        if 0 <= bid < model.nbody:
+            body_ids[link] = bid
+        else:
+            missing[link] = "no MuJoCo body of that name"
+    adaptations = [MJCF_QPOS] + ([BALL_VELOCITY] if rotated else [])
+    geometric = [w for w in robot.warnings if w.code == "mass_from_geometry"]
+    not_computed = {"com": "MuJoCo takes the mass of bodies without <inertial> from their geoms, which fkref does not "
+                           "read"} if geometric else {}
+    return MujocoModel(
+        robot=robot,
+        adaptations=adaptations,
+        missing_links=missing,
+        jacobian_frames=("world_aligned",),
+        com_entries=() if geometric else COM_ENTRIES,
+        not_computed=not_computed,
+        model=model,
+        data=mujoco.MjData(model),
+        slots=slots,
+        body_ids=body_ids,
+        velocity_map=column_map(robot, engine_columns, model.nv),
+        ball_joints=rotated,
+    )
 
 
 class MujocoEngine(Engine):
     name = "mujoco"
+    formats = ("urdf", "mjcf")
     distribution = "mujoco"
     module = "mujoco"
     extra = "mujoco"
@@ -379,6 +469,8 @@ class MujocoEngine(Engine):
                       "repaired: tiny eigenvalues raised, balanceinertia, 1e-12 kg on massless moving links)")
 
     def notes(self, robot: fkref.Robot) -> list[str]:
+        if robot.format == "mjcf":  # its own format: read as written
+            return []
         mimics = sorted(robot.mimics)
         fixed_children = [j.child for j in robot.joints if j.type is JointType.FIXED]
         floating_inside = [j.name for j in robot.joints if j.type is JointType.FLOATING]
@@ -398,6 +490,8 @@ class MujocoEngine(Engine):
         return notes
 
     def load(self, robot: fkref.Robot, source: ModelSource) -> MujocoModel:
+        if source.format == "mjcf":
+            return _load_mjcf(robot, source)
         import mujoco
 
         urdf = source.text

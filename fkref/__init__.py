@@ -25,8 +25,10 @@ from .errors import (
 from .frames import LinkPoses
 from .lint import LintWarning
 from .metrics import position_error, rotation_error
+from .mjcf import load_mjcf, parse_mjcf
 from .model import Joint, JointType, Limits, Link, Mimic, Origin
 from .robot import DEFAULT_FLOATING_BASE, Robot
+from .sdf import load_sdf, parse_sdf
 from .source import ModelSource, read_source
 from .urdf import load_urdf, parse_urdf
 
@@ -62,6 +64,10 @@ __all__ = [
     "URDFSyntaxError",
     "XacroError",
     "load_urdf",
+    "load_mjcf",
+    "parse_mjcf",
+    "load_sdf",
+    "parse_sdf",
     "read_source",
     "parse_urdf",
     "position_error",

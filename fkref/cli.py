@@ -268,8 +268,11 @@ def _read_model(args: argparse.Namespace, xacro_items: list[str]) -> tuple[Model
     xacro_args, rest = split_xacro_args(xacro_items)
     if rest:
         raise UsageError(f"fkref: {rest[0]!r} is not a xacro argument name:=value")
-    source = read_source(args.urdf, xacro_args=xacro_args, package_paths=package_paths)
+    fmt = getattr(args, "format", None)
+    source = read_source(args.urdf, format=fmt, xacro_args=xacro_args, package_paths=package_paths)
     argv = ["-" if source.name == "<stdin>" else args.urdf, *(f"{k}:={v}" for k, v in xacro_args.items())]
+    if fmt is not None:
+        argv += ["--format", fmt]
     for name, folder in package_paths.items():
         argv += ["--package-path", f"{name}={folder}"]
     return source, argv
@@ -389,7 +392,7 @@ def cmd_fk(args: argparse.Namespace) -> int:
     check_finite(robot, poses)
     # A massless model: exit 2 before any output.
     com, com_jacobian = robot.center_of_mass_and_jacobian(q) if args.com else (None, None)
-    links = args.link or list(robot.link_names)
+    links = args.link or list(robot.named_links)
     print(f"# link poses in the {poses.frame!r} frame: x y z [m], qw qx qy qz")
     for link in links:
         T = poses[link]
@@ -422,10 +425,12 @@ def cmd_fk(args: argparse.Namespace) -> int:
 
 
 def _print_check(report: Report, robot: Robot, source: ModelSource, args: argparse.Namespace) -> None:
+    from .formats import get_format
     from .harness.notes import engine_notes
     from .harness.quantities import TITLES
 
-    print(f"fkref check {source.name}: robot {robot.name!r}, {len(robot.links)} links, {len(robot.joints)} joints, "
+    print(f"fkref check {source.name} ({get_format(source.format).title}): robot {robot.name!r}, "
+          f"{len(robot.named_links)} links, {len(robot.joints)} joints, "
           f"nq = {robot.nq}; {report['random_poses']} random + 5 edge-case poses per engine")
     print()
     print(f"{'engine':<20} {'version':<10} {'quantity':<9} {'status':<12} {'max error':>9} {'':>9}  note")
@@ -456,15 +461,18 @@ def _print_check(report: Report, robot: Robot, source: ModelSource, args: argpar
         print("\n".join(lines))
     if robot.warnings:
         print()
-        print("Lint warnings (the URDF specification's rules that leave FK defined; errors under --strict):")
+        title = get_format(robot.format).title
+        print(f"Lint warnings (the {title} specification's rules that leave FK defined; errors under --strict):")
         for w in robot.warnings:
             print(f"  [{w.code}] {w.message}")
     print()
-    print("What each engine does differently with this file:")
-    for engine, notes in engine_notes(robot, args.engines).items():
-        for note in notes:
-            print(f"  {engine}: {note}")
-    print()
+    notes = engine_notes(robot, args.engines)
+    if any(notes.values()):
+        print("What each engine does differently with this file:")
+        for engine, lines in notes.items():
+            for note in lines:
+                print(f"  {engine}: {note}")
+        print()
     print(f"Verdict: {_verdict(report, args)}.")
 
 
@@ -542,6 +550,7 @@ def cmd_check(args: argparse.Namespace) -> int:
 
 
 def cmd_corpus(args: argparse.Namespace) -> int:
+    import fkref.adapters as adapters
     import fkref.robots as robots
 
     from .adapters.findings import finding_for
@@ -572,10 +581,11 @@ def cmd_corpus(args: argparse.Namespace) -> int:
     for m in models:
         known = finding_for("fkref", m.name)
         if m.invalid:
-            fkref_results.append(invalid_result(m.name, m.invalid, known))
+            fkref_results.append(invalid_result(m.name, m.invalid, known, m.format))
             continue
         if known is not None:  # fkref rejected this file before: the finding no longer holds
-            resolved = CaseResult(m.name, "fkref", Status.AGREE, engine_version=m.source.rsplit(" ", 1)[-1])
+            resolved = CaseResult(m.name, "fkref", Status.AGREE, engine_version=m.source.rsplit(" ", 1)[-1],
+                                  format=m.format)
             apply_finding(resolved, known)
             fkref_results.append(resolved)
         source = m.model_source
@@ -588,15 +598,15 @@ def cmd_corpus(args: argparse.Namespace) -> int:
             try:
                 _preflight(robot, args.poses, args.seed)
             except FkrefError as exc:
-                fkref_results.append(invalid_result(name, exc, finding_for("fkref", name)))
+                fkref_results.append(invalid_result(name, exc, finding_for("fkref", name), m.format))
                 continue
             except Exception as exc:  # noqa: BLE001 - fkref's own failure on one model: recorded, the run goes on
-                fkref_results.append(CaseResult(name, "fkref", Status.FKREF_ERROR,
+                fkref_results.append(CaseResult(name, "fkref", Status.FKREF_ERROR, format=m.format,
                                                 reason=f"fkref failed before any engine ran: {type(exc).__name__}: {exc}"))
                 continue
             model_args[name] = [str(m.path)]
             specs += [CaseSpec(source, name, e, fb, args.poses, args.seed, tols[e], quantities=args.quantities)
-                      for e in args.engines]
+                      for e in args.engines if m.format in adapters.get_engine(e).formats]  # engines reading it
     outcome = _run(specs, args)
     report = _report(fkref_results + outcome.results, outcome, args, engines, tols, warnings,
                      len(fkref_results) + len(specs) * len(args.quantities), started, model_args)
@@ -641,9 +651,13 @@ def cmd_corpus(args: argparse.Namespace) -> int:
     return _exit_code(report, args.strict, extra_failure=regression or lint_failure)
 
 
-def _add_package_path(p: argparse.ArgumentParser) -> None:
+def _add_model_options(p: argparse.ArgumentParser) -> None:
+    from .formats import FORMATS
+
     p.add_argument("--package-path", action="append", default=[], metavar="NAME=DIR",
                    help="where xacro's $(find NAME) is (repeatable; also ROS_PACKAGE_PATH)")
+    p.add_argument("--format", choices=list(FORMATS), default=None,
+                   help="the model file's format (default: told from its root element: <robot>, <mujoco>, <sdf>)")
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -652,10 +666,10 @@ def build_parser() -> argparse.ArgumentParser:
     parser = _Parser(prog="fkref", description="Cross-check robot forward kinematics against a reference.")
     sub = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
 
-    p = sub.add_parser("check", help="is my new model safe? every engine on one URDF (or xacro)")
-    p.add_argument("urdf", help="the URDF or xacro file, or - for standard input")
+    p = sub.add_parser("check", help="is my new model safe? every engine on one model (URDF, xacro, MJCF, SDFormat)")
+    p.add_argument("urdf", metavar="model", help="the model file (URDF, xacro, MJCF or SDFormat), or - for standard input")
     p.add_argument("xacro_args", nargs="*", metavar="name:=value", help="xacro arguments, ROS-style")
-    _add_package_path(p)
+    _add_model_options(p)
     p.add_argument("--floating-base", action="store_true", help="attach the root to the world by a free joint")
     _add_run_options(p)
     p.set_defaults(func=cmd_check)
@@ -671,10 +685,10 @@ def build_parser() -> argparse.ArgumentParser:
     p.set_defaults(func=cmd_corpus)
 
     p = sub.add_parser("fk", help="link poses from the reference")
-    p.add_argument("urdf", help="the URDF or xacro file, or - for standard input")
+    p.add_argument("urdf", metavar="model", help="the model file (URDF, xacro, MJCF or SDFormat), or - for standard input")
     p.add_argument("values", nargs="*", metavar="joint=value",
                    help="planar: x,y,theta; floating: x,y,z,qw,qx,qy,qz; xacro arguments as name:=value")
-    _add_package_path(p)
+    _add_model_options(p)
     p.add_argument("--link", action="append", help="only this link (repeatable)")
     p.add_argument("--matrix", action="store_true", help="also print each 4x4 matrix")
     p.add_argument("--jacobian", action="append", metavar="LINK",

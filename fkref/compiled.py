@@ -272,4 +272,4 @@ if AVAILABLE:
     com_kernel = numba.njit(cache=True, nogil=True, parallel=True)(_com_kernel)
 else:  # pragma: no cover
     kernel = None  # type: ignore[assignment]
-    com_kernel = None
+    com_kernel = None  # type: ignore[assignment]

@@ -274,8 +274,8 @@ def _effects(result: DiffResult) -> None:
     from .spatial import invert_transform
 
     old, new = result.old, result.new
-    new_links = set(new.link_names)
-    common = [link for link in old.link_names if link in new_links]
+    new_links = set(new.named_links)
+    common = [link for link in old.named_links if link in new_links]
     if not common:
         return
     if old.root_link != new.root_link:
@@ -352,9 +352,9 @@ def diff(old: Robot, new: Robot, *, joint_map: list[tuple[str, str]] | None = No
             result.changes += _compare_joint(j, new.joint(pairs[j.name]), pairs, tolerance)
     result.only_old_joints = [j.name for j in old.joints if j.name not in pairs]
     result.only_new_joints = [j.name for j in new.joints if j.name not in taken]
-    old_links, new_links = set(old.link_names), set(new.link_names)
-    result.only_old_links = [link for link in old.link_names if link not in new_links]
-    result.only_new_links = [link for link in new.link_names if link not in old_links]
+    old_links, new_links = set(old.named_links), set(new.named_links)
+    result.only_old_links = [link for link in old.named_links if link not in new_links]
+    result.only_new_links = [link for link in new.named_links if link not in old_links]
     for a in result.only_old_joints:  # same child link, same type: probably renamed
         ja = old.joint(a)
         for b in result.only_new_joints:

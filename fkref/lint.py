@@ -42,6 +42,14 @@ CODES: dict[str, str] = {
     "text_before_declaration": "blank lines or text before the <?xml ...?> declaration; dropped",
     "mimic_on_fixed": "a <mimic> on a fixed joint, which has no value to copy; ignored",
     "xacro_leftover": "xacro markup (${...}, $(find ...), <xacro:...>) in a file that parses as URDF; read as written",
+    # MJCF (fkref.mjcf)
+    "mass_from_geometry": "a body without <inertial> (or any body under inertiafromgeom=\"true\"), whose mass MuJoCo "
+                          "computes from its geoms, which fkref does not read; its mass is left unknown",
+    "range_ignored": "a joint range whose lower bound is not below its upper one, which MuJoCo's autolimits "
+                     "silently leaves unlimited; the joint is unlimited",
+    # SDFormat (fkref.sdf)
+    "closed_loop": "a joint that closes a kinematic loop (SDFormat allows it); left out: FK follows the spanning "
+                   "tree of the joints before it",
 }
 
 XACRO_NAMESPACES = frozenset({

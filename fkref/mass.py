@@ -130,10 +130,10 @@ def _fold(robot: Robot) -> _Folded:
     # Masses moved into their kept link: m and m c (c in the kept link's frame).
     index = {name: i for i, name in enumerate(robot.link_names)}
     m_kept, moment = np.zeros(n_kept), np.zeros((n_kept, 3))
-    for name, m, c in _masses(robot):
+    for name, link_mass, centre in _masses(robot):
         i = index[name]
-        m_kept[anchor[i]] += m
-        moment[anchor[i]] += m * (T_anchor[i, :3, :3] @ c + T_anchor[i, :3, 3])
+        m_kept[anchor[i]] += link_mass
+        moment[anchor[i]] += link_mass * (T_anchor[i, :3, :3] @ centre + T_anchor[i, :3, 3])
     subtree = m_kept.copy()
     for s in reversed(range(len(steps))):  # children before parents
         subtree[fk._parent[s]] += subtree[fk._child[s]]
@@ -207,13 +207,13 @@ def _numpy_com(robot: Robot, q: Configuration | None, batch_size: int | None, to
 
     poses = robot.fk(q, batch_size, method="numpy")
     batch_shape = poses.batch_shape
-    T = poses.array.reshape((-1,) + poses.array.shape[-3:])
+    n = len(robot.link_names)
+    T = np.asarray(poses.array).reshape(-1, n, 4, 4)
     order = {name: i for i, name in enumerate(robot.link_names)}
     items = _masses(robot)
     idx = np.array([order[name] for name, _, _ in items], dtype=np.intp)
-    m = np.array([mass for _, mass, _ in items], dtype=np.float64).reshape(-1)
-    c = np.array([c for _, _, c in items], dtype=np.float64).reshape(-1, 3)
-    n = len(robot.link_names)
+    m = np.array([link_mass for _, link_mass, _ in items], dtype=np.float64).reshape(-1)
+    c = np.array([centre for _, _, centre in items], dtype=np.float64).reshape(-1, 3)
     S = np.zeros((n, T.shape[0], 3))
     Ti = np.swapaxes(T[:, idx], 0, 1)  # (k, B, 4, 4)
     S[idx] = m[:, None, None] * (np.einsum("kbij,kj->kbi", Ti[:, :, :3, :3], c) + Ti[:, :, :3, 3])

@@ -40,6 +40,7 @@ class Robot:
     Attributes:
         name: the ``<robot name>``.
         source: where it came from (a file path, or ``"<string>"``), for messages.
+        format: the file's format, "urdf", "mjcf" or "sdf" (`fkref.formats`).
         links, joints: as parsed, in document order.
         root_link: the link whose frame FK poses are expressed in (without floating base).
         floating_base: the name of the free joint attaching the root to the world, or None.
@@ -58,9 +59,11 @@ class Robot:
         root: str | None = None,
         floating_base: str | None = None,
         warnings: tuple[LintWarning, ...] = (),
+        format: str = "urdf",
     ) -> None:
         self.name = name
         self.source = source
+        self.format = format  # the model file's (`fkref.formats`): engines read each differently
         # Specification violations that leave FK defined (see `fkref.lint`), in file order.
         self.warnings: tuple[LintWarning, ...] = tuple(warnings)
         self.links = tuple(links)
@@ -150,7 +153,7 @@ class Robot:
         The joint's value is ``(x, y, z, qw, qx, qy, qz)``, the root's pose in the world.
         """
         return Robot(self.name, self.links, self.joints, source=self.source, root=self.root_link,
-                     floating_base=joint_name, warnings=self.warnings)
+                     floating_base=joint_name, warnings=self.warnings, format=self.format)
 
     def reroot(self, link: str) -> Robot:
         """The same robot with ``link`` as the root of the tree.
@@ -160,7 +163,7 @@ class Robot:
         """
         self.link(link)
         return Robot(self.name, self.links, self.joints, source=self.source, root=link,
-                     floating_base=self.floating_base, warnings=self.warnings)
+                     floating_base=self.floating_base, warnings=self.warnings, format=self.format)
 
     # -- configurations -------------------------------------------------------------
     def neutral_configuration(self, batch_size: int | None = None) -> dict[str, np.ndarray]:

@@ -218,38 +218,48 @@ def decode_xml(data: str | bytes, name: str) -> DecodedXML:
 
 @dataclass(frozen=True)
 class ModelSource:
-    """A model file's bytes, read once, and a name for messages.
+    """A model file's bytes, read once, its format (`fkref.formats`) and a name for messages.
 
     Engines must take `text` (not re-read the path): stdin and pipes can be read only
     once, and `text` is decoded and stripped of its declaration as fkref parses it.
+    ``path`` is the file's own path, from which the formats that include other files
+    (MJCF, SDFormat) resolve them; None for stdin and for text made in memory.
     """
 
     data: bytes
     name: str
     format: str = "urdf"
+    path: str | None = None
 
     @cached_property
     def text(self) -> str:
         """The decoded text, without what precedes the XML declaration nor the declaration."""
         return decode_xml(self.data, self.name).text
 
-    def load(self) -> Robot:
-        from .urdf import parse_urdf  # the parser builds on this module
+    @property
+    def base_dir(self) -> str | None:
+        """The directory the file's includes are relative to (None: the working directory)."""
+        return os.path.dirname(os.path.abspath(self.path)) if self.path is not None else None
 
-        if self.format != "urdf":  # the only format fkref parses so far
-            raise URDFError(f"{self.name}: cannot load format {self.format!r} (fkref reads 'urdf')")
-        return parse_urdf(self.data, source=self.name)
+    def load(self) -> Robot:
+        from .formats import get_format  # the readers build on this module
+
+        robot = get_format(self.format).parse(self.data, self.name, self.base_dir)
+        robot.format = self.format
+        return robot
 
 
 def read_source(
     path: str | bytes | os.PathLike,
-    format: str = "urdf",
+    format: str | None = None,
     xacro_args: Mapping[str, str] | None = None,
     package_paths: Mapping[str, str | os.PathLike] | None = None,
 ) -> ModelSource:
     """Read a model file once: a path, or ``-`` for stdin.
 
-    A xacro file (see `fkref.xacro_source.is_xacro`) is expanded by the xacro processor,
+    ``format`` (`fkref.formats.FORMATS`: "urdf", "mjcf", "sdf") is told from the file's
+    root element when None (`fkref.formats.detect_format`). A xacro file (see
+    `fkref.xacro_source.is_xacro`) is expanded by the xacro processor,
     with ``xacro_args`` (``name:=value``) and ``package_paths`` (``$(find NAME)`` -> DIR,
     ahead of ``ROS_PACKAGE_PATH``); the source keeps the xacro file's name. From stdin,
     relative includes resolve from the working directory. Both are ignored otherwise.
@@ -257,6 +267,10 @@ def read_source(
     Raises `URDFError` ``"<name>: cannot read: <reason>"`` on any OS error, and when
     ``path`` is not a path at all; `XacroError` when xacro cannot expand the file.
     """
+    if format is not None:
+        from .formats import get_format
+
+        get_format(format)  # an unknown format is an error before anything is read
     if path is None or not isinstance(path, (str, bytes, os.PathLike)):
         raise URDFError(
             f"expected a URDF file path (str or os.PathLike, or '-' for stdin), got {type(path).__name__}"
@@ -267,7 +281,8 @@ def read_source(
             data = sys.stdin.buffer.read()
         except (OSError, AttributeError, ValueError) as exc:  # closed, or no binary buffer
             raise URDFError(f"{name}: cannot read: {getattr(exc, 'strerror', None) or exc}") from None
-        return _maybe_expand(ModelSource(data, name, format), None, xacro_args, package_paths)
+        source = ModelSource(data, name, format or _detect(data, name, None))
+        return _maybe_expand(source, None, xacro_args, package_paths)
     try:
         fspath = os.fspath(path)
     except TypeError as exc:  # an os.PathLike whose __fspath__ returns neither str nor bytes
@@ -277,7 +292,19 @@ def read_source(
         data = Path(os.fsdecode(fspath)).read_bytes()
     except OSError as exc:
         raise URDFError(f"{name}: cannot read: {exc.strerror or exc}") from None
-    return _maybe_expand(ModelSource(data, name, format), fspath, xacro_args, package_paths)
+    local = os.path.abspath(os.fsdecode(fspath))  # workers may run elsewhere: includes stay found
+    source = ModelSource(data, name, format or _detect(data, name, local), local)
+    return _maybe_expand(source, fspath, xacro_args, package_paths)
+
+
+def _detect(data: bytes, name: str, path: str | None) -> str:
+    from .formats import detect_format
+
+    try:
+        head = decode_xml(data[:65536], name).text
+    except URDFError:  # undecodable (or cut inside a character): the reader will say so
+        head = data[:65536].decode("latin-1")
+    return detect_format(head, path)
 
 
 def _maybe_expand(

@@ -3,8 +3,12 @@
 Sources:
 - every URDF the installed example-robot-data package ships, found through the
   package's own file list (``importlib.metadata``), never a hard-coded path;
-- fkref's own edge-case models in ``robots/models/``, each opening with a comment that
-  says what it exercises.
+- every SDFormat file it ships (named ``sdf/<stem>``);
+- the MJCF MuJoCo writes when it converts each of those URDFs (``mjcf/<robot>``,
+  committed in ``robots/models/mjcf_from_urdf/`` by `fkref.robots.mjcf_conversion`);
+- dm_control's suite models, when dm-control is installed (``dm_control/<stem>``);
+- fkref's own edge-case models in ``robots/models/`` (URDF ``*.urdf``, MJCF ``*.xml``,
+  SDFormat ``*.sdf``), each opening with a comment that says what it exercises.
 A file fkref rejects stays in the registry, marked ``invalid`` with the reason.
 """
 
@@ -33,6 +37,7 @@ FLOATING_BASE_VARIANTS = (
 )
 FLOATING_BASE_SUFFIX = "+floating_base"  # a case name's suffix when the robot floats
 _ERD = "example-robot-data"
+_EDGE_SUFFIXES = (".urdf", ".xml", ".sdf")  # URDF, MJCF, SDFormat
 # Links and joints beyond which a model counts as deep or wide, for the features list.
 _DEEP_LINKS = 100
 _WIDE_CHILDREN = 10
@@ -44,7 +49,7 @@ class RobotModel:
 
     Attributes:
         name: unique id, used in test ids and reports.
-        path: the URDF file.
+        path: the model file.
         source: where it comes from, with the version ("example-robot-data 6.0.0").
         license: the license where known.
         description: what the model is, or for edge cases what it exercises.
@@ -64,6 +69,7 @@ class RobotModel:
     joint_types: tuple[str, ...]
     features: tuple[str, ...]
     invalid: str | None = None
+    format: str = "urdf"  # `fkref.formats.FORMATS`
 
     @property
     def floating_base_variant(self) -> bool:
@@ -73,15 +79,15 @@ class RobotModel:
     @property
     def model_source(self) -> ModelSource:
         """The model's bytes, read once, with its format and a portable name."""
-        return read_source(self.path)
+        return read_source(self.path, self.format)
 
     @property
     def urdf(self) -> str:
         """The model's text as every engine reads it (decoded by its XML declaration)."""
-        return read_source(self.path).text
+        return read_source(self.path, self.format).text
 
     def load(self) -> fkref.Robot:
-        return fkref.load_urdf(self.path)
+        return self.model_source.load()
 
 
 def _features(path: Path, robot: fkref.Robot) -> tuple[tuple[str, ...], tuple[str, ...]]:
@@ -92,7 +98,7 @@ def _features(path: Path, robot: fkref.Robot) -> tuple[tuple[str, ...], tuple[st
     if any(j.mimic is not None and j.type is fkref.JointType.FIXED for j in robot.joints):
         features.add("mimic_on_fixed")
     root = ET.parse(path).getroot()
-    for element in root.findall("joint"):  # not iter(): <transmission> has <joint>s too
+    for element in root.findall("joint") if root.tag == "robot" else ():  # not iter(): <transmission> has <joint>s too
         if element.get("type") in ("fixed", "floating"):
             continue
         axis = element.find("axis")
@@ -122,12 +128,14 @@ def _features(path: Path, robot: fkref.Robot) -> tuple[tuple[str, ...], tuple[st
 
 
 def _entry(name: str, path: Path, source: str, license: str | None, description: str, label: str) -> RobotModel:
-    try:
-        robot = fkref.parse_urdf(path.read_bytes(), source=label)  # messages name the file portably
+    model = read_source(path)
+    fmt = model.format
+    try:  # messages name the file portably
+        robot = ModelSource(model.data, label, fmt, model.path).load()
     except fkref.FkrefError as exc:
-        return RobotModel(name, path, source, license, description, None, (), (), invalid=str(exc))
+        return RobotModel(name, path, source, license, description, None, (), (), invalid=str(exc), format=fmt)
     types, features = _features(path, robot)
-    return RobotModel(name, path, source, license, description, robot.nq, types, features)
+    return RobotModel(name, path, source, license, description, robot.nq, types, features, format=fmt)
 
 
 def _leading_comment(path: Path) -> str:
@@ -141,6 +149,7 @@ def _example_robot_data() -> list[RobotModel]:
     except importlib.metadata.PackageNotFoundError:
         return []
     files = sorted(str(f) for f in dist.files or () if str(f).endswith(".urdf"))
+    sdf_files = sorted(str(f) for f in dist.files or () if str(f).endswith(".sdf"))
     stems = [Path(f).stem for f in files]
     source = f"{_ERD} {dist.version}"
     license = dist.metadata.get("License") or "BSD-3-Clause"
@@ -152,20 +161,48 @@ def _example_robot_data() -> list[RobotModel]:
         path = Path(dist.locate_file(file))
         label = f"{_ERD}:{file.split('share/example-robot-data/', 1)[-1]}"
         entries.append(_entry(name, path, source, f"{license} (package; upstream models vary)", f"{package}/{Path(file).name}", label))
+    for file in sdf_files:
+        parts = Path(file).parts
+        package = next((p for p in parts if p.endswith(("_description", "_data"))), parts[-3])
+        label = f"{_ERD}:{file.split('share/example-robot-data/', 1)[-1]}"
+        entries.append(_entry(f"sdf/{Path(file).stem}", Path(dist.locate_file(file)), source,
+                              f"{license} (package; upstream models vary)", f"{package}/{Path(file).name}", label))
     return entries
+
+
+def _mujoco_conversions() -> list[RobotModel]:
+    entries = []
+    for path in sorted((EDGE_CASES_DIR / "mjcf_from_urdf").glob("*.xml")):
+        comment = _leading_comment(path)  # "<robot>: MuJoCo X's conversion of example-robot-data Y <file> (...)"
+        match = re.search(r"MuJoCo (\S+)'s conversion of example-robot-data (\S+)", comment)
+        source = f"MuJoCo {match.group(1)} conversion of example-robot-data {match.group(2)}" if match else "MuJoCo conversion"
+        entries.append(_entry(f"mjcf/{path.stem}", path, source, "BSD-3-Clause (example-robot-data; upstream models vary)",
+                              comment.split(": ", 1)[-1], f"robots/models/mjcf_from_urdf/{path.name}"))
+    return entries
+
+
+def _dm_control() -> list[RobotModel]:
+    try:
+        dist = importlib.metadata.distribution("dm-control")
+    except importlib.metadata.PackageNotFoundError:
+        return []
+    files = sorted(str(f) for f in dist.files or () if re.fullmatch(r"dm_control/suite/[^/]+\.xml", str(f)))
+    return [_entry(f"dm_control/{Path(f).stem}", Path(dist.locate_file(f)), f"dm_control {dist.version}", "Apache-2.0",
+                   f"dm_control suite: {Path(f).name}", f"dm-control:{f}") for f in files]
 
 
 def _edge_cases() -> list[RobotModel]:
     return [
         _entry(f"edge/{path.stem}", path, "fkref edge cases", "BSD-3-Clause", _leading_comment(path), f"robots/models/{path.name}")
-        for path in sorted(EDGE_CASES_DIR.glob("*.urdf"))
+        for path in sorted(p for p in EDGE_CASES_DIR.iterdir() if p.suffix in _EDGE_SUFFIXES)
     ]
 
 
 @cache
 def registry() -> tuple[RobotModel, ...]:
     """Every registered model, sorted by name."""
-    return tuple(sorted(_example_robot_data() + _edge_cases(), key=lambda m: m.name))
+    models = _example_robot_data() + _mujoco_conversions() + _dm_control() + _edge_cases()
+    return tuple(sorted(models, key=lambda m: m.name))
 
 
 def get(name: str) -> RobotModel:
@@ -197,12 +234,17 @@ class Case:
 
 def cases(engines: list[str] | tuple[str, ...], pattern: str | None = None, floating_base: bool = True) -> list[Case]:
     """Every case of the valid registered robots (those whose name contains ``pattern``)
-    x ``engines``, with the floating-base variants unless ``floating_base`` is False."""
+    x the ``engines`` that read its format, with the floating-base variants unless
+    ``floating_base`` is False."""
+    from fkref import adapters  # the adapters build on this module
+
+    formats = {engine: adapters.get_engine(engine).formats for engine in engines}
     return [
         Case(m, engine, fb)
         for m in select(pattern, valid_only=True)
         for fb in ((False, True) if m.floating_base_variant and floating_base else (False,))
         for engine in engines
+        if m.format in formats[engine]
     ]
 
 

@@ -35,6 +35,8 @@ def test_codes_are_documented_in_one_line_each():
     assert set(CODES) == {
         "lower_above_upper", "missing_effort", "missing_velocity", "duplicate_element",
         "text_before_declaration", "mimic_on_fixed", "xacro_leftover",
+        "mass_from_geometry", "range_ignored",  # MJCF
+        "closed_loop",  # SDFormat
     }
     for code, description in CODES.items():
         assert description and "\n" not in description, code

@@ -50,7 +50,7 @@ NASTY = [
 def result(robot: str = "r", engine: str = "e1", status: str = "agree", **extra) -> dict:
     """A result entry as the runner writes it (all fields), with ``extra`` on top."""
     r = {
-        "robot": robot, "engine": engine, "status": status, "quantity": "fk", "reason": "", "engine_version": "1.0",
+        "robot": robot, "engine": engine, "status": status, "quantity": "fk", "format": "urdf", "reason": "", "engine_version": "1.0",
         "floating_base": False, "known_finding": None, "finding": None, "poses": 10,
         "max_position_error": 1e-16, "max_rotation_error": 2e-16, "mean_position_error": 1e-17,
         "mean_rotation_error": 2e-17, "p99_position_error": 1e-16, "p99_rotation_error": 2e-16,
@@ -611,9 +611,10 @@ def _corruptions(good: Path) -> dict[str, tuple[str | bytes, str]]:
         "array": ("[1, 2]", "not an fkref report (a JSON list, not an object)"),
         "no_schema": (m(delete("schema")), 'not an fkref report ("schema" is None'),
         "wrong_schema": (m(set_("schema", "something-else")), "not an fkref report (\"schema\" is 'something-else'"),
-        "version_1": (m(set_("schema_version", 1)), "schema version 1; this fkref reads 3: regenerate the baseline"),
-        "version_4": (m(set_("schema_version", 4)), "schema version 4; this fkref reads 3: upgrade fkref"),
-        "version_string": (m(set_("schema_version", "3")), "at schema_version: 3 was expected"),
+        "version_1": (m(set_("schema_version", 1)), f"schema version 1; this fkref reads {SCHEMA_VERSION}: regenerate the baseline"),
+        "version_next": (m(set_("schema_version", SCHEMA_VERSION + 1)),
+                         f"schema version {SCHEMA_VERSION + 1}; this fkref reads {SCHEMA_VERSION}: upgrade fkref"),
+        "version_string": (m(set_("schema_version", str(SCHEMA_VERSION))), f"at schema_version: {SCHEMA_VERSION} was expected"),
         "results_not_list": (m(set_("results", {"a": 1})), "at results: "),
         "results_missing": (m(delete("results")), "'results' is a required property"),
         "result_missing_status": (m(delete("results", 1, "status")), "at results/1: 'status' is a required property"),

@@ -265,7 +265,7 @@ def test_output_paths_are_checked_up_front(tmp_path, capsys):
 
 def test_a_malformed_baseline_exits_2_before_the_run(tmp_path, capsys):
     bad = tmp_path / "old.json"
-    bad.write_text('{"schema": "fkref-conformance-report", "schema_version": 3, "results": [')
+    bad.write_text('{"schema": "fkref-conformance-report", "schema_version": 4, "results": [')
     code, _, err = run_cli(capsys, "corpus", "edge/axes", "--baseline", str(bad))
     assert code == 2 and str(bad) in err and "Traceback" not in err
 

@@ -105,7 +105,8 @@ def threads_per_worker(jobs: int) -> int:
 def _per_quantity(spec: CaseSpec, status: Status, reason: str, seconds: float) -> list[CaseResult]:
     """The same status for every quantity of a case that never reported."""
     return [CaseResult(spec.case_name, spec.engine, status, reason=reason, quantity=quantity,
-                       floating_base=spec.floating_base, total_time_s=seconds) for quantity in spec.quantities]
+                       format=spec.source.format, floating_base=spec.floating_base, total_time_s=seconds)
+            for quantity in spec.quantities]
 
 
 def _fkref_error(spec: CaseSpec, reason: str, seconds: float = 0.0) -> list[CaseResult]:

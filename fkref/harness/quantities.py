@@ -97,7 +97,7 @@ class FK(Quantity):
     name, title, short, noun, units, batch = "fk", "FK", "FK", "FK", ("m", "rad"), FK_BATCH
 
     def entries(self, robot: Robot, model: EngineModel) -> frozenset[str]:
-        return frozenset(robot.link_names)
+        return frozenset(robot.named_links)
 
     def reference(self, robot: Robot, q: Values, B: int, entries: frozenset[str]) -> tuple[Values, Values]:
         ref = robot.fk(q, batch_size=B)
@@ -125,7 +125,7 @@ class Jacobian(Quantity):
         return None
 
     def entries(self, robot: Robot, model: EngineModel) -> frozenset[str]:
-        return frozenset(jacobian_entry(link, f) for f in model.jacobian_frames for link in robot.link_names)
+        return frozenset(jacobian_entry(link, f) for f in model.jacobian_frames for link in robot.named_links)
 
     @staticmethod
     def _frames(entries: frozenset[str]) -> list[str]:

@@ -40,7 +40,7 @@ __all__ = [
 ]
 
 SCHEMA_NAME = "fkref-conformance-report"
-SCHEMA_VERSION = 3
+SCHEMA_VERSION = 4
 SCHEMA_PATH = Path(__file__).with_name("report_schema.json")
 TIMINGS_SCHEMA_NAME = "fkref-timings"
 NONFINITE_SUFFIX = "_nonfinite"
@@ -73,7 +73,7 @@ def build_report(
     warnings: Mapping[str, Sequence[Any]] | None = None,
     planned: int | None = None,
 ) -> Report:
-    """The report dict (schema version 3). ``results`` are `CaseResult` or their JSON
+    """The report dict (schema version 4). ``results`` are `CaseResult` or their JSON
     dicts, in a deterministic order (the specs' order); ``planned`` is the number of
     cases planned (defaults to ``len(results)``)."""
     from .. import __version__

@@ -67,6 +67,7 @@ class CaseResult:
     status: str
     reason: str = ""
     quantity: str = "fk"  # what was compared (`fkref.harness.quantities`): "fk", "jacobian", "com"
+    format: str = "urdf"  # the model file's format (`fkref.formats`): "urdf", "mjcf", "sdf"
     engine_version: str = ""
     floating_base: bool = False
     known_finding: str | None = None  # the finding's summary, when it explains the result
@@ -296,7 +297,7 @@ def run_case(
     findings = findings or {}
 
     def new(quantity: str) -> CaseResult:
-        return CaseResult(case_name, engine_name, Status.AGREE, quantity=quantity,
+        return CaseResult(case_name, engine_name, Status.AGREE, quantity=quantity, format=source.format,
                           floating_base=robot.floating_base is not None)
 
     case = new(quantities[0])  # the load's part, copied into every quantity's result
@@ -348,8 +349,9 @@ def run_case(
     return results
 
 
-def invalid_result(name: str, error: FkrefError | str, finding: Finding | None = None) -> CaseResult:
-    """fkref rejects the model ``name``: one result with engine ``"fkref"``."""
-    result = CaseResult(name, "fkref", Status.INVALID, reason=str(error))
+def invalid_result(name: str, error: FkrefError | str, finding: Finding | None = None, format: str = "urdf"
+                   ) -> CaseResult:
+    """fkref rejects the model ``name`` (of ``format``): one result with engine ``"fkref"``."""
+    result = CaseResult(name, "fkref", Status.INVALID, reason=str(error), format=format)
     apply_finding(result, finding)
     return result

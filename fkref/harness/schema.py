@@ -54,6 +54,7 @@ class ResultJSON(TypedDict, total=False):
     engine: str
     status: str  # a `fkref.harness.verdict.Status` value
     quantity: str  # "fk", "jacobian" or "com" (`fkref.harness.quantities`)
+    format: str  # the model file's: "urdf", "mjcf" or "sdf" (`fkref.formats`)
     reason: str
     engine_version: str
     floating_base: bool
