@@ -393,7 +393,10 @@ def cmd_fk(args: argparse.Namespace) -> int:
     # A massless model: exit 2 before any output.
     com, com_jacobian = robot.center_of_mass_and_jacobian(q) if args.com else (None, None)
     links = args.link or list(robot.named_links)
-    print(f"# link poses in the {poses.frame!r} frame: x y z [m], qw qx qy qz")
+    from .formats import get_format
+
+    print(f"# {robot.source} ({get_format(robot.format).title}): link poses in the {poses.frame!r} frame: "
+          "x y z [m], qw qx qy qz")
     for link in links:
         T = poses[link]
         x, y, z = T[:3, 3]
@@ -687,7 +690,7 @@ def build_parser() -> argparse.ArgumentParser:
     p = sub.add_parser("fk", help="link poses from the reference")
     p.add_argument("urdf", metavar="model", help="the model file (URDF, xacro, MJCF or SDFormat), or - for standard input")
     p.add_argument("values", nargs="*", metavar="joint=value",
-                   help="planar: x,y,theta; floating: x,y,z,qw,qx,qy,qz; xacro arguments as name:=value")
+                   help="planar: x,y,theta; floating: x,y,z,qw,qx,qy,qz; ball: qw,qx,qy,qz; xacro arguments as name:=value")
     _add_model_options(p)
     p.add_argument("--link", action="append", help="only this link (repeatable)")
     p.add_argument("--matrix", action="store_true", help="also print each 4x4 matrix")

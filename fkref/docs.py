@@ -32,13 +32,16 @@ def _cell(text: str) -> str:
 def engines_table() -> str:
     import fkref.adapters as adapters
 
-    lines = ["| engine | install | how it is driven | adaptations | tolerance |", "|---|---|---|---|---|"]
+    from .formats import get_format
+
+    lines = ["| engine | install | reads | how it is driven | adaptations | tolerance |", "|---|---|---|---|---|---|"]
     for name in adapters.ENGINES:
         engine = adapters.get_engine(name)
         tol = engine.tolerance
         relative = f" + {tol.position_relative:g} m/m" if tol.position_relative else ""
         tolerance = f"{tol.position:g} m{relative}, {tol.rotation:g} rad: {tol.reason}"
-        lines.append(f"| {name} | `fkref[{engine.extra}]` | {_cell(engine.driven)} | {_cell(engine.adapts)} | "
+        reads = ", ".join(get_format(f).title for f in engine.formats)
+        lines.append(f"| {name} | `fkref[{engine.extra}]` | {reads} | {_cell(engine.driven)} | {_cell(engine.adapts)} | "
                      f"{_cell(tolerance)} |")
     return "\n".join(lines)
 
