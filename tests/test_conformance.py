@@ -78,7 +78,6 @@ def loaded(case: Case):
             pytest.skip(message)
         assert_explained(case, finding_for(case.engine, case.name), status, message=message)
         return None
-    assert not model.missing_links, f"{case.engine} on {case.name} lacks links: {model.missing_links}"
     return model
 
 
@@ -88,9 +87,11 @@ def disagreeing(case: Case, model, q, batch: int, finding: Finding | None) -> se
     tol = adapters.get_engine(case.engine).tolerance
     ref = robot.fk(q, batch_size=batch)
     got = model.fk(q, batch_size=batch)
-    assert set(got) == set(robot.link_names), f"{case.engine} on {case.name}: links {set(robot.link_names) - set(got)}"
-    errors = compare_poses(ref, got)
-    found = disagreeing_links(errors, tol)
+    # A link the engine lacks disagrees, as in the harness: only a finding explains it.
+    assert set(got) <= set(robot.named_links), f"{case.engine} on {case.name}: links {set(got) - set(robot.named_links)}"
+    assert set(got) | set(model.missing_links) == set(robot.named_links), f"{case.engine} on {case.name}: links unaccounted"
+    errors = compare_poses({link: ref[link] for link in got}, got)
+    found = disagreeing_links(errors, tol) | set(model.missing_links)
     expected = set(finding.links) if finding else set()
     for link in sorted(found - expected):
         pytest.fail(f"{case.engine} disagrees with the reference on {case.name}: "
@@ -143,7 +144,8 @@ def test_engine_quantities_match_reference(case: Case, quantity: str):
         n = min(batch, start + q_of.batch) - start
         ref, distance = q_of.reference(robot, qb, n, entries)
         got = q_of.engine(robot, model, qb, n, entries)
-        assert set(got) == entries, f"{case.engine} on {case.name}: no {quantity} for {sorted(entries - set(got))[:4]}"
+        found |= entries - set(got)  # what the engine does not return disagrees, as in the harness
+        ref = {k: v for k, v in ref.items() if k in got}
         found |= {k for k, e in q_of.compare(ref, distance, got).items() if (e.ratio(tol) > 1.0).any()}
     assert_explained(case, finding, "disagree" if found else "agree", found)
 
