@@ -24,20 +24,18 @@ from __future__ import annotations
 
 import math
 import os
-import re
 import xml.etree.ElementTree as ET
 from collections.abc import Callable, Iterable, Mapping
 from dataclasses import dataclass, field
 
 from .errors import FkrefError, MJCFError, format_choices
 from .lint import LintCollector
+from .numbers import NumberError, parse_numbers
 from .source import decode_xml, printable_name
 
 __all__ = ["Context", "Compiler", "DefaultClass", "read_compiler", "read_defaults",
            "expand_includes", "parse_xml", "label", "find_class", "JOINT_VALUE_ATTRIBUTES"]
 
-_NUMBER = re.compile(r"[+-]?(?:[0-9]+\.?[0-9]*|\.[0-9]+)(?:[eE][+-]?[0-9]+)?", re.ASCII)
-_XML_SPACE = re.compile(r"[ \t\r\n]+")
 
 # Attributes MuJoCo's schema allows (4.0.1 and the current sources, united): others are errors.
 _ORIENTATION = ("quat", "axisangle", "xyaxes", "zaxis", "euler")
@@ -113,19 +111,10 @@ class Context:
         return self.parse_numbers(element, text, count, f"{where} {key}={text!r}")
 
     def parse_numbers(self, element: ET.Element, text: str, count: int, where: str) -> tuple[float, ...]:
-        parts = _XML_SPACE.split(text.strip(" \t\r\n"))  # not str.split(): it also splits at U+00A0
-        parts = [] if parts == [""] else parts
-        if len(parts) != count:
-            raise self.error(element, where, f"expected {count} number{'s' if count > 1 else ''}, got {len(parts)}")
-        values = []
-        for part in parts:
-            if not _NUMBER.fullmatch(part):
-                raise self.error(element, where, f"{part!r} is not a decimal number")
-            value = float(part)
-            if not math.isfinite(value):
-                raise self.error(element, where, f"{part!r} is not finite")
-            values.append(value)
-        return tuple(values)
+        try:
+            return parse_numbers(text, count, not_a_number="is not a decimal number")
+        except NumberError as exc:
+            raise self.error(element, where, str(exc)) from None
 
     def keyword(self, element: ET.Element, key: str, choices: Iterable[str], where: str) -> str | None:
         text = element.get(key)

@@ -17,6 +17,7 @@ import numpy as np
 
 from .errors import SDFError, URDFError, format_choices
 from .lint import LintCollector
+from .numbers import INFINITE, NumberError, parse_numbers
 from .sdf_frames import pose_matrix
 from .source import decode_xml, printable_name
 from .spatial import make_transform, quat_wxyz_to_matrix
@@ -26,9 +27,6 @@ __all__ = ["SDFFile", "open_file", "resolve_uri", "VERSIONS"]
 # The versions read, as (1, minor): 1.4 to 1.11.
 VERSIONS = tuple((1, minor) for minor in range(4, 12))
 # [0-9], not \d: \d and float() also take Arabic-Indic or fullwidth digits (as fkref.urdf).
-_NUMBER = re.compile(r"[+-]?(?:[0-9]+\.?[0-9]*|\.[0-9]+)(?:[eE][+-]?[0-9]+)?", re.ASCII)
-_INFINITE = {"inf": math.inf, "+inf": math.inf, "-inf": -math.inf}
-_XML_SPACE = re.compile(r"[ \t\r\n]+")
 _VERSION = re.compile(r"1\.([0-9]{1,3})", re.ASCII)
 _BOOLEANS = {"true": True, "1": True, "false": False, "0": False}  # libsdformat's, case-insensitive
 _ROTATION_FORMATS = ("euler_rpy", "quat_xyzw")
@@ -98,22 +96,11 @@ class SDFFile:
         return value
 
     def numbers(self, text: str, count: int, where: str, allow_infinite: bool = False) -> tuple[float, ...]:
-        parts = _XML_SPACE.split(_strip(text))
-        parts = [] if parts == [""] else parts
-        if len(parts) != count:
-            raise self.error(where, f"expected {count} number{'s' if count != 1 else ''}, got {len(parts)} in {text!r}")
-        values = []
-        for part in parts:
-            if allow_infinite and part.lower() in _INFINITE:
-                values.append(_INFINITE[part.lower()])
-                continue
-            if not _NUMBER.fullmatch(part):
-                raise self.error(where, f"{part!r} is not a number")
-            value = float(part)
-            if not math.isfinite(value):
-                raise self.error(where, f"{part!r} is not finite")
-            values.append(value)
-        return tuple(values)
+        try:
+            return parse_numbers(_strip(text), count, INFINITE if allow_infinite else None)
+        except NumberError as exc:
+            problem = f"{exc} in {text!r}" if str(exc).startswith("expected") else str(exc)
+            raise self.error(where, problem) from None
 
     def number(self, element: ET.Element, where: str, allow_infinite: bool = False) -> float:
         return self.numbers(element.text or "", 1, where, allow_infinite)[0]

@@ -23,13 +23,13 @@ from __future__ import annotations
 
 import math
 import os
-import re
 import xml.etree.ElementTree as ET
 from typing import TYPE_CHECKING
 
 from .errors import FkrefError, URDFError, URDFSyntaxError, format_choices
 from .lint import XACRO_HINT, XACRO_NAMESPACES, LintCollector, value_marker, xacro_marker
 from .model import Joint, JointType, Limits, Link, Mimic, Origin
+from .numbers import NumberError, parse_numbers
 from .source import decode_xml, read_source
 
 if TYPE_CHECKING:
@@ -38,8 +38,6 @@ if TYPE_CHECKING:
 __all__ = ["parse_urdf", "load_urdf", "URDF_JOINT_TYPES"]
 
 # [0-9], not \d: \d and float() also take Arabic-Indic or fullwidth digits.
-_NUMBER = re.compile(r"[+-]?(?:[0-9]+\.?[0-9]*|\.[0-9]+)(?:[eE][+-]?[0-9]+)?", re.ASCII)
-_XML_SPACE = re.compile(r"[ \t\r\n]+")
 # The specification's six joint types, in `JointType`'s order. Not every `JointType`:
 # ball comes from MJCF and SDFormat, and a URDF that names it is as wrong as any other.
 URDF_JOINT_TYPES = (
@@ -78,19 +76,11 @@ class _Context:
         return value.strip()
 
     def numbers(self, text: str, count: int, where: str) -> tuple[float, ...]:
-        parts = _XML_SPACE.split(text.strip(" \t\r\n"))  # not str.split(): it also splits at U+00A0 and the like
-        parts = [] if parts == [""] else parts
-        if len(parts) != count:
-            raise self.error(where, f"expected {count} numbers, got {len(parts)} in {text!r}")
-        values = []
-        for part in parts:
-            if not _NUMBER.fullmatch(part):
-                raise self.error(where, f"{part!r} is not a number")
-            value = float(part)
-            if not math.isfinite(value):
-                raise self.error(where, f"{part!r} is not finite")
-            values.append(value)
-        return tuple(values)
+        try:
+            return parse_numbers(text, count)
+        except NumberError as exc:
+            problem = f"{exc} in {text!r}" if str(exc).startswith("expected") else str(exc)
+            raise self.error(where, problem) from None
 
     def optional_number(self, element: ET.Element, key: str, where: str) -> float | None:
         text = element.get(key)
