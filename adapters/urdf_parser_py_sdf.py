@@ -1,0 +1,80 @@
+"""The SDFormat parser kinpy and pytorch-kinematics both carry (a copy of
+urdf_parser_py's ``sdf.py``, with each its own ``sdf.py`` chain builder): what it fails to
+load, found once for both, and the two finding builders their adapters share."""
+
+from __future__ import annotations
+
+from .findings import Finding
+
+__all__ = ["each", "disagreements", "sdf_load_failures"]
+
+# (robot, links whose pose disagrees, links whose world_aligned Jacobian does)
+DisagreementCase = tuple[str, tuple[str, ...], tuple[str, ...]]
+
+
+def each(engine: str, seen_with: str, status: str, summary: str, message: str,
+         robots: tuple[str, ...]) -> tuple[Finding, ...]:
+    """One finding per robot: a load failure or an unsupported feature, by its message."""
+    return tuple(Finding(engine, robot, status, summary, seen_with, message=message) for robot in robots)
+
+
+def disagreements(engine: str, seen_with: str, summary: str, jacobian: str,
+                  cases: tuple[DisagreementCase, ...]) -> tuple[Finding, ...]:
+    """Per case: the FK finding, and the Jacobian's that follows from it (if any link's)."""
+    found: list[Finding] = []
+    for robot, fk_links, jacobian_links in cases:
+        found.append(Finding(engine, robot, "disagree", summary, seen_with, links=fk_links))
+        if jacobian_links:
+            found.append(Finding(engine, robot, "disagree", jacobian, seen_with, quantity="jacobian",
+                                 links=tuple(f"{link} [world_aligned]" for link in jacobian_links)))
+    return tuple(found)
+
+
+def sdf_load_failures(engine: str, seen_with: str) -> tuple[Finding, ...]:
+    """The corpus's SDFormat models its parser (or the chain builder after it) rejects."""
+    return (
+        *each(
+            engine, seen_with, "load_failed", "SDFormat: its parser requires an <inertial> (with <inertia>) in "
+            "every link: the specification makes both optional (a link without weighs 1 kg); urdf_parser_py/sdf.py: "
+            "Element('inertial', Inertial) required", "Required element not set in XML: inertia",
+            ("edge/drake_sdf_include", "edge/drake_sdf_include_part", "edge/drake_sdf_subnormal",
+             "edge/pybullet_sdf_inertial_without_inertia", "edge/sdf_axis_expressed_in", "edge/sdf_closed_loop",
+             "edge/sdf_include", "edge/sdf_include_part", "edge/sdf_joint_pose", "edge/sdf_nested",
+             "edge/sdf_quat_not_unit", "edge/sdf_relative_to", "edge/sdf_v14_axis_model_frame",
+             "edge/sdf_v16_use_parent_model_frame"),
+        ),
+        *each(
+            engine, seen_with, "load_failed", "SDFormat 1.9: a <pose rotation_format=\"quat_xyzw\"> (seven numbers) "
+            "is an AssertionError: its parser reads every <pose> as six numbers, x y z roll pitch yaw, no attribute "
+            "read (so @degrees is ignored too)", "Invalid vector length", ("edge/pybullet_sdf_pose_formats",),
+        ),
+        *each(
+            engine, seen_with, "load_failed", "SDFormat: its parser requires <mesh><filename> (URDF's element) where "
+            "SDFormat's mesh has <uri>", "Required element not set in XML: filename",
+            ("sdf/cassie_reduced", "sdf/cassie_v2"),
+        ),
+        *each(
+            engine, seen_with, "load_failed", "SDFormat: its parser requires an <axis> of every joint, fixed ones "
+            "too; the specification requires none of a fixed joint", "Required element not set in XML: axis",
+            ("edge/kinpy_sdf_fixed_joint",),
+        ),
+        *each(
+            engine, seen_with, "load_failed", "SDFormat: a continuous joint is a KeyError (sdf.py's JOINT_TYPE_MAP "
+            "has revolute, prismatic and fixed); continuous is an SDFormat joint type", "KeyError: 'continuous'",
+            ("edge/kinpy_sdf_continuous",),
+        ),
+        *each(
+            engine, seen_with, "load_failed", "SDFormat: nested models are not read (its parser knows the top "
+            "model's <link> and <joint> only), so a joint to a nested model's link is a KeyError",
+            "KeyError: 'arm::upper'", ("edge/kinpy_sdf_nested",),
+        ),
+        *each(
+            engine, seen_with, "load_failed", "SDFormat: a joint whose parent is 'world' is a KeyError (the parent "
+            "is looked up among the links)", "KeyError: 'world'", ("edge/kinpy_sdf_world_joint",),
+        ),
+        *each(
+            engine, seen_with, "load_failed", "SDFormat: a model in a <world> is not read (its parser knows "
+            "<sdf><model> only: 'Unknown tag world', then sdf.model is None)",
+            "'NoneType' object has no attribute 'link_map'", ("edge/sdf_world_joint",),
+        ),
+    )
