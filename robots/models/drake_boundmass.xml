@@ -1,4 +1,4 @@
-<!-- MJCF, for Drake: <compiler boundmass="1">, MuJoCo's lower bound on every body's mass:
+<!-- Exercises: MJCF, for Drake: <compiler boundmass="1">, MuJoCo's lower bound on every body's mass:
      "light" (mass 0.1) weighs 1 kg in MuJoCo and in fkref. Drake's parser ignores
      boundmass (it warns the attribute is unsupported): "light" weighs 0.1 kg there, so
      the centre of mass is off (link poses and Jacobians agree). -->

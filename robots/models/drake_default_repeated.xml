@@ -1,4 +1,4 @@
-<!-- MJCF, for Drake: two top-level <default> elements. MuJoCo merges them into the
+<!-- Exercises: MJCF, for Drake: two top-level <default> elements. MuJoCo merges them into the
      class "main": the joint takes axis="0 1 0" from the first and ref="0.5" from the
      second. Drake's parser (ParseClassDefaults: defaults_[key] = element) keeps only the
      last <joint> default of a class: "hinge" takes the ref but MuJoCo's default axis z. -->

@@ -1,4 +1,4 @@
-<!-- MJCF, for Drake: a joint with name="". MuJoCo reads an empty name as no name (the
+<!-- Exercises: MJCF, for Drake: a joint with name="". MuJoCo reads an empty name as no name (the
      joint is joint#0 in fkref). Drake's MJCF parser takes "" as the name, and the plant
      fails an internal assertion on it (LinkJointGraph::Joint: "condition '!name_.empty()'
      failed"), which would abort a C++ program and which pydrake raises as SystemExit:

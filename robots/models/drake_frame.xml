@@ -1,4 +1,4 @@
-<!-- MJCF, for Drake: a body inside a <frame>. By MuJoCo's semantics the frame only
+<!-- Exercises: MJCF, for Drake: a body inside a <frame>. By MuJoCo's semantics the frame only
      places what it holds: "in_frame" hangs from "base", 0.5 m along its x axis. Drake's
      MJCF parser ignores the <frame> and everything in it (it warns "The tag 'frame' ...
      is currently unsupported and will be ignored"): "in_frame" and its 1 kg are missing,

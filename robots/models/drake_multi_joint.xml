@@ -1,4 +1,4 @@
-<!-- MJCF, for Drake: two hinges in one body placed away from its parent (pos). By
+<!-- Exercises: MJCF, for Drake: two hinges in one body placed away from its parent (pos). By
      MuJoCo's semantics every joint of a body is in the body's frame, applied in order:
      hinge "first" turns the body about the z axis through the body origin (1 0 0 in the
      world). Drake's MJCF parser (ParseBody) puts each joint but the last between dummy

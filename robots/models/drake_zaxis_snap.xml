@@ -1,4 +1,4 @@
-<!-- MJCF, for Drake: a body oriented by zaxis="1e-8 0 1", 1e-8 rad from +z. MuJoCo's
+<!-- Exercises: MJCF, for Drake: a body oriented by zaxis="1e-8 0 1", 1e-8 rad from +z. MuJoCo's
      compiler (mjuu_z2quat, whose mjuu_normvec returns 0 for a vector of squared norm
      below 1e-14) snaps any zaxis within about 1e-7 rad of +z to the identity, and fkref
      follows it; Drake's parser (Quaternion::FromTwoVectors) keeps the exact minimal

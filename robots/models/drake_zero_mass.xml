@@ -1,4 +1,4 @@
-<!-- MJCF, for Drake: an <inertial> of mass 0 (a frame-like body; MuJoCo compiles it, and
+<!-- Exercises: MJCF, for Drake: an <inertial> of mass 0 (a frame-like body; MuJoCo compiles it, and
      its URDF importer writes such bodies). Drake's MJCF parser (ParseInertial,
      SpatialInertia::MakeFromCentralInertia) fails an internal assertion on it, "condition
      'mass > 0' failed" in UnitInertia::SetFromRotationalInertia, which would abort a C++

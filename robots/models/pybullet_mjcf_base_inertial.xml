@@ -1,4 +1,4 @@
-<!-- PyBullet (MJCF): a top-level body without joints (welded to the world) whose
+<!-- Exercises: PyBullet (MJCF): a top-level body without joints (welded to the world) whose
      <inertial> is off its frame and turned. PyBullet's MJCF importer makes it the base
      and places the base's centre of mass at the body's pos and quat
      (ConvertURDF2Bullet: setBaseWorldTransform(linkTransformInWorldSpace), for MJCF

@@ -1,4 +1,4 @@
-<!-- PyBullet (MJCF): joint attributes from <default> classes. PyBullet's MJCF importer
+<!-- Exercises: PyBullet (MJCF): joint attributes from <default> classes. PyBullet's MJCF importer
      reads only <default><joint limited> (parseDefaults): a class's axis and pos, given
      here through 'class' and 'childclass', never reach its joints, which turn about x
      (its axis default) at the body origin. The types are written on the joints. -->

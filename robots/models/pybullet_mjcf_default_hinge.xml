@@ -1,4 +1,4 @@
-<!-- PyBullet (MJCF): a joint without a type attribute, MuJoCo's default hinge. PyBullet's
+<!-- Exercises: PyBullet (MJCF): a joint without a type attribute, MuJoCo's default hinge. PyBullet's
      MJCF importer makes no joint of it ("expected 'type' attribute for joint"): the link
      it made for the joint is left a second root, and 'arm' and 'tip' below it are
      dropped (its body has the massless root link alone). The elbow's type is written. -->

@@ -1,4 +1,4 @@
-<!-- PyBullet (MJCF): numbers that float32 cannot hold (0.1, 0.3, a quat and an axis of
+<!-- Exercises: PyBullet (MJCF): numbers that float32 cannot hold (0.1, 0.3, a quat and an axis of
      such numbers). PyBullet's MJCF importer parses every vector into a float array
      (btArray<float> in parseVector3 and parseVector4): body pos and quat and joint pos
      and axis are rounded to float32 (errors ~1e-8 m), where MuJoCo reads float64. -->

@@ -1,4 +1,4 @@
-<!-- PyBullet (MJCF): a <frame> holding a body. PyBullet's MJCF importer does not know
+<!-- Exercises: PyBullet (MJCF): a <frame> holding a body. PyBullet's MJCF importer does not know
      <frame> ("unknown field 'frame'") and drops it with what is in it: 'b' is missing. -->
 <mujoco model="pybullet_mjcf_frame">
   <compiler angle="radian"/>

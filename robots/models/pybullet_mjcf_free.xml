@@ -1,4 +1,4 @@
-<!-- PyBullet (MJCF): a top-level <freejoint> (an element PyBullet's MJCF importer does
+<!-- Exercises: PyBullet (MJCF): a top-level <freejoint> (an element PyBullet's MJCF importer does
      not know) on a body whose <inertial> is off its frame and turned, with a hinge and
      a slide below it. PyBullet makes the body its floating base; the adapter sets the
      base's centre of mass so that the body frame takes the free joint's pose, and the

@@ -1,4 +1,4 @@
-<!-- PyBullet (MJCF): a joint limited by the top-level default whose range also comes from
+<!-- Exercises: PyBullet (MJCF): a joint limited by the top-level default whose range also comes from
      the default. PyBullet's MJCF importer reads <default><joint limited> but not its
      range, then splits the joint's own missing range attribute (a null string): the
      process aborts (std::logic_error, SIGABRT), as on dm_control's point_mass and dog.

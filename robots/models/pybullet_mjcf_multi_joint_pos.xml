@@ -1,4 +1,4 @@
-<!-- PyBullet (MJCF): two hinges in one body at different pos. MuJoCo applies each joint
+<!-- Exercises: PyBullet (MJCF): two hinges in one body at different pos. MuJoCo applies each joint
      at its pos in the body frame as the joints before it moved it; PyBullet's MJCF
      importer (parseBody) places every joint after the first, and the body, by undoing
      the first joint's pos instead of the previous one's: 'a' (and 'b' below it) is off

@@ -1,4 +1,4 @@
-<!-- PyBullet (MJCF): joints without an axis and without defaults. MuJoCo's default axis
+<!-- Exercises: PyBullet (MJCF): joints without an axis and without defaults. MuJoCo's default axis
      is z (0 0 1); PyBullet's MJCF importer turns and slides them along x (its parseJoint
      default, "joint without axis attribute"). -->
 <mujoco model="pybullet_mjcf_no_axis">

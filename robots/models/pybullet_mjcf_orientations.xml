@@ -1,4 +1,4 @@
-<!-- PyBullet (MJCF): a body's orientation forms. PyBullet's MJCF importer reads a body's
+<!-- Exercises: PyBullet (MJCF): a body's orientation forms. PyBullet's MJCF importer reads a body's
      pos and quat only (parseTransform): 'euler', 'axisangle', 'xyaxes' and 'zaxis' are
      ignored (those bodies keep the parent's axes), so <compiler angle> and eulerseq
      change no pose; 'quat' agrees. Every number is exact in float32. -->

@@ -1,4 +1,4 @@
-<!-- PyBullet (MJCF): joints with ref and pos. PyBullet's MJCF importer never reads ref:
+<!-- Exercises: PyBullet (MJCF): joints with ref and pos. PyBullet's MJCF importer never reads ref:
      its coordinate is 0 where the file poses the body, MuJoCo's qpos is ref there. The
      adapter sets each joint to qpos - ref (adaptation mjcf_ref_offset); a single joint's
      pos is read right: it agrees. Every number is exact in float32. -->

@@ -1,4 +1,4 @@
-<!-- PyBullet (MJCF): a slide whose axis is not unit length (0 0 2). MuJoCo normalizes
+<!-- Exercises: PyBullet (MJCF): a slide whose axis is not unit length (0 0 2). MuJoCo normalizes
      every axis; PyBullet moves the slide by q * |axis| (btMultiBody::setupPrismatic
      takes the axis as given), as it does with a URDF prismatic axis. The hinge's
      non-unit axis is normalized by PyBullet too, and agrees. -->

@@ -1,4 +1,4 @@
-<!-- PyBullet (MJCF): two top-level bodies. PyBullet's MJCF importer makes one multibody
+<!-- Exercises: PyBullet (MJCF): two top-level bodies. PyBullet's MJCF importer makes one multibody
      per top-level body (parseRootLevel), and the adapter cannot join them into one
      model. -->
 <mujoco model="pybullet_mjcf_two_bodies">

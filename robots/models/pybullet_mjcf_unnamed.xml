@@ -1,4 +1,4 @@
-<!-- PyBullet (MJCF): unnamed bodies and joints (fkref's body#ID and joint#ID, MuJoCo's
+<!-- Exercises: PyBullet (MJCF): unnamed bodies and joints (fkref's body#ID and joint#ID, MuJoCo's
      ids). PyBullet's MJCF importer names an unnamed body link<model>_<n> (its creation
      count) and an unnamed joint joint<uid>_<link>_<n> (a process-wide counter); the
      adapter replays the count and maps each joint by the link made for it: it agrees.
