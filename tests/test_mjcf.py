@@ -18,6 +18,7 @@ from fkref.mjcf import load_mjcf, parse_mjcf
 from fkref.mjcf_rotations import matrix_to_rpy
 from fkref.model import JointType
 from fkref.spatial import quat_wxyz_to_matrix, rpy_to_matrix
+from tests.mutations import mutated
 
 mujoco = pytest.importorskip("mujoco")
 
@@ -463,22 +464,8 @@ TOKENS = [
 SEEDS = [path.read_text(encoding="utf-8") for path in MJCF_MODELS]
 
 
-@st.composite
-def mutated_mjcf(draw: st.DrawFn) -> str:
-    text = draw(st.sampled_from(SEEDS))
-    for _ in range(draw(st.integers(1, 4))):
-        kind = draw(st.sampled_from(["truncate", "delete", "insert", "replace"]))
-        i = draw(st.integers(0, len(text)))
-        j = draw(st.integers(i, min(len(text), i + 40)))
-        if kind == "truncate":
-            text = text[:i]
-        elif kind == "delete":
-            text = text[:i] + text[j:]
-        elif kind == "insert":
-            text = text[:i] + draw(st.sampled_from(TOKENS) | st.text(max_size=5)) + text[i:]
-        else:
-            text = text[:i] + draw(st.sampled_from(TOKENS)) + text[j:]
-    return text
+def mutated_mjcf() -> st.SearchStrategy[str]:
+    return mutated(st.sampled_from(SEEDS), TOKENS)
 
 
 @settings(max_examples=300)

@@ -29,6 +29,7 @@ from fkref.model import JointType
 from fkref.sdf import AUXILIARY_SUFFIXES, CLOSED_LOOP, load_sdf, parse_sdf
 from fkref.sdf_frames import matrix_to_rpy
 from fkref.spatial import quat_wxyz_to_matrix, rpy_to_matrix
+from tests.mutations import mutated
 
 ROBOTS = Path(__file__).resolve().parents[1] / "robots"
 MODELS = ROBOTS / "models"
@@ -860,22 +861,8 @@ TOKENS = [
 SEEDS = [(MODELS / n).read_text() for n in EDGE_MODELS]
 
 
-@st.composite
-def mutated_sdf(draw: st.DrawFn) -> str:
-    text = draw(st.sampled_from(SEEDS))
-    for _ in range(draw(st.integers(1, 4))):
-        kind = draw(st.sampled_from(["truncate", "delete", "insert", "replace"]))
-        i = draw(st.integers(0, len(text)))
-        j = draw(st.integers(i, min(len(text), i + 40)))
-        if kind == "truncate":
-            text = text[:i]
-        elif kind == "delete":
-            text = text[:i] + text[j:]
-        elif kind == "insert":
-            text = text[:i] + draw(st.sampled_from(TOKENS) | st.text(max_size=5)) + text[i:]
-        else:
-            text = text[:i] + draw(st.sampled_from(TOKENS)) + text[j:]
-    return text
+def mutated_sdf() -> st.SearchStrategy[str]:
+    return mutated(st.sampled_from(SEEDS), TOKENS)
 
 
 @settings(max_examples=300)

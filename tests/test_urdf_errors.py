@@ -9,6 +9,7 @@ from hypothesis import strategies as st
 
 import fkref
 from fkref.strategies import urdf_models
+from tests.mutations import mutated
 
 LINKS = '<link name="base"/><link name="arm"/><link name="hand"/>'
 J1 = '<joint name="j1" type="revolute"><parent link="base"/><child link="arm"/><axis xyz="0 0 1"/><limit lower="-1" upper="1"/></joint>'
@@ -283,22 +284,8 @@ TOKENS = [
 ]
 
 
-@st.composite
-def mutated_urdf(draw: st.DrawFn) -> str:
-    text = draw(st.one_of(st.just(robot_xml(LINKS + J1 + J2)), urdf_models(max_links=5).map(lambda m: m.urdf)))
-    for _ in range(draw(st.integers(1, 4))):
-        kind = draw(st.sampled_from(["truncate", "delete", "insert", "replace"]))
-        i = draw(st.integers(0, len(text)))
-        j = draw(st.integers(i, min(len(text), i + 40)))
-        if kind == "truncate":
-            text = text[:i]
-        elif kind == "delete":
-            text = text[:i] + text[j:]
-        elif kind == "insert":
-            text = text[:i] + draw(st.sampled_from(TOKENS) | st.text(max_size=5)) + text[i:]
-        else:
-            text = text[:i] + draw(st.sampled_from(TOKENS)) + text[j:]
-    return text
+def mutated_urdf() -> st.SearchStrategy[str]:
+    return mutated(st.one_of(st.just(robot_xml(LINKS + J1 + J2)), urdf_models(max_links=5).map(lambda m: m.urdf)), TOKENS)
 
 
 @settings(max_examples=300)
