@@ -39,6 +39,8 @@ import numpy as np
 import fkref
 from fkref import adapters, robots
 
+from . import corpus_time
+
 ROBOTS = ("panda", "talos_reduced", "tiago_dual", "edge/deep_chain")
 BATCHES = (1, 100, 10_000)
 SLOW_POSES = 20  # per-pose engines that take milliseconds are timed on this many poses
@@ -191,15 +193,7 @@ def bench_corpus(jobs: int) -> dict[str, Any]:
                        check=False, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
         wall = time.perf_counter() - start
         cases = json.loads((Path(tmp) / "timings.json").read_text())["cases"]
-    engine = sum(r.get("engine_time_s") or 0.0 for r in cases)
-    total = sum(r.get("total_time_s") or 0.0 for r in cases)
-    per_engine: dict[str, float] = {}
-    for r in cases:
-        per_engine[r["engine"]] = per_engine.get(r["engine"], 0.0) + (r.get("engine_time_s") or 0.0)
-    return {"jobs": jobs, "cases": len({(r["robot"], r["engine"]) for r in cases}), "results": len(cases), "wall_s": wall, "case_time_s": total, "engine_time_s": engine,
-            "harness_share_of_case_time": (total - engine) / total if total else 0.0,
-            "harness_share_of_wall_x_jobs": (wall * jobs - engine) / (wall * jobs),
-            "engine_time_by_engine_s": dict(sorted(per_engine.items()))}
+    return corpus_time.summarize({"cases": cases}, jobs, wall)
 
 
 def table(rows: list[dict[str, Any]]) -> str:
@@ -260,12 +254,7 @@ def main(argv: list[str] | None = None) -> int:
         print(adapter_table(rows_a))
     if args.corpus:
         result["corpus"] = c = bench_corpus(args.jobs)
-        print(f"\nfkref corpus --jobs {c['jobs']}: {c['cases']} cases ({c['results']} results: FK, Jacobians, "
-              f"centre of mass) in {c['wall_s']:.1f} s wall; "
-              f"inside engine calls {c['engine_time_s']:.1f} s of {c['case_time_s']:.1f} s case time "
-              f"(harness {100 * c['harness_share_of_case_time']:.0f}% of case time, "
-              f"{100 * c['harness_share_of_wall_x_jobs']:.0f}% of wall x jobs); inside each engine: "
-              + ", ".join(f"{e} {s:.1f} s" for e, s in c["engine_time_by_engine_s"].items() if e != "fkref"))
+        print("\n" + corpus_time.line(c))
     if args.json:
         args.json.write_text(json.dumps(result, indent=1) + "\n")
     return 0
