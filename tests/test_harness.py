@@ -222,9 +222,10 @@ def test_committed_report_is_valid_and_covers_the_registry():
     for model in robots.registry():
         if model.invalid:
             assert (model.name, "fkref") in cases, model.name
-            continue
-        for engine in adapters.ENGINES:
-            assert (model.name, engine) in cases, (model.name, engine)
+    # Every case of the one list (each model with each engine that reads its format).
+    expected = {(case.name, case.engine) for case in robots.cases(list(adapters.ENGINES))}
+    assert not expected - cases, sorted(expected - cases)[:5]
+    assert {engine for _, engine in cases} == {*adapters.ENGINES, "fkref"}
     for name in ("report.md", "report.html", "junit.xml"):
         assert (REPORTS / name).stat().st_size > 0
 
