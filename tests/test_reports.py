@@ -723,3 +723,45 @@ def test_write_reports_skips_none_and_refuses_unknown_kinds(tmp_path):
     check_targets({"json": None})
     with pytest.raises(ValueError, match="unknown report kinds"):
         write_reports(report(), {"pdf": tmp_path / "r.pdf"}, False)
+
+
+# -- the HTML report's charts ------------------------------------------------------------
+def _svgs(page: str, title_start: str) -> list[str]:
+    return re.findall(rf'<svg[^>]*><title>{re.escape(title_start)}.*?</svg>', page, re.S)
+
+
+def test_charts_keep_metres_and_radians_apart() -> None:
+    page = html.render(report([disagreeing(links={"base": stats(0.0), "tip": stats(0.5)})]))
+    (position,) = _svgs(page, "largest link position errors")
+    (rotation,) = _svgs(page, "largest link rotation errors")
+    assert "[m]" in position and "[rad]" in rotation
+    assert "m or rad" not in page
+
+
+def test_errors_inside_the_tolerance_are_not_drawn_red() -> None:
+    # 1e-13 m and rad: far inside the 1e-9 tolerance, not a single red bar.
+    page = html.render(report([result(links={"base": stats(0.0), "tip": stats(1e-13)})]))
+    charts = _svgs(page, "e1: position error per link") + _svgs(page, "largest link position errors")
+    assert len(charts) == 2
+    assert all(html._OUTSIDE not in chart for chart in charts)
+    assert "tolerance 1e-09" in charts[0]  # the tolerance is drawn, where the bars can be read against it
+
+
+def test_a_disagreeing_link_is_red_and_an_agreeing_one_is_not() -> None:
+    page = html.render(report([disagreeing(links={"base": stats(1e-14), "tip": stats(0.5)})]))
+    (worst,) = _svgs(page, "largest link position errors")
+    bars = re.findall(r'<title>([^<]*)</title>[^<]*</text><rect [^>]*fill="(#\w+)"', worst)
+    assert dict(bars) == {"tip (r, e1)": html._OUTSIDE, "base (r, e1)": html._WITHIN}
+    (histogram,) = _svgs(page, "e1: position error per link")
+    assert html._OUTSIDE in histogram  # the 0.5 m decade
+
+
+def test_an_engine_that_compared_nothing_says_so_instead_of_an_empty_chart() -> None:
+    failed = result(engine="e2", status="load_failed", reason="ParseError", links={}, max_position_error=None,
+                    max_rotation_error=None, worst=None)
+    page = html.render(report([result(), failed]))
+    (empty,) = _svgs(page, "e2: position error per link")
+    assert "nothing to draw: e2 compared no link" in empty and "<rect" not in empty
+    unavailable = html.render(report([result()], engines={"e1": {"version": "1.0"}, "e2": {"unavailable": "no module"}}))
+    charts = _svgs(unavailable, "e2: position error per link")
+    assert not charts or "e2 is not available" in charts[0]

@@ -74,9 +74,14 @@ def _log10(v: float) -> float:
     return math.log10(max(v, 1e-17))
 
 
-def _histogram_svg(title: str, values: list[float | None], width: int = 420, height: int = 150) -> str:
-    """Distribution of log10(errors) (per case and link), one bar per decade; NaN and
-    inf counted apart."""
+_WITHIN, _OUTSIDE = "#4a7bb7", "#b74a4a"  # bars within the engine's tolerance, and outside it
+
+
+def _histogram_svg(title: str, values: list[float | None], tolerance: float | None, empty: str,
+                   width: int = 420, height: int = 150) -> str:
+    """Distribution of log10(errors) (per case and link), one bar per decade, the
+    decades above the engine's ``tolerance`` in red and the tolerance drawn as a line;
+    NaN and inf counted apart; ``empty`` says why there is nothing to draw."""
     finite, nonfinite = _finite(values)
     counts = [0] * len(_BINS)
     for v in finite:
@@ -86,53 +91,77 @@ def _histogram_svg(title: str, values: list[float | None], width: int = 420, hei
     bar = (width - 40) / len(_BINS)
     parts = [f'<svg width="{width}" height="{height + 40}" role="img"><title>{esc(title)}</title>',
              f'<text x="4" y="14" font-size="12">{esc(title)}</text>']
+    if not finite and not nonfinite:
+        parts.append(f'<text x="30" y="{height / 2:.0f}" font-size="11">{esc(empty)}</text></svg>')
+        return "".join(parts)
     for i, c in enumerate(counts):
         h = (height - 30) * c / top
         x = 30 + i * bar
-        parts.append(f'<rect x="{x:.1f}" y="{height - h:.1f}" width="{bar - 2:.1f}" height="{h:.1f}" fill="#4a7bb7"/>')
+        above = tolerance is not None and 10.0 ** (_BINS[i] + 1) > tolerance
         if c:
+            parts.append(f'<rect x="{x:.1f}" y="{height - h:.1f}" width="{bar - 2:.1f}" height="{h:.1f}" '
+                         f'fill="{_OUTSIDE if above else _WITHIN}"/>')
             parts.append(f'<text x="{x:.1f}" y="{height - h - 2:.1f}" font-size="9">{c}</text>')
         if i % 3 == 0:
             parts.append(f'<text x="{x:.1f}" y="{height + 14}" font-size="9">1e{_BINS[i]}</text>')
-    caption = "link error (max over poses), log scale"
+    if tolerance is not None and tolerance > 0:
+        x = 30 + (_log10(tolerance) - _BINS[0]) * bar
+        parts.append(f'<line x1="{x:.1f}" y1="20" x2="{x:.1f}" y2="{height}" stroke="#333" stroke-dasharray="3,2"/>'
+                     f'<text x="{x + 2:.1f}" y="28" font-size="9">tolerance {esc(fmt(tolerance, ".0e"))}</text>')
+    caption = "link error (max over poses), log scale; red: decades above the tolerance"
     if nonfinite:
         caption += f"; {nonfinite} not finite (NaN or inf)"
     parts.append(f'<text x="30" y="{height + 30}" font-size="10">{esc(caption)}</text></svg>')
     return "".join(parts)
 
 
-def _worst_links_svg(title: str, items: list[tuple[str, float]], width: int = 640) -> str:
-    """Horizontal bars of log10(error) for the worst links (NaN and inf at full length)."""
-    height = 18 * len(items) + 24
+def _worst_links_svg(title: str, unit: str, items: list[tuple[str, float, bool]], width: int = 640) -> str:
+    """Horizontal bars of log10(error) [``unit``] for the worst links (NaN and inf at
+    full length), red where the link disagrees (outside its engine's tolerance)."""
+    height = 18 * len(items) + 40
     parts = [f'<svg width="{width}" height="{height}" role="img"><title>{esc(title)}</title>',
-             f'<text x="4" y="14" font-size="12">{esc(title)}</text>']
-    for i, (label, v) in enumerate(items):
+             f'<text x="4" y="14" font-size="12">{esc(title)} [{esc(unit)}]</text>']
+    for i, (label, v, outside) in enumerate(items):
         full = width - 380
         w = full if not math.isfinite(v) else max(1.0, min(full, (_log10(v) + 17) / 18 * full))
         y = 22 + 18 * i
         shown = label if len(label) <= 60 else label[:59] + "\u2026"
         parts.append(f'<text x="4" y="{y + 11}" font-size="10"><title>{esc(label)}</title>{esc(shown)}</text>')
-        parts.append(f'<rect x="330" y="{y}" width="{w:.1f}" height="13" fill="#b74a4a"/>')
+        parts.append(f'<rect x="330" y="{y}" width="{w:.1f}" height="13" fill="{_OUTSIDE if outside else _WITHIN}"/>')
         parts.append(f'<text x="{334 + w:.1f}" y="{y + 11}" font-size="10">{esc(fmt(v, ".2g"))}</text>')
     if not items:
-        parts.append(f'<text x="4" y="{height - 4}" font-size="10">no link errors recorded</text>')
-    parts.append("</svg>")
+        parts.append(f'<text x="4" y="{height - 20}" font-size="10">no link errors recorded</text>')
+    parts.append(f'<text x="4" y="{height - 4}" font-size="10">log scale from 1e-17 {esc(unit)}; red: outside the '
+                 "engine's tolerance (the link disagrees), blue: within it</text></svg>")
     return "".join(parts)
+
+
+def _worst(fk_results: list[ResultJSON], error: str) -> list[tuple[str, float, bool]]:
+    """The 20 largest link errors, ``error`` "position" or "rotation" (NaN first): label,
+    value, and whether the link disagrees."""
+    items: list[tuple[str, float, bool]] = []
+    for r in fk_results:
+        disagreeing = set(r.get("disagreeing_links") or [])
+        for link, position, rotation in _link_errors(r):
+            value = position if error == "position" else rotation
+            if value is not None:
+                items.append((f"{link} ({r['robot']}, {r['engine']})", value, link in disagreeing))
+    items.sort(key=lambda item: (-(math.inf if math.isnan(item[1]) else item[1]), item[0]))
+    return items[:20]
+
+
+def _why_empty(report: Report, engine: str) -> str:
+    """Why an engine's histogram has nothing in it."""
+    info = (report.get("engines") or {}).get(engine, {})
+    if "unavailable" in info:
+        return f"nothing to draw: {engine} is not available ({one_line(info['unavailable'])[:60]})"
+    return f"nothing to draw: {engine} compared no link (it loaded no model, or supports none)"
 
 
 def _link_errors(r: ResultJSON) -> list[tuple[str, float | None, float | None]]:
     links = r.get("links") or {}
     return [(str(link), number(s, "max_position_error"), number(s, "max_rotation_error"))
             for link, s in links.items() if isinstance(s, Mapping)]
-
-
-def _score(pos: float | None, rot: float | None) -> float | None:
-    values = [v for v in (pos, rot) if v is not None]
-    if not values:
-        return None
-    if any(math.isnan(v) for v in values):
-        return math.nan  # the worst there is: sorted first
-    return max(values)
 
 
 _SEVERITY = {"agree": 0, "unsupported": 1, "load_failed": 2, "invalid": 2, "disagree": 3, "fkref_error": 4, "crashed": 5}
@@ -226,15 +255,17 @@ def render(report: Report) -> str:
 
     plots = []
     fk_results = [r for r in results if quantity_of(r) == "fk"]
+    tolerances = report.get("tolerances") or {}
     for engine in engines:
         mine = [r for r in fk_results if r["engine"] == engine]
+        tol = tolerances.get(engine) or {}
+        empty = _why_empty(report, engine)
         plots.append(_histogram_svg(f"{engine}: position error per link [m]",
-                                    [p for r in mine for _, p, _ in _link_errors(r)]))
+                                    [p for r in mine for _, p, _ in _link_errors(r)], number(tol, "position"), empty))
         plots.append(_histogram_svg(f"{engine}: rotation error per link [rad]",
-                                    [q for r in mine for _, _, q in _link_errors(r)]))
-    scored = [(f"{link} ({r['robot']}, {r['engine']})", _score(p, q)) for r in fk_results for link, p, q in _link_errors(r)]
-    worst = sorted(((label, s) for label, s in scored if s is not None),
-                   key=lambda item: (-(math.inf if math.isnan(item[1]) else item[1]), item[0]))[:20]
+                                    [q for r in mine for _, _, q in _link_errors(r)], number(tol, "rotation"), empty))
+    worst_plots = (_worst_links_svg("largest link position errors", "m", _worst(fk_results, "position"))
+                   + _worst_links_svg("largest link rotation errors", "rad", _worst(fk_results, "rotation")))
 
     rows = []
     for robot in robots:
@@ -299,7 +330,7 @@ out; (known): a recorded finding explains the result; outlined cells fail the ru
 <h2>Findings</h2>{findings}
 <h2>Lint warnings</h2>{lint}
 <h2>Error distributions (FK)</h2><div class="plots">{''.join(plots)}</div>
-<h2>Worst links (FK)</h2><div class="plots">{_worst_links_svg('largest link errors (m or rad)', worst)}</div>
+<h2>Worst links (FK)</h2><div class="plots">{worst_plots}</div>
 <h2>Adaptations applied</h2>{adaptations}
 </body></html>
 """
