@@ -191,13 +191,13 @@ def _targets(args: argparse.Namespace) -> dict[str, Path]:
     return targets
 
 
-def _preflight(robot: Robot, n_poses: int, seed: int) -> None:
+def _preflight(robot: Robot, n_poses: int, seed: int, extra: dict[str, Any] | None = None) -> None:
     """fkref's part before any engine runs: the poses sample and their reference FK is
     finite (else `NonFiniteError` naming where it overflows)."""
     from .finite import check_finite
     from .harness.runner import BATCH, _slice, poses_for
 
-    q, n = poses_for(robot, n_poses, seed)
+    q, n = poses_for(robot, n_poses, seed, extra)
     for start in range(0, n, BATCH):
         stop = min(n, start + BATCH)
         check_finite(robot, robot.fk(_slice(q, start, stop), batch_size=stop - start))
@@ -386,6 +386,8 @@ def cmd_fk(args: argparse.Namespace) -> int:
     robot = _read_model(args, [f"{k}:={v}" for k, v in xacro_args.items()])[0].load()
     if args.floating_base:
         robot = robot.with_floating_base()
+    if args.trajectory is not None or args.out is not None:
+        return _fk_trajectory(robot, args)
     seen: set[str] = set()
     q = dict(_parse_value(robot, item, seen) for item in args.values)
     poses = robot.fk(q)
@@ -427,14 +429,44 @@ def cmd_fk(args: argparse.Namespace) -> int:
     return EXIT_OK
 
 
-def _print_check(report: Report, robot: Robot, source: ModelSource, args: argparse.Namespace) -> None:
+def _fk_trajectory(robot: Robot, args: argparse.Namespace) -> int:
+    """``fk --trajectory CLIP [--out FILE]``: every link's pose at every pose of the clip."""
+    from .trajectory import read_trajectory, write_link_poses
+
+    if args.trajectory is None:
+        raise UsageError("fkref fk: --out writes a trajectory's link poses: give --trajectory CLIP")
+    if args.values or args.com or args.jacobian or args.matrix:
+        raise UsageError("fkref fk: --trajectory takes its poses from the clip: no joint=value, --com, --jacobian "
+                         "or --matrix with it")
+    if args.out is not None and not args.out.parent.is_dir():
+        raise UsageError(f"fkref fk: --out {args.out}: no such folder {str(args.out.parent)!r}")
+    if args.out is not None and args.out.suffix.lower() not in (".csv", ".npz"):
+        raise UsageError(f"fkref fk: --out {args.out}: write .csv or .npz")
+    links = args.link or list(robot.named_links)
+    unknown = [link for link in links if link not in robot.link_names]
+    if unknown:
+        raise UsageError(f"fkref fk: --link {unknown[0]!r}: no such link ({format_choices(unknown[0], robot.link_names)})")
+    trajectory = read_trajectory(args.trajectory, robot)
+    try:
+        frame = write_link_poses(robot, trajectory, links, args.out, sys.stdout)
+    except OSError as exc:
+        raise UsageError(f"fkref fk: --out {args.out}: {exc.strerror or exc}") from None
+    where = args.out if args.out is not None else "standard output"
+    print(f"fkref: {trajectory.n_poses} poses x {len(links)} links, in the {frame!r} frame, to {where}",
+          file=sys.stderr)
+    return EXIT_OK
+
+
+def _print_check(report: Report, robot: Robot, source: ModelSource, args: argparse.Namespace,
+                 n_trajectory: int = 0) -> None:
     from .formats import get_format
     from .harness.notes import engine_notes
     from .harness.quantities import TITLES
 
+    clip = f" + {n_trajectory} from {args.trajectory}" if n_trajectory else ""
     print(f"fkref check {source.name} ({get_format(source.format).title}): robot {robot.name!r}, "
           f"{len(robot.named_links)} links, {len(robot.joints)} joints, "
-          f"nq = {robot.nq}; {report['random_poses']} random + 5 edge-case poses per engine")
+          f"nq = {robot.nq}; {report['random_poses']} random + 5 edge-case poses{clip} per engine")
     print()
     print(f"{'engine':<20} {'version':<10} {'quantity':<9} {'status':<12} {'max error':>9} {'':>9}  note")
     for r in report["results"]:
@@ -528,6 +560,18 @@ def _verdict(report: Report, args: argparse.Namespace) -> str:
 
 
 def cmd_check(args: argparse.Namespace) -> int:
+    from .xacro_source import split_xacro_args
+
+    xacro_args, more = split_xacro_args(args.xacro_args)
+    models = [args.urdf, *more]
+    if len(models) > 1 or Path(args.urdf).is_dir():
+        if args.trajectory is not None:
+            raise UsageError("fkref check: --trajectory is one robot's motion: give one model with it")
+        return _check_many(args, models, [f"{k}:={v}" for k, v in xacro_args.items()])
+    return _check_one(args)
+
+
+def _check_one(args: argparse.Namespace) -> int:
     from .harness.isolation import CaseSpec
 
     source, model_argv = _read_model(args, args.xacro_args)  # bad input stops here, exit 2
@@ -536,20 +580,107 @@ def cmd_check(args: argparse.Namespace) -> int:
         robot = robot.with_floating_base()
     if args.strict:
         _strict_lint(robot)
+    extra = None
+    if args.trajectory is not None:
+        from .trajectory import read_trajectory
+
+        extra = read_trajectory(args.trajectory, robot).q  # a bad clip: one line, exit 2
     engines = _select_engines(args)
     tols = _tolerances(args)
     targets = _targets(args)
-    _preflight(robot, args.poses, args.seed)  # an overflowing reference: invalid, exit 2
+    _preflight(robot, args.poses, args.seed, extra)  # an overflowing reference: invalid, exit 2
     started = time.monotonic()
     name = Path(source.name).stem if source.name != "<stdin>" else "stdin"
     specs = [CaseSpec(source, name, e, args.floating_base, args.poses, args.seed, tols[e], use_findings=False,
-                      quantities=args.quantities) for e in args.engines]
+                      quantities=args.quantities, extra_poses=extra) for e in args.engines]
     outcome = _run(specs, args)
     report = _report(outcome.results, outcome, args, engines, tols, {name: _warnings_json(robot)},
                      len(specs) * len(args.quantities), started, {name: model_argv})
     _write(report, targets, args.strict)
-    _print_check(report, robot, source, args)
+    _print_check(report, robot, source, args, 0 if extra is None else len(next(iter(extra.values()), ())))
     return _exit_code(report, args.strict)
+
+
+def _model_paths(models: list[str]) -> list[str]:
+    """The files named, each folder replaced by the model files in it."""
+    from .model_files import MODEL_SUFFIXES, model_files
+
+    paths: list[str] = []
+    for model in models:
+        if model == "-":
+            raise UsageError("fkref check: standard input (-) is one model: give it alone")
+        if Path(model).is_dir():
+            found = model_files(Path(model))
+            if not found:
+                raise UsageError(f"fkref check: {model}: no model files in it ({', '.join(MODEL_SUFFIXES)}; "
+                                 ".xml with a <mujoco> root)")
+            paths += [str(p) for p in found]
+        else:
+            paths.append(model)
+    return list(dict.fromkeys(paths))  # a file named twice is checked once
+
+
+def _check_many(args: argparse.Namespace, models: list[str], xacro_items: list[str]) -> int:
+    """``check`` over several files or folders: every model x every engine in one run,
+    one summary line per model. A model that cannot be read is reported and the others
+    are still checked; the exit status is then 2."""
+    import copy
+
+    from .formats import get_format
+    from .harness.isolation import CaseSpec
+
+    paths = _model_paths(models)
+    engines = _select_engines(args)
+    tols = _tolerances(args)
+    targets = _targets(args)
+    specs: list[CaseSpec] = []
+    read: dict[str, tuple[Robot, ModelSource]] = {}
+    unreadable: dict[str, str] = {}
+    model_args: dict[str, list[str]] = {}
+    warnings: dict[str, list[dict[str, str]]] = {}
+    for path in paths:
+        one = copy.copy(args)
+        one.urdf = path
+        try:
+            source, model_args[path] = _read_model(one, xacro_items)
+            robot = source.load()
+            if args.floating_base:
+                robot = robot.with_floating_base()
+            if args.strict:
+                _strict_lint(robot)
+            _preflight(robot, args.poses, args.seed)
+        except (UsageError, FkrefError) as exc:
+            unreadable[path] = str(exc).splitlines()[0] if str(exc) else type(exc).__name__
+            print(unreadable[path], file=sys.stderr)
+            continue
+        read[path] = (robot, source)
+        warnings[path] = _warnings_json(robot)
+        specs += [CaseSpec(source, path, e, args.floating_base, args.poses, args.seed, tols[e], use_findings=False,
+                           quantities=args.quantities) for e in args.engines]
+    started = time.monotonic()
+    outcome = _run(specs, args)
+    report = _report(outcome.results, outcome, args, engines, tols, warnings, len(specs) * len(args.quantities),
+                     started, model_args)
+    _write(report, targets, args.strict)
+    width = max(len(p) for p in paths)
+    print(f"fkref check: {len(paths)} models x {len(args.engines)} engines; {report['random_poses']} random + 5 "
+          "edge-case poses per engine")
+    print()
+    print(f"{'model':<{width}}  {'format':<8}  {'links':>5}  verdict")
+    for path in paths:
+        if path in unreadable:
+            print(f"{path:<{width}}  {'-':<8}  {'-':>5}  cannot be read: {unreadable[path]}")
+            continue
+        robot, source = read[path]
+        mine = report.copy()
+        mine["results"] = [r for r in report["results"] if r["robot"] == path]
+        print(f"{path:<{width}}  {get_format(source.format).title:<8}  {len(robot.named_links):>5}  "
+              f"{_verdict(mine, args)}")
+    print()
+    print("fkref check FILE shows one model's engines, errors and reproducers; --html/--json/--markdown/--junit "
+          "write every model's.")
+    code = _exit_code(report, args.strict)
+    return EXIT_USAGE if unreadable and code in (EXIT_OK, EXIT_FOUND) else code  # bad input, as for one file
 
 
 def cmd_corpus(args: argparse.Namespace) -> int:
@@ -670,10 +801,15 @@ def build_parser() -> argparse.ArgumentParser:
     sub = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
 
     p = sub.add_parser("check", help="is my new model safe? every engine on one model (URDF, xacro, MJCF, SDFormat)")
-    p.add_argument("urdf", metavar="model", help="the model file (URDF, xacro, MJCF or SDFormat), or - for standard input")
-    p.add_argument("xacro_args", nargs="*", metavar="name:=value", help="xacro arguments, ROS-style")
+    p.add_argument("urdf", metavar="model",
+                   help="the model file (URDF, xacro, MJCF or SDFormat), a folder of them, or - for standard input")
+    p.add_argument("xacro_args", nargs="*", metavar="[model ...] [name:=value ...]",
+                   help="more model files or folders (one summary line each), and xacro arguments, ROS-style")
     _add_model_options(p)
     p.add_argument("--floating-base", action="store_true", help="attach the root to the world by a free joint")
+    p.add_argument("--trajectory", type=Path, metavar="CLIP",
+                   help="also compare on every pose of this clip (CSV: a header of joint names, a pose per row; "
+                        "or .npz), after the edge and random poses")
     _add_run_options(p)
     p.set_defaults(func=cmd_check)
 
@@ -700,6 +836,10 @@ def build_parser() -> argparse.ArgumentParser:
                    help="the Jacobian's frame (default world_aligned: Pinocchio's LOCAL_WORLD_ALIGNED)")
     p.add_argument("--com", action="store_true", help="also print the centre of mass and its Jacobian")
     p.add_argument("--floating-base", action="store_true", help="the root on a free joint named root_joint")
+    p.add_argument("--trajectory", type=Path, metavar="CLIP",
+                   help="every pose of a clip (CSV: a header of joint names, a pose per row; or .npz): "
+                        "every link's pose at each, as CSV (or .npz by --out's suffix)")
+    p.add_argument("--out", type=Path, help="with --trajectory: write the link poses here (.csv or .npz)")
     p.set_defaults(func=cmd_fk)
 
     from .diff import add_parser as _add_diff

@@ -196,6 +196,8 @@ class JointKind:
         neutral: the neutral value, ``nq`` numbers (0, or the identity pose).
         velocity_suffixes: appended to the joint's name to name each velocity
             coordinate (``""`` for one-coordinate joints: the joint's own name).
+        position_suffixes: the same for its ``nq`` configuration coordinates (a
+            trajectory file's columns: ``base:x`` ... ``base:qz``).
         has_axis: whether ``<axis>`` means something (else it is ignored).
         reads_limit: whether ``<limit>`` is read at all (its effort and velocity).
         bounded: whether ``<limit lower upper>`` bound the value; then ``<limit>`` is
@@ -226,6 +228,7 @@ class JointKind:
     nv: int
     neutral: tuple[float, ...]
     velocity_suffixes: tuple[str, ...]
+    position_suffixes: tuple[str, ...]
     has_axis: bool
     reads_limit: bool
     bounded: bool
@@ -249,6 +252,10 @@ class JointKind:
     def velocity_names(self, joint_name: str) -> tuple[str, ...]:
         """Names of the joint's ``nv`` velocity coordinates, e.g. ``base:vx``."""
         return tuple(joint_name + suffix for suffix in self.velocity_suffixes)
+
+    def position_names(self, joint_name: str) -> tuple[str, ...]:
+        """Names of the joint's ``nq`` configuration coordinates, e.g. ``base:qw``."""
+        return tuple(joint_name + suffix for suffix in self.position_suffixes)
 
     def default_problem(self, default: tuple[float, ...]) -> str | None:
         """Why ``default`` cannot stand for a left-out joint's value (`fkref.model.Joint`'s
@@ -449,7 +456,8 @@ def _one_coordinate(
         return _finite(lo, hi)
 
     return JointKind(
-        type=joint_type, nq=1, nv=1, neutral=(0.0,), velocity_suffixes=("",), has_axis=True,
+        type=joint_type, nq=1, nv=1, neutral=(0.0,), velocity_suffixes=("",), position_suffixes=("",),
+        has_axis=True,
         reads_limit=True, bounded=bounded, mimic=True, periodic=periodic, window=window,
         motion=motion, project=project, sample=sample, edge_values=edge_values,
         strategy=strategy, kernel=kernel, numpy_step=numpy_step,
@@ -471,7 +479,7 @@ JOINT_KINDS: dict[JointType, JointKind] = {
             motion=_rotation_motion, project=_rotation_project, kernel=KernelCode.ROTATION, numpy_step="revolute",
         ),
         JointKind(
-            type=JointType.FIXED, nq=0, nv=0, neutral=(), velocity_suffixes=(), has_axis=False,
+            type=JointType.FIXED, nq=0, nv=0, neutral=(), velocity_suffixes=(), position_suffixes=(), has_axis=False,
             reads_limit=False, bounded=False, mimic=False, periodic=False, window=None,
             motion=_fixed_motion, project=_fixed_project, sample=_fixed_sample,
             edge_values=_constant_edges(()), strategy=_fixed_strategy, kernel=KernelCode.FIXED, numpy_step="fixed",
@@ -487,14 +495,15 @@ JOINT_KINDS: dict[JointType, JointKind] = {
         ),
         JointKind(
             type=JointType.PLANAR, nq=3, nv=3, neutral=(0.0, 0.0, 0.0), velocity_suffixes=(":x", ":y", ":theta"),
-            has_axis=True,  # the plane's normal
+            position_suffixes=(":x", ":y", ":theta"), has_axis=True,  # the plane's normal
             reads_limit=False, bounded=False, mimic=False, periodic=False, window=None,
             motion=_planar_motion, project=_planar_project, sample=_planar_sample,
             edge_values=_constant_edges((0.0, 0.0, 0.0)), strategy=_planar_strategy, kernel=KernelCode.PLANAR,
         ),
         JointKind(
             type=JointType.FLOATING, nq=7, nv=6, neutral=_FLOATING_NEUTRAL,
-            velocity_suffixes=(":vx", ":vy", ":vz", ":wx", ":wy", ":wz"), has_axis=False,
+            velocity_suffixes=(":vx", ":vy", ":vz", ":wx", ":wy", ":wz"),
+            position_suffixes=(":x", ":y", ":z", ":qw", ":qx", ":qy", ":qz"), has_axis=False,
             reads_limit=False, bounded=False, mimic=False, periodic=False, window=None,
             motion=_floating_motion, project=_floating_project, sample=_floating_sample,
             edge_values=_constant_edges(_FLOATING_NEUTRAL), strategy=_floating_strategy, kernel=KernelCode.FREE,
@@ -502,7 +511,7 @@ JOINT_KINDS: dict[JointType, JointKind] = {
         ),
         JointKind(
             type=JointType.BALL, nq=4, nv=3, neutral=_BALL_NEUTRAL, velocity_suffixes=(":wx", ":wy", ":wz"),
-            has_axis=False, reads_limit=False, bounded=False, mimic=False, periodic=False, window=None,
+            position_suffixes=(":qw", ":qx", ":qy", ":qz"), has_axis=False, reads_limit=False, bounded=False, mimic=False, periodic=False, window=None,
             motion=_ball_motion, project=_ball_project, sample=_ball_sample,
             edge_values=_constant_edges(_BALL_NEUTRAL), strategy=_ball_strategy, kernel=KernelCode.BALL,
             problem=_zero_ball_quaternion,

@@ -43,6 +43,8 @@ from .runner import CaseResult, _one_line, run_case
 from .verdict import Status
 
 if TYPE_CHECKING:
+    import numpy as np
+
     from ..adapters.tolerances import Tolerance
 
 __all__ = ["CaseSpec", "RunOutcome", "Interrupted", "interrupts_raise", "run_isolated", "threads_per_worker"]
@@ -64,6 +66,8 @@ class CaseSpec:
     use_findings: bool = True  # the registry's recorded findings apply (corpus), or none (check)
     quantities: tuple[str, ...] = QUANTITIES  # one result each
     engine_entry: tuple[str, str] | None = None  # (module, class) from adapters.ENGINES, set by run_isolated
+    # The user's own poses (check --trajectory), compared after the edge and random ones.
+    extra_poses: dict[str, np.ndarray] | None = None
 
 
 @dataclass(frozen=True)
@@ -126,7 +130,8 @@ def _run_one(spec: CaseSpec) -> tuple[str, Any]:
             robot = robot.with_floating_base()
         findings = {q: finding_for(spec.engine, spec.case_name, q) for q in spec.quantities} if spec.use_findings else {}
         results = run_case(robot, spec.source, spec.case_name, spec.engine, spec.n_poses, spec.seed,
-                           spec.tolerance, findings=findings, quantities=spec.quantities)
+                           spec.tolerance, findings=findings, quantities=spec.quantities,
+                           extra_poses=spec.extra_poses)
         return ("ok", [result.to_json() for result in results])
     except Exception as exc:  # noqa: BLE001 - run_case keeps the engine's failures: what escapes is fkref's
         return ("fkref_error", f"fkref failed in the worker: {_one_line(exc)}")

@@ -107,12 +107,15 @@ def _config_row(q: dict[str, np.ndarray], b: int) -> dict[str, Any]:
     return {name: (v[b].tolist() if v.ndim > 1 else float(v[b])) for name, v in q.items()}
 
 
-def poses_for(robot: Robot, n_random: int, seed: int) -> tuple[dict[str, np.ndarray], int]:
-    """The edge-case poses (neutral, limits, large angles), then ``n_random`` uniform ones."""
+def poses_for(robot: Robot, n_random: int, seed: int, extra: Mapping[str, np.ndarray] | None = None
+              ) -> tuple[dict[str, np.ndarray], int]:
+    """The edge-case poses (neutral, limits, large angles), then ``n_random`` uniform ones,
+    then ``extra`` (every joint's values, as `fkref.trajectory.Trajectory.q` holds them)."""
     edge = robot.edge_configurations()
     rand = robot.random_configuration(rng=seed, batch_size=n_random)
-    q = {name: np.concatenate([edge[name], rand[name]]) for name in robot.joint_names}
-    return q, N_EDGE_CASES + n_random
+    parts = (edge, rand) if extra is None else (edge, rand, extra)
+    q = {name: np.concatenate([part[name] for part in parts]) for name in robot.joint_names}
+    return q, N_EDGE_CASES + n_random + (0 if extra is None else len(next(iter(extra.values()), ())))
 
 
 def _slice(q: dict[str, np.ndarray], start: int, stop: int) -> dict[str, np.ndarray]:
@@ -286,6 +289,7 @@ def run_case(
     find_reproducer: bool = True,
     findings: Mapping[str, Finding | None] | None = None,
     quantities: Sequence[str] = QUANTITIES,
+    extra_poses: Mapping[str, np.ndarray] | None = None,
 ) -> list[CaseResult]:
     """Load ``robot`` (read from ``source``) into one engine once, then for each of
     ``quantities`` (`fkref.harness.quantities`) compare every entry on every pose,
@@ -305,7 +309,7 @@ def run_case(
     model = None
     try:
         try:
-            q, n = poses_for(robot, n_poses, seed)
+            q, n = poses_for(robot, n_poses, seed, extra_poses)
         except Exception as exc:  # noqa: BLE001 - fkref's part
             case.status, case.reason = Status.FKREF_ERROR, f"fkref failed sampling poses: {_one_line(exc)}"
             raise _Stop from None
