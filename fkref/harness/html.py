@@ -12,6 +12,7 @@ import math
 from collections.abc import Mapping
 
 from ..config import N_EDGE_CASES
+from .figures import stick_figure_svg
 from .markdown import (
     QUANTITY_TITLES,
     STATUS_LABELS,
@@ -74,6 +75,7 @@ def _log10(v: float) -> float:
     return math.log10(max(v, 1e-17))
 
 
+_MAX_FIGURES = 60  # stick figures per page: a corpus report has a hundred and more
 _WITHIN, _OUTSIDE = "#4a7bb7", "#b74a4a"  # bars within the engine's tolerance, and outside it
 
 
@@ -148,6 +150,11 @@ def _worst(fk_results: list[ResultJSON], error: str) -> list[tuple[str, float, b
                 items.append((f"{link} ({r['robot']}, {r['engine']})", value, link in disagreeing))
     items.sort(key=lambda item: (-(math.inf if math.isnan(item[1]) else item[1]), item[0]))
     return items[:20]
+
+
+def _worst_link(r: ResultJSON) -> str:
+    worst = r.get("worst")
+    return str(worst["link"]) if worst else "?"
 
 
 def _why_empty(report: Report, engine: str) -> str:
@@ -264,6 +271,13 @@ def render(report: Report) -> str:
                                     [p for r in mine for _, p, _ in _link_errors(r)], number(tol, "position"), empty))
         plots.append(_histogram_svg(f"{engine}: rotation error per link [rad]",
                                     [q for r in mine for _, _, q in _link_errors(r)], number(tol, "rotation"), empty))
+    drawn = [(r, figure) for r in fk_results if r["status"] == Status.DISAGREE and (figure := r.get("figure"))]
+    figures = [stick_figure_svg(f"{r['robot']}, {r['engine']}: the worst pose (link {_worst_link(r)})",
+                                figure, r.get("disagreeing_links") or []) for r, figure in drawn[:_MAX_FIGURES]]
+    n_figures = len(drawn)
+    figures_html = (f'<div class="plots">{"".join(figures)}</div>'
+                    + (f"<p>The first {_MAX_FIGURES} of {n_figures}; report.json holds every one.</p>"
+                       if n_figures > _MAX_FIGURES else "")) if figures else "<p>None: no link pose disagrees.</p>"
     worst_plots = (_worst_links_svg("largest link position errors", "m", _worst(fk_results, "position"))
                    + _worst_links_svg("largest link rotation errors", "rad", _worst(fk_results, "rotation")))
 
@@ -328,6 +342,10 @@ per unit rate); <b>COM</b>, the centre of mass's (and its Jacobian's). A quantit
 out; (known): a recorded finding explains the result; outlined cells fail the run.</p>
 {matrix}
 <h2>Findings</h2>{findings}
+<h2>At the worst pose (FK)</h2>
+<p>Each engine that disagrees on a robot's link poses, drawn at the pose where it is worst: the reference and the
+engine overlaid, seen from above, the front and the side.</p>
+{figures_html}
 <h2>Lint warnings</h2>{lint}
 <h2>Error distributions (FK)</h2><div class="plots">{''.join(plots)}</div>
 <h2>Worst links (FK)</h2><div class="plots">{worst_plots}</div>

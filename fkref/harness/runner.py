@@ -90,6 +90,9 @@ class CaseResult:
     adaptations: list[dict[str, str]] = field(default_factory=list)
     missing_links: dict[str, str] = field(default_factory=dict)
     reproducer: dict[str, Any] | None = None
+    # FK disagreements: every link's origin at the worst pose, from the reference and the
+    # engine, with its parent: the HTML report's stick figure (`_figure`).
+    figure: dict[str, Any] | None = None
 
     def to_json(self) -> dict[str, Any]:
         data = asdict(self)
@@ -272,6 +275,38 @@ def _reproduce(quantity: Quantity, robot: Robot, model: EngineModel, tol: Tolera
         result.reason += f"; no minimal reproducer ({_one_line(exc, 120)})"
 
 
+def _figure(quantity: Quantity, robot: Robot, model: EngineModel, result: CaseResult) -> None:
+    """Every link's origin at the worst pose, the reference's and the engine's (None where
+    it has no such link), each with its nearest named ancestor: a picture in which a wrong
+    axis is seen at a glance. A bonus, like the reproducer: a failure leaves it out."""
+    assert result.worst is not None
+    config = result.worst["configuration"]
+    q = {name: np.asarray(value, dtype=np.float64)[None] for name, value in config.items()}
+    entries = quantity.entries(robot, model)
+    try:
+        reference, _ = quantity.reference(robot, q, 1, entries)
+        got = quantity.engine(robot, model, q, 1, entries)
+    except Exception:  # noqa: BLE001 - no picture then; the numbers stand
+        return
+    parent_of = {j.child: j.parent for j in robot.joints}
+
+    def named_parent(link: str) -> str | None:
+        parent = parent_of.get(link)
+        while parent is not None and parent not in entries:  # auxiliary frames skipped
+            parent = parent_of.get(parent)
+        return parent
+
+    def origin(T: np.ndarray) -> list[float] | None:
+        p = T[0, :3, 3]
+        return [float(v) for v in p] if np.all(np.isfinite(p)) else None
+
+    result.figure = {"links": [
+        {"link": link, "parent": named_parent(link), "reference": origin(reference[link]),
+         "engine": origin(got[link]) if link in got else None}
+        for link in robot.named_links if link in entries
+    ]}
+
+
 def _copy(case: CaseResult, quantity: str) -> CaseResult:
     """The load's part of a case (status, version, adaptations...) for one quantity: no
     container shared between results."""
@@ -348,6 +383,8 @@ def run_case(
         apply_finding(result, findings.get(name))
         if result.status == Status.DISAGREE and find_reproducer and result.worst is not None:
             _reproduce(quantity, robot, model, tol, result)
+            if name == "fk":
+                _figure(quantity, robot, model, result)
         result.total_time_s = time.perf_counter() - t0 + (t0 - started if name == quantities[0] else 0.0)
         results.append(result)
     return results

@@ -76,6 +76,18 @@ class ResultJSON(TypedDict, total=False):
     adaptations: list[dict[str, str]]
     missing_links: dict[str, str]
     reproducer: ReproducerJSON | None
+    figure: FigureJSON | None  # optional: FK disagreements only
+
+
+class FigureLinkJSON(TypedDict):
+    link: str
+    parent: str | None  # its nearest named ancestor
+    reference: list[float] | None  # its origin at the worst pose [m]
+    engine: list[float] | None  # the engine's (None: it has no such link)
+
+
+class FigureJSON(TypedDict):
+    links: list[FigureLinkJSON]
 
 
 class SummaryJSON(TypedDict, total=False):
