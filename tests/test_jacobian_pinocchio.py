@@ -25,9 +25,11 @@ TOLERANCE = 1e-9
 _FRAMES = {"local": "LOCAL", "world": "WORLD", "world_aligned": "LOCAL_WORLD_ALIGNED"}
 _SIMPLE = {JointType.REVOLUTE, JointType.CONTINUOUS, JointType.PRISMATIC, JointType.FIXED}
 # Models without a degree of freedom crash Pinocchio's getFrameJacobian (the
-# NO_DOF_JACOBIAN finding, asserted below); the 241-link chain is slow per link here.
+# NO_DOF_JACOBIAN finding, asserted below); the 241-link chain is slow per link here;
+# Pinocchio's adapter reads URDF only.
 MODELS = [m for m in robots.select(valid_only=True)
-          if set(m.joint_types) <= {t.value for t in _SIMPLE} and m.dof and "edge/deep_chain" != m.name]
+          if set(m.joint_types) <= {t.value for t in _SIMPLE} and m.dof and "edge/deep_chain" != m.name
+          and m.format == "urdf"]
 
 
 def _pinocchio(robot, text):
