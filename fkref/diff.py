@@ -507,6 +507,30 @@ def render_markdown(result: DiffResult) -> str:
     return "\n".join(out) + "\n"
 
 
+def _tree(result: DiffResult) -> str:
+    """The NEW model's kinematic tree, coloured by what changed: red, a link that moves;
+    orange, a link whose joint changed but that does not move; grey, a link only in NEW."""
+    from .harness.figures import CHANGED_COLOUR, ENGINE_COLOUR, MISSING_COLOUR, tree_svg
+
+    r = result
+    parent = {j.child: j.parent for j in r.new.joints}
+    named = set(r.new.named_links)
+
+    def named_parent(link: str) -> str | None:
+        p = parent.get(link)
+        while p is not None and p not in named:
+            p = parent.get(p)
+        return p
+
+    child = {j.name: j.child for j in r.new.joints}
+    colours = {child[c.new_joint]: CHANGED_COLOUR for c in r.changes if c.new_joint in child}
+    colours.update({link: MISSING_COLOUR for link in r.only_new_links})
+    colours.update({e.link: ENGINE_COLOUR for e in r.effects if e.differs})
+    return tree_svg(f"{r.new_name}: the kinematic tree", [(link, named_parent(link)) for link in r.new.named_links],
+                    colours, "red: the link moves; orange: its joint changed, the link does not move; grey: only in "
+                    "NEW; blue: unchanged")
+
+
 def render_html(result: DiffResult) -> str:
     from .harness.html import esc
 
@@ -531,6 +555,7 @@ def render_html(result: DiffResult) -> str:
             f"<p class=\"banner {'ok' if ok else 'bad'}\">{esc(verdict_text(r))}</p>"
             f"<h2>Changes</h2><table><tr><th>joint</th><th>field</th><th>before</th><th>after</th>"
             f"<th>effect on FK</th><th>note</th></tr>{rows}</table>{only}"
+            f"<h2>The kinematic tree</h2>{_tree(r)}"
             f"<h2>Effect on the common links</h2><p>{r.n_poses} poses (5 edge cases + {r.n_random} random, "
             f"seed {r.seed})</p><table><tr><th>link</th><th>max position [m]</th><th>max rotation [rad]</th>"
             f"<th>worst pose</th></tr>{links}</table></body></html>\n")

@@ -5,6 +5,7 @@ from __future__ import annotations
 import argparse
 import json
 import math
+import re
 
 import pytest
 
@@ -320,3 +321,21 @@ def test_parser_registers_the_command():
     args = parser.parse_args(["diff", "a", "b", "--map", "x=y", "--tolerance", "1e-6,2e-6", "--poses", "3"])
     assert args.func is fdiff.run and args.map == [("x", "y")] and args.tolerance == (1e-6, 2e-6)
     assert args.poses == 3 and args.seed == 0 and not args.strict
+
+
+def test_html_draws_the_tree_coloured_by_what_changed(capsys, tmp_path):
+    from fkref.harness.figures import CHANGED_COLOUR, ENGINE_COLOUR, MISSING_COLOUR, REFERENCE_COLOUR
+
+    # tool_joint moved (tool and tip move); j1's limits changed (l1 does not move); a new link.
+    limit = '<limit lower="-1.0" upper="1.2" effort="99" velocity="2"/>'
+    old = _urdf(_arm())
+    new = _urdf(_arm(tool_joint={"xyz": "0.24 0 0"}, j1={"limit": limit})
+                + [_joint("extra_joint", "fixed", "base", "extra")], links=["base", "l1", "l2", "tool", "tip", "side",
+                                                                            "extra"])
+    page = tmp_path / "d.html"
+    assert run(capsys, tmp_path, old, new, "--html", str(page))[0] == EXIT_FOUND
+    (tree,) = re.findall(r"<svg[^>]*><title>[^<]*the kinematic tree</title>.*?</svg>", page.read_text(), re.S)
+    colour_of = {link: c for c, link in re.findall(r'<circle [^>]*fill="(#\w+)"><title>([^<]+)</title>', tree)}
+    assert colour_of == {"base": REFERENCE_COLOUR, "l1": CHANGED_COLOUR, "l2": REFERENCE_COLOUR,
+                         "tool": ENGINE_COLOUR, "tip": ENGINE_COLOUR, "side": REFERENCE_COLOUR,
+                         "extra": MISSING_COLOUR}

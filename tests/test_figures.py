@@ -80,3 +80,14 @@ def test_the_report_draws_figures_of_disagreements_only() -> None:
     assert page.count("<title>r, e1: the worst pose (link tip)</title>") == 1
     assert "e2: the worst pose" not in page  # e2 agrees
     assert "None: no link pose disagrees." in html.render(report([result()]))
+
+
+def test_the_report_draws_the_tree_coloured_by_disagreement() -> None:
+    from fkref.harness.figures import MISSING_COLOUR
+    from tests.test_reports import disagreeing, report
+
+    page = html.render(report([disagreeing(figure=_figure(), disagreeing_links=["arm", "tip"])]))
+    (tree,) = re.findall(r"<svg[^>]*><title>r, e1: the kinematic tree</title>.*?</svg>", page, re.S)
+    colour_of = {link: c for c, link in re.findall(r'<circle [^>]*fill="(#\w+)"><title>([^<]+)</title>', tree)}
+    assert colour_of == {"base": REFERENCE_COLOUR, "arm": ENGINE_COLOUR, "tip": MISSING_COLOUR}
+    assert len(re.findall(r"<line ", tree)) == 2  # base-arm, arm-tip

@@ -1,7 +1,8 @@
-"""The robot as a stick figure at an engine's worst pose (a result's ``figure``): each
-link's origin a node, each joint a segment from its parent's, the reference and the
-engine overlaid in three orthographic views, as inline SVG (no scripts), so a wrong axis
-or a misplaced link is seen at a glance."""
+"""Pictures, as inline SVG (no scripts): the robot as a stick figure at an engine's
+worst pose (a result's ``figure``: each link's origin a node, each joint a segment from
+its parent's, the reference and the engine overlaid in three orthographic views), so a
+wrong axis or a misplaced link is seen at a glance; and the kinematic tree, coloured by
+what disagrees (reports) or what changed (``fkref diff``)."""
 
 from __future__ import annotations
 
@@ -10,9 +11,10 @@ from collections.abc import Sequence
 
 from .schema import FigureJSON
 
-__all__ = ["stick_figure_svg", "REFERENCE_COLOUR", "ENGINE_COLOUR"]
+__all__ = ["stick_figure_svg", "tree_svg", "REFERENCE_COLOUR", "ENGINE_COLOUR", "MISSING_COLOUR", "CHANGED_COLOUR"]
 
 REFERENCE_COLOUR, ENGINE_COLOUR = "#4a7bb7", "#b74a4a"
+MISSING_COLOUR, CHANGED_COLOUR = "#999999", "#d08a1e"  # a link one side lacks; a joint that changed
 # (title, horizontal axis, vertical axis): looking down z, along -y, along x.
 _VIEWS = (("top (x, y)", 0, 1), ("front (x, z)", 0, 2), ("side (y, z)", 1, 2))
 _PANEL, _MARGIN = 210, 14
@@ -70,4 +72,62 @@ def stick_figure_svg(title: str, figure: FigureJSON, disagreeing: Sequence[str] 
         parts.append(f'<text x="4" y="{height - 5}" font-size="10">not drawn for the engine (it has no such link): '
                      f'{_esc(", ".join(missing[:8]))}{" ..." if len(missing) > 8 else ""}</text>')
     parts.append("</svg>")
+    return "".join(parts)
+
+
+def tree_svg(title: str, edges: Sequence[tuple[str, str | None]], colours: dict[str, str],
+             legend: str) -> str:
+    """The kinematic tree, root at the top: each link a node (``edges``: link and its
+    parent, None at a root), each joint a segment, coloured by ``colours`` (link ->
+    colour, default the reference's blue). Nodes are labelled when there are few;
+    every node names itself on hover."""
+    children: dict[str | None, list[str]] = {}
+    for link, parent in edges:
+        children.setdefault(parent, []).append(link)
+    known = {link for link, _ in edges}
+    roots = [link for link, parent in edges if parent is None or parent not in known]
+    x: dict[str, float] = {}
+    depth: dict[str, int] = {}
+    next_leaf = [0]
+
+    def place(link: str, d: int) -> None:  # depth first: leaves left to right, parents over their children
+        depth[link] = d
+        kids = children.get(link, [])
+        for kid in kids:
+            place(kid, d + 1)
+        if kids:
+            x[link] = sum(x[k] for k in kids) / len(kids)
+        else:
+            x[link] = next_leaf[0]
+            next_leaf[0] += 1
+
+    for root in roots:
+        place(root, 0)
+    if not x:
+        return ""
+    leaves, levels = max(next_leaf[0], 1), max(depth.values()) + 1
+    labelled = len(x) <= 40
+    step = max(6.0, min(60.0, 1200.0 / leaves))
+    width = max(460, int(leaves * step + 40 + (80 if labelled else 0)))  # room for the title and legend
+    row = 34 if labelled else 18
+    height = levels * row + 50
+    parts = [f'<svg width="{width}" height="{height}" role="img"><title>{_esc(title)}</title>',
+             f'<text x="4" y="14" font-size="12">{_esc(title)}</text>']
+
+    def at(link: str) -> tuple[float, float]:
+        return 20 + x[link] * step + step / 2, 30 + depth[link] * row
+
+    for link, parent in edges:
+        if parent in x and link in x:
+            (px, py), (cx, cy) = at(parent), at(link)
+            parts.append(f'<line x1="{px:.1f}" y1="{py:.1f}" x2="{cx:.1f}" y2="{cy:.1f}" '
+                         f'stroke="{colours.get(link, REFERENCE_COLOUR)}" stroke-width="1.2"/>')
+    for link in x:
+        cx, cy = at(link)
+        colour = colours.get(link, REFERENCE_COLOUR)
+        parts.append(f'<circle cx="{cx:.1f}" cy="{cy:.1f}" r="3" fill="{colour}"><title>{_esc(link)}</title></circle>')
+        if labelled:
+            parts.append(f'<text x="{cx + 4:.1f}" y="{cy + 3:.1f}" font-size="9" transform="rotate(20 {cx:.1f} '
+                         f'{cy:.1f})">{_esc(link)}</text>')
+    parts.append(f'<text x="4" y="{height - 6}" font-size="10">{_esc(legend)}</text></svg>')
     return "".join(parts)

@@ -12,7 +12,7 @@ import math
 from collections.abc import Mapping
 
 from ..config import N_EDGE_CASES
-from .figures import stick_figure_svg
+from .figures import ENGINE_COLOUR, MISSING_COLOUR, stick_figure_svg, tree_svg
 from .markdown import (
     QUANTITY_TITLES,
     STATUS_LABELS,
@@ -29,7 +29,7 @@ from .markdown import (
 )
 from .quantities import NOUNS, UNITS
 from .report import NONFINITE_SUFFIX, number
-from .schema import Report, ResultJSON
+from .schema import FigureJSON, Report, ResultJSON
 from .verdict import Status, failure_reason, is_failure
 
 __all__ = ["esc", "render"]
@@ -150,6 +150,16 @@ def _worst(fk_results: list[ResultJSON], error: str) -> list[tuple[str, float, b
                 items.append((f"{link} ({r['robot']}, {r['engine']})", value, link in disagreeing))
     items.sort(key=lambda item: (-(math.inf if math.isnan(item[1]) else item[1]), item[0]))
     return items[:20]
+
+
+def _tree_of(r: ResultJSON, figure: FigureJSON) -> str:
+    """The result's kinematic tree, its disagreeing links red, those the engine lacks grey."""
+    bad = set(r.get("disagreeing_links") or [])
+    colours = {item["link"]: MISSING_COLOUR if item["engine"] is None else ENGINE_COLOUR
+               for item in figure["links"] if item["link"] in bad}
+    return tree_svg(f"{r['robot']}, {r['engine']}: the kinematic tree",
+                    [(item["link"], item["parent"]) for item in figure["links"]], colours,
+                    "red: the link disagrees; grey: the engine has no such link; blue: it agrees")
 
 
 def _worst_link(r: ResultJSON) -> str:
@@ -273,7 +283,8 @@ def render(report: Report) -> str:
                                     [q for r in mine for _, _, q in _link_errors(r)], number(tol, "rotation"), empty))
     drawn = [(r, figure) for r in fk_results if r["status"] == Status.DISAGREE and (figure := r.get("figure"))]
     figures = [stick_figure_svg(f"{r['robot']}, {r['engine']}: the worst pose (link {_worst_link(r)})",
-                                figure, r.get("disagreeing_links") or []) for r, figure in drawn[:_MAX_FIGURES]]
+                                figure, r.get("disagreeing_links") or []) + _tree_of(r, figure)
+               for r, figure in drawn[:_MAX_FIGURES]]
     n_figures = len(drawn)
     figures_html = (f'<div class="plots">{"".join(figures)}</div>'
                     + (f"<p>The first {_MAX_FIGURES} of {n_figures}; report.json holds every one.</p>"
