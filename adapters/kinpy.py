@@ -65,6 +65,7 @@ from typing import Any
 import numpy as np
 
 import fkref
+from fkref.mjcf import mjcf_features
 from fkref.model import JointType
 from fkref.source import ModelSource
 
@@ -87,7 +88,7 @@ from .base import (
     require_joint_types,
 )
 from .findings import Finding, with_floating_base
-from .urdf_parser_py_sdf import disagreements, each, sdf_load_failures
+from .urdf_parser_py_sdf import disagreements, each, sdf_load_failures, sdf_notes
 
 __all__ = ["KinpyEngine"]
 
@@ -540,42 +541,7 @@ def _mjcf_links(robot: fkref.Robot, chain: Any,
     return links, joints
 
 
-def _mjcf_facts(robot: fkref.Robot) -> dict[str, list[str]]:
-    """What an MJCF model holds that it reads differently, read off fkref's model of it
-    (`fkref.mjcf`: a joint at pos or with ref leads into an auxiliary link, then the
-    fixed joint ``<body>#weld`` undoes the pos; a body's later joints hang from it)."""
-    auxiliary = {link.name for link in robot.links if link.auxiliary}
-    after = {j.parent: j for j in robot.joints}
-    moving = [j for j in robot.joints if j.type is not JointType.FIXED]
-    return {
-        "ref": [j.name for j in moving if j.default is not None and j.type is not JointType.FLOATING],
-        "pos": [j.name for j in moving if j.type in (JointType.REVOLUTE, JointType.CONTINUOUS)
-                and j.child in auxiliary and j.child in after and after[j.child].type is JointType.FIXED
-                and any(abs(v) > 0 for v in after[j.child].origin.xyz)],
-        "several": [j.name for j in moving if j.parent in auxiliary],  # a body's second joint and later
-        "unnamed_bodies": [link for link in robot.named_links if re.fullmatch(r"body#[0-9]+", link)],
-        "unnamed_joints": [name for name in robot.joint_names if re.fullmatch(r"joint#[0-9]+", name)],
-        "trees": [j.child for j in robot.joints if j.parent == "world"],
-    }
 
-
-def _sdf_notes(robot: fkref.Robot) -> list[str]:
-    """What its SDFormat reader does with ``robot``, read off fkref's model of it (`fkref.sdf`:
-    a joint with a <pose> leads into the auxiliary link ``<joint>#frame``)."""
-    posed = [j.name for j in robot.joints if robot.link(j.child).auxiliary]
-    notes = []
-    if posed:
-        notes.append(f"ignores the <pose> of the joints {names(posed)}: their frames are their children's")
-    continuous = [j.name for j in robot.joints if j.type is JointType.CONTINUOUS]
-    if continuous:
-        notes.append(f"fails on continuous joints ({names(continuous)})")
-    nested = [link for link in robot.named_links if "::" in link]
-    if nested:
-        notes.append(f"reads no nested models (their links {names(nested)})")
-    if robot.root_link == "world":
-        notes.append("fails on a joint to the world")
-    notes.append("ignores @relative_to, @expressed_in, <use_parent_model_frame> and 1.4's model-frame axes")
-    return notes
 
 
 class KinpyEngine(Engine):
@@ -624,7 +590,7 @@ class KinpyEngine(Engine):
             if not robot.joints:
                 notes.append("crashes on a URDF with no joint at all")
         elif robot.format == "mjcf":
-            facts = _mjcf_facts(robot)
+            facts = mjcf_features(robot)
             if facts["ref"]:
                 notes.append(f"ignores the ref of {names(facts['ref'])}: moves by qpos, not qpos - ref")
             if facts["pos"]:
@@ -639,7 +605,7 @@ class KinpyEngine(Engine):
                 notes.append(f"reads only the first body of <worldbody>, not {names(facts['trees'][1:])}")
             notes.append("reads no <default> classes, no orientation but quat, no <frame>, no joint without type=")
         elif robot.format == "sdf":
-            notes += _sdf_notes(robot)
+            notes += sdf_notes(robot)
         if lacking:
             notes.append(f"does not support planar, floating or ball joints ({names(lacking)})")
         return notes

@@ -1,12 +1,17 @@
 """The SDFormat parser kinpy and pytorch-kinematics both carry (a copy of
 urdf_parser_py's ``sdf.py``, with each its own ``sdf.py`` chain builder): what it fails to
-load, found once for both, and the two finding builders their adapters share."""
+load, found once for both, the two finding builders their adapters share, and what its
+reader does with a model, in plain words (`sdf_notes`)."""
 
 from __future__ import annotations
 
+from fkref.model import JointType
+from fkref.robot import Robot
+
+from .base import names
 from .findings import Finding
 
-__all__ = ["each", "disagreements", "sdf_load_failures"]
+__all__ = ["each", "disagreements", "sdf_load_failures", "sdf_notes"]
 
 # (robot, links whose pose disagrees, links whose world_aligned Jacobian does)
 DisagreementCase = tuple[str, tuple[str, ...], tuple[str, ...]]
@@ -78,3 +83,22 @@ def sdf_load_failures(engine: str, seen_with: str) -> tuple[Finding, ...]:
             "'NoneType' object has no attribute 'link_map'", ("edge/sdf_world_joint",),
         ),
     )
+
+
+def sdf_notes(robot: Robot) -> list[str]:
+    """What its SDFormat reader does with ``robot``, read off fkref's model of it (`fkref.sdf`:
+    a joint with a <pose> leads into the auxiliary link ``<joint>#frame``)."""
+    posed = [j.name for j in robot.joints if robot.link(j.child).auxiliary]
+    notes = []
+    if posed:
+        notes.append(f"ignores the <pose> of the joints {names(posed)}: their frames are their children's")
+    continuous = [j.name for j in robot.joints if j.type is JointType.CONTINUOUS]
+    if continuous:
+        notes.append(f"fails on continuous joints ({names(continuous)})")
+    nested = [link for link in robot.named_links if "::" in link]
+    if nested:
+        notes.append(f"reads no nested models (their links {names(nested)})")
+    if robot.root_link == "world":
+        notes.append("fails on a joint to the world")
+    notes.append("ignores @relative_to, @expressed_in, <use_parent_model_frame> and 1.4's model-frame axes")
+    return notes

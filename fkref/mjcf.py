@@ -73,6 +73,7 @@ Semantics (MuJoCo's src/user/user_objects.cc, user_model.cc, src/xml/, and
 from __future__ import annotations
 
 import os
+import re
 import xml.etree.ElementTree as ET
 from typing import TYPE_CHECKING
 
@@ -88,7 +89,7 @@ from .source import read_source
 if TYPE_CHECKING:
     from .robot import Robot
 
-__all__ = ["parse_mjcf", "load_mjcf", "WORLD"]
+__all__ = ["parse_mjcf", "load_mjcf", "mjcf_features", "WORLD"]
 
 _MODEL_NAME = "MuJoCo Model"  # MuJoCo's name for a <mujoco> without model
 _TOP_LEVEL = frozenset({
@@ -274,3 +275,25 @@ def load_mjcf(path: str | os.PathLike[str]) -> Robot:
         raise MJCFError(str(exc)) from None
     base_dir = None if isinstance(path, str) and path == "-" else os.path.dirname(os.path.abspath(os.fspath(path)))
     return parse_mjcf(source.data, source.name, base_dir)
+
+
+def mjcf_features(robot: Robot) -> dict[str, list[str]]:
+    """What an MJCF model read by `parse_mjcf` holds that engines read differently, by
+    kind: joints with a ``ref`` ("ref"), hinges at a ``pos`` off the body origin ("pos"),
+    a body's second and later joints ("several"), unnamed bodies and joints, and the
+    bodies joined to the world ("trees"). Read off the model's conventions: a joint at
+    pos or with ref leads into an auxiliary link, then the fixed joint ``<body>#weld``
+    undoes the pos; a body's later joints hang from an auxiliary link."""
+    auxiliary = {link.name for link in robot.links if link.auxiliary}
+    after = {j.parent: j for j in robot.joints}
+    moving = [j for j in robot.joints if j.type is not JointType.FIXED]
+    return {
+        "ref": [j.name for j in moving if j.default is not None and j.type is not JointType.FLOATING],
+        "pos": [j.name for j in moving if j.type in (JointType.REVOLUTE, JointType.CONTINUOUS)
+                and j.child in auxiliary and j.child in after and after[j.child].type is JointType.FIXED
+                and any(abs(v) > 0 for v in after[j.child].origin.xyz)],
+        "several": [j.name for j in moving if j.parent in auxiliary],  # a body's second joint and later
+        "unnamed_bodies": [link for link in robot.named_links if re.fullmatch(r"body#[0-9]+", link)],
+        "unnamed_joints": [name for name in robot.joint_names if re.fullmatch(r"joint#[0-9]+", name)],
+        "trees": [j.child for j in robot.joints if j.parent == "world"],
+    }
