@@ -5,7 +5,9 @@ A robot-description repository keeps more than models: ``package.xml``, launch f
 meshes, and parts other files include (xacro macros, MJCF ``<include>`` fragments).
 Those are left out: an ``.xml`` file counts only with a ``<mujoco>`` root; a file that
 another of the folder's models includes by name (``<include file=...>``,
-``<xacro:include filename=...>``) is part of that model, not one of its own.
+``<xacro:include filename=...>``) is part of that model, not one of its own. Hidden
+folders (``.git``, ``.venv``, ``.tox``: a virtual environment holds other packages'
+models) are not searched.
 """
 
 from __future__ import annotations
@@ -46,7 +48,8 @@ def model_files(folder: Path) -> list[Path]:
     """Every model file under ``folder`` (recursively, sorted), without the parts other
     files include."""
     candidates = []
-    for path in sorted(p for p in folder.rglob("*") if p.is_file()):
+    for path in sorted(p for p in folder.rglob("*") if p.is_file()
+                       and not any(part.startswith(".") for part in p.relative_to(folder).parts[:-1])):
         suffix = path.suffix.lower()
         if suffix in MODEL_SUFFIXES and (suffix != ".xml" or _root(path) == "mujoco"):
             candidates.append(path)

@@ -54,6 +54,9 @@ def repo(tmp_path: Path) -> Path:
     shutil.copy(MODELS / "mjcf_include.xml", mjcf / "robot.xml")
     shutil.copy(MODELS / "mjcf_include_arm.xml", mjcf / "mjcf_include_arm.xml")
     (tmp_path / "package.xml").write_text("<package><name>my_robot</name></package>")
+    hidden = tmp_path / ".venv" / "lib"  # another package's models, in a virtual environment
+    hidden.mkdir(parents=True)
+    shutil.copy(MODELS / BAD, hidden / BAD)
     (tmp_path / "launch.xml").write_text("<launch/>")
     return tmp_path
 
