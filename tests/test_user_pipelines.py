@@ -192,3 +192,31 @@ def test_published_hook_runs_fkref_check_on_model_files() -> None:
     assert hook["id"] == "fkref-check" and hook["entry"] == "fkref check" and hook["pass_filenames"]
     assert all(re.search(hook["files"], n) for n in ("a.urdf", "b.urdf.xacro", "c.sdf", "d.mjcf"))
     assert not any(re.search(hook["files"], n) for n in ("package.xml", "mesh.stl", "README.md"))
+
+
+def _console_block(start: str) -> list[str]:
+    """The README's ``console`` block whose first command starts with ``start``."""
+    for block in re.findall(r"```console\n(.*?)```", README, re.S):
+        if block.startswith(f"$ {start}"):
+            return block.splitlines()
+    raise AssertionError(f"README has no console block starting with $ {start}")
+
+
+def test_readme_check_example_is_the_commands_output(capsys, monkeypatch) -> None:
+    command, *shown = _console_block("fkref check robots/models/axes.urdf")
+    monkeypatch.chdir(ROOT)  # the example's paths are the repository's
+    code, out, _ = run_cli(capsys, *shlex.split(command[2:])[1:])
+    assert code == 1
+    assert out.splitlines() == shown
+
+
+def test_readme_trajectory_example_is_the_commands_output(tmp_path: Path, capsys) -> None:
+    lines = _console_block("cat clip.csv")
+    at = lines.index("$ fkref fk robots/models/planar_tilted.urdf --trajectory clip.csv")
+    clip = tmp_path / "clip.csv"
+    clip.write_text("\n".join(lines[1:at]) + "\n")
+    code, out, err = run_cli(capsys, "fk", str(MODELS / "planar_tilted.urdf"), "--trajectory", str(clip))
+    assert code == 0
+    shown = lines[at + 1:]
+    assert out.splitlines() == [line for line in shown if not line.startswith("fkref: ")]
+    assert err.strip() in shown
