@@ -22,6 +22,7 @@ from __future__ import annotations
 import csv
 import io
 import math
+import os
 from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
@@ -167,7 +168,10 @@ def write_link_poses(robot: Robot, trajectory: Trajectory, links: Sequence[str],
     frame = robot.fk({k: v[:1] for k, v in trajectory.q.items()}, batch_size=1).frame
     to_npz = out is not None and Path(out).suffix.lower() == ".npz"
     T_all = np.empty((n, L, 4, 4)) if to_npz else None
-    handle: IO[str] = stdout if out is None else (io.StringIO() if to_npz else open(out, "w", newline=""))  # noqa: SIM115
+    # A file is written beside its name, then renamed: an error half way leaves no half file.
+    partial = None if out is None else Path(out).with_name(Path(out).name + ".partial")
+    handle: IO[str] = (stdout if partial is None else io.StringIO() if to_npz
+                       else open(partial, "w", newline=""))  # noqa: SIM115
     try:
         writer = csv.writer(handle, lineterminator="\n")
         if not to_npz:
@@ -187,13 +191,20 @@ def write_link_poses(robot: Robot, trajectory: Trajectory, links: Sequence[str],
                 for k, link in enumerate(links):
                     x, y, z = T[b, k, :3, 3]
                     writer.writerow([start + b, *when, link, *(f"{v:.12g}" for v in (x, y, z, *quats[b, k]))])
-    finally:
-        if out is not None and not to_npz:
+    except BaseException:
+        if partial is not None and not to_npz:
             handle.close()
-    if T_all is not None:
+            partial.unlink(missing_ok=True)
+        raise
+    if partial is not None and not to_npz:
+        handle.close()
+        os.replace(partial, out)  # type: ignore[arg-type]
+    if T_all is not None and partial is not None:
         arrays: dict[str, np.ndarray] = {"links": np.array(list(links)), "frame": np.array(frame),
                                          "T_frame_link": T_all}
         if trajectory.time is not None:
             arrays[TIME_COLUMN] = trajectory.time
-        np.savez(out, **arrays)  # type: ignore[arg-type]
+        with open(partial, "wb") as f:
+            np.savez(f, **arrays)  # type: ignore[arg-type]
+        os.replace(partial, out)  # type: ignore[arg-type]
     return frame

@@ -145,3 +145,12 @@ def test_check_compares_the_engines_on_the_clip_as_well(tmp_path: Path, capsys) 
     assert result["poses"] == 4 + 5 + 3
     code, _, err = run_cli(capsys, "check", str(PLANAR), str(PLANAR), "--trajectory", str(clip))
     assert code == 2 and "give one model with it" in err
+
+
+def test_a_clip_whose_fk_overflows_is_bad_input_and_leaves_no_file(tmp_path: Path, capsys) -> None:
+    clip = _clip([[0.0, 0.0, 0.0], [1.7e308, 1.7e308, 0.7]], ["plane_joint:x", "plane_joint:y", "plane_joint:theta"],
+                 tmp_path / "huge.csv")
+    for name in ("poses.csv", "poses.npz"):
+        code, out, err = run_cli(capsys, "fk", str(PLANAR), "--trajectory", str(clip), "--out", str(tmp_path / name))
+        assert code == 2 and "FK overflows float64" in err and out == ""
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["huge.csv"]  # no half-written file, no .partial
