@@ -513,20 +513,11 @@ def _tree(result: DiffResult) -> str:
     from .harness.figures import CHANGED_COLOUR, ENGINE_COLOUR, MISSING_COLOUR, tree_svg
 
     r = result
-    parent = {j.child: j.parent for j in r.new.joints}
-    named = set(r.new.named_links)
-
-    def named_parent(link: str) -> str | None:
-        p = parent.get(link)
-        while p is not None and p not in named:
-            p = parent.get(p)
-        return p
-
     child = {j.name: j.child for j in r.new.joints}
     colours = {child[c.new_joint]: CHANGED_COLOUR for c in r.changes if c.new_joint in child}
     colours.update({link: MISSING_COLOUR for link in r.only_new_links})
     colours.update({e.link: ENGINE_COLOUR for e in r.effects if e.differs})
-    return tree_svg(f"{r.new_name}: the kinematic tree", [(link, named_parent(link)) for link in r.new.named_links],
+    return tree_svg(f"{r.new_name}: the kinematic tree", list(r.new.named_parents.items()),
                     colours, "red: the link moves; orange: its joint changed, the link does not move; grey: only in "
                     "NEW; blue: unchanged")
 

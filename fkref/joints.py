@@ -511,7 +511,8 @@ JOINT_KINDS: dict[JointType, JointKind] = {
         ),
         JointKind(
             type=JointType.BALL, nq=4, nv=3, neutral=_BALL_NEUTRAL, velocity_suffixes=(":wx", ":wy", ":wz"),
-            position_suffixes=(":qw", ":qx", ":qy", ":qz"), has_axis=False, reads_limit=False, bounded=False, mimic=False, periodic=False, window=None,
+            position_suffixes=(":qw", ":qx", ":qy", ":qz"), has_axis=False, reads_limit=False, bounded=False,
+            mimic=False, periodic=False, window=None,
             motion=_ball_motion, project=_ball_project, sample=_ball_sample,
             edge_values=_constant_edges(_BALL_NEUTRAL), strategy=_ball_strategy, kernel=KernelCode.BALL,
             problem=_zero_ball_quaternion,

@@ -102,6 +102,21 @@ class Robot:
         auxiliary = {link.name for link in self.links if link.auxiliary}
         return tuple(name for name in self.link_names if name not in auxiliary)
 
+    @cached_property
+    def named_parents(self) -> dict[str, str | None]:
+        """Each named link's nearest named ancestor (None at the root): the tree of
+        ``named_links``, the auxiliary frames between skipped."""
+        parent_of = {j.child: j.parent for j in self.joints}
+        named = set(self.named_links)
+
+        def nearest(link: str) -> str | None:
+            parent = parent_of.get(link)
+            while parent is not None and parent not in named:
+                parent = parent_of.get(parent)
+            return parent
+
+        return {link: nearest(link) for link in self.named_links}
+
     @property
     def nq(self) -> int:
         """Length of the flat configuration vector."""

@@ -91,3 +91,13 @@ def test_the_report_draws_the_tree_coloured_by_disagreement() -> None:
     colour_of = {link: c for c, link in re.findall(r'<circle [^>]*fill="(#\w+)"><title>([^<]+)</title>', tree)}
     assert colour_of == {"base": REFERENCE_COLOUR, "arm": ENGINE_COLOUR, "tip": MISSING_COLOUR}
     assert len(re.findall(r"<line ", tree)) == 2  # base-arm, arm-tip
+
+
+def test_named_parents_skip_the_auxiliary_frames_between() -> None:
+    # mjcf_ref.xml: joints at a pos or with a ref lead through auxiliary links (J#frame, B#weld).
+    robot = fkref.load_mjcf(PLANAR.with_name("mjcf_ref.xml"))
+    assert any(link.auxiliary for link in robot.links)
+    parents = robot.named_parents
+    assert list(parents) == list(robot.named_links)
+    assert all(p is None or p in parents for p in parents.values())
+    assert [link for link, p in parents.items() if p is None] == ["world"]

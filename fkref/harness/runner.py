@@ -288,22 +288,15 @@ def _figure(quantity: Quantity, robot: Robot, model: EngineModel, result: CaseRe
         got = quantity.engine(robot, model, q, 1, entries)
     except Exception:  # noqa: BLE001 - no picture then; the numbers stand
         return
-    parent_of = {j.child: j.parent for j in robot.joints}
-
-    def named_parent(link: str) -> str | None:
-        parent = parent_of.get(link)
-        while parent is not None and parent not in entries:  # auxiliary frames skipped
-            parent = parent_of.get(parent)
-        return parent
 
     def origin(T: np.ndarray) -> list[float] | None:
         p = T[0, :3, 3]
         return [float(v) for v in p] if np.all(np.isfinite(p)) else None
 
     result.figure = {"links": [
-        {"link": link, "parent": named_parent(link), "reference": origin(reference[link]),
+        {"link": link, "parent": parent, "reference": origin(reference[link]),
          "engine": origin(got[link]) if link in got else None}
-        for link in robot.named_links if link in entries
+        for link, parent in robot.named_parents.items()  # FK's entries: the named links
     ]}
 
 
