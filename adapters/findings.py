@@ -19,7 +19,7 @@ from fkref.harness.verdict import Match, Status
 from fkref.robots.registry import FLOATING_BASE_SUFFIX
 
 __all__ = ["Finding", "CORPUS_FINDINGS", "all_findings", "finding_for", "match_finding", "with_floating_base",
-           "FLOATING_BASE"]
+           "each", "disagreements", "FLOATING_BASE"]
 
 FLOATING_BASE = FLOATING_BASE_SUFFIX  # suffix of a case whose robot has a floating base
 
@@ -75,6 +75,28 @@ def match_finding(
 def with_floating_base(finding: Finding) -> list[Finding]:
     """The finding on the robot and on its floating-base variant."""
     return [finding, Finding(**{**finding.__dict__, "robot": finding.robot + FLOATING_BASE})]
+
+
+# (robot, links whose pose disagrees, links whose world_aligned Jacobian does)
+DisagreementCase = tuple[str, tuple[str, ...], tuple[str, ...]]
+
+
+def each(engine: str, seen_with: str, status: str, summary: str, message: str,
+         robots: tuple[str, ...]) -> tuple[Finding, ...]:
+    """One finding per robot: a load failure or an unsupported feature, by its message."""
+    return tuple(Finding(engine, robot, status, summary, seen_with, message=message) for robot in robots)
+
+
+def disagreements(engine: str, seen_with: str, summary: str, jacobian: str,
+                  cases: tuple[DisagreementCase, ...]) -> tuple[Finding, ...]:
+    """Per case: the FK finding, and the Jacobian's that follows from it (if any link's)."""
+    found: list[Finding] = []
+    for robot, fk_links, jacobian_links in cases:
+        found.append(Finding(engine, robot, "disagree", summary, seen_with, links=fk_links))
+        if jacobian_links:
+            found.append(Finding(engine, robot, "disagree", jacobian, seen_with, quantity="jacobian",
+                                 links=tuple(f"{link} [world_aligned]" for link in jacobian_links)))
+    return tuple(found)
 
 
 # fkref itself rejects these files of the corpus (engine "fkref"): broken upstream.

@@ -87,8 +87,8 @@ from .base import (
     one_line,
     require_joint_types,
 )
-from .findings import Finding, with_floating_base
-from .urdf_parser_py_sdf import disagreements, each, sdf_load_failures, sdf_notes
+from .findings import Finding, disagreements, each, with_floating_base
+from .urdf_parser_py_sdf import sdf_load_failures, sdf_notes
 
 __all__ = ["KinpyEngine"]
 

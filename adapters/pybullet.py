@@ -149,7 +149,7 @@ from .base import (
     one_line,
     strip_geometry,
 )
-from .findings import Finding, with_floating_base
+from .findings import Finding, disagreements, with_floating_base
 
 __all__ = ["PybulletEngine"]
 
@@ -209,12 +209,8 @@ def _disagree(robot: str, summary: str, links: tuple[str, ...], jacobian: tuple[
               jacobian_summary: str = "") -> list[Finding]:
     """An FK finding and, where its links' Jacobians disagree too (``jacobian``), the
     Jacobian finding that follows from it."""
-    found = [Finding("pybullet", robot, "disagree", summary, _PYBULLET, links=links)]
-    if jacobian:
-        found.append(Finding(
-            "pybullet", robot, "disagree", jacobian_summary or f"follows from the FK finding: {summary}", _PYBULLET,
-            quantity="jacobian", links=tuple(f"{link} [world_aligned]" for link in jacobian)))
-    return found
+    jacobian_summary = jacobian_summary or f"follows from the FK finding: {summary}"
+    return list(disagreements("pybullet", _PYBULLET, summary, jacobian_summary, ((robot, links, jacobian or ()),)))
 
 
 _MJCF_TYPELESS = (

@@ -87,9 +87,9 @@ from .base import (
     one_line,
     require_joint_types,
 )
-from .findings import Finding, with_floating_base
+from .findings import Finding, disagreements, each, with_floating_base
 from .tolerances import Tolerance
-from .urdf_parser_py_sdf import disagreements, each, sdf_load_failures, sdf_notes
+from .urdf_parser_py_sdf import sdf_load_failures, sdf_notes
 
 __all__ = ["PytorchKinematicsEngine"]
 

@@ -1,7 +1,7 @@
 """The SDFormat parser kinpy and pytorch-kinematics both carry (a copy of
 urdf_parser_py's ``sdf.py``, with each its own ``sdf.py`` chain builder): what it fails to
-load, found once for both, the two finding builders their adapters share, and what its
-reader does with a model, in plain words (`sdf_notes`)."""
+load, found once for both, and what its reader does with a model, in plain words
+(`sdf_notes`)."""
 
 from __future__ import annotations
 
@@ -9,30 +9,9 @@ from fkref.model import JointType
 from fkref.robot import Robot
 
 from .base import names
-from .findings import Finding
+from .findings import Finding, each
 
-__all__ = ["each", "disagreements", "sdf_load_failures", "sdf_notes"]
-
-# (robot, links whose pose disagrees, links whose world_aligned Jacobian does)
-DisagreementCase = tuple[str, tuple[str, ...], tuple[str, ...]]
-
-
-def each(engine: str, seen_with: str, status: str, summary: str, message: str,
-         robots: tuple[str, ...]) -> tuple[Finding, ...]:
-    """One finding per robot: a load failure or an unsupported feature, by its message."""
-    return tuple(Finding(engine, robot, status, summary, seen_with, message=message) for robot in robots)
-
-
-def disagreements(engine: str, seen_with: str, summary: str, jacobian: str,
-                  cases: tuple[DisagreementCase, ...]) -> tuple[Finding, ...]:
-    """Per case: the FK finding, and the Jacobian's that follows from it (if any link's)."""
-    found: list[Finding] = []
-    for robot, fk_links, jacobian_links in cases:
-        found.append(Finding(engine, robot, "disagree", summary, seen_with, links=fk_links))
-        if jacobian_links:
-            found.append(Finding(engine, robot, "disagree", jacobian, seen_with, quantity="jacobian",
-                                 links=tuple(f"{link} [world_aligned]" for link in jacobian_links)))
-    return tuple(found)
+__all__ = ["sdf_load_failures", "sdf_notes"]
 
 
 def sdf_load_failures(engine: str, seen_with: str) -> tuple[Finding, ...]:
