@@ -14,11 +14,14 @@ tests hold all three equal.
 
 from __future__ import annotations
 
+from typing import Any
+
 import numpy as np
 
 from .fk_numpy import rodrigues_terms
 from .joints import KernelCode
 from .spatial import plane_basis
+from .threads import parallel_worth_it
 from .tree import Tree
 
 try:
@@ -28,7 +31,7 @@ except ImportError:  # pragma: no cover - numba is a dependency; this keeps fkre
 
 AVAILABLE = numba is not None
 
-__all__ = ["AVAILABLE", "CompiledFK", "kernel", "com_kernel"]
+__all__ = ["AVAILABLE", "CompiledFK", "kernel", "com_kernel", "center_of_mass_kernel"]
 
 # Plain ints for the kernel's branches: numba freezes module-level ints as constants.
 FIXED = int(KernelCode.FIXED)
@@ -77,44 +80,82 @@ class CompiledFK:
                 self._columns.append((joint.name, kind.nq))
                 width += kind.nq
         self._width = width
+        self._plans: dict[tuple[int, ...] | None, tuple[np.ndarray, np.ndarray]] = {}
 
-    def forward_kinematics(self, values: dict[str, np.ndarray], T_world_root: np.ndarray | None, batch: int) -> np.ndarray:
-        """Same contract as `fkref.fk.forward_kinematics`: ``(B, n_links, 4, 4)``."""
+    def forward_kinematics(self, values: dict[str, np.ndarray], T_world_root: np.ndarray | None, batch: int,
+                           out: np.ndarray | None = None, links: tuple[int, ...] | None = None) -> np.ndarray:
+        """Same contract as `fkref.fk.forward_kinematics`: ``(B, n_links, 4, 4)``, or
+        ``(B, len(links), 4, 4)`` of the links at those indices; into ``out`` if given
+        (the caller checked its shape, dtype and layout)."""
         q = np.empty((batch, max(self._width, 1)))
         start = 0
         for name, nq in self._columns:
             q[:, start : start + nq] = values[name]
             start += nq
-        base = np.eye(4)[None] if T_world_root is None else np.ascontiguousarray(T_world_root, dtype=np.float64)
-        out = np.empty((batch, self.n_links, 4, 4))
-        kernel(self._kind, self._parent, self._child, self._reverse, self._col, self._origin,
-               self._rod, self._axis, self._e1, self._e2, q, base, out)
+        base = _IDENTITY if T_world_root is None else np.ascontiguousarray(T_world_root, dtype=np.float64)
+        steps, sel = self._plan(links)
+        if out is None:
+            out = np.empty((batch, self.n_links if links is None else len(links), 4, 4))
+        args = (self._kind, self._parent, self._child, self._reverse, self._col, self._origin,
+                self._rod, self._axis, self._e1, self._e2, q, base, out, steps, sel, self.n_links)
+        if parallel_worth_it(batch * len(steps)):
+            kernel(*args)
+        else:
+            _poses(*args, 0, batch)
         return out
 
+    def _plan(self, links: tuple[int, ...] | None) -> tuple[np.ndarray, np.ndarray]:
+        """The steps to run and the links to copy out: every step, in place (no
+        selection), or only the steps on the paths from the root to ``links``."""
+        plan = self._plans.get(links)
+        if plan is None:
+            if links is None:
+                plan = (np.arange(len(self._kind)), np.empty(0, np.int64))
+            else:
+                parent_of = dict(zip(self._child.tolist(), self._parent.tolist()))
+                needed: set[int] = set()
+                for link in links:
+                    while link not in needed and link != 0:
+                        needed.add(link)
+                        link = parent_of[link]
+                steps = [s for s, c in enumerate(self._child.tolist()) if c in needed]
+                plan = (np.array(steps, np.int64), np.array(links, np.int64))
+            self._plans[links] = plan
+        return plan
 
-def _kernel(kind, parent, child, reverse, col, origin, rod, axis, e1, e2, q, T_base, out):  # pragma: no cover - compiled
-    """Fill ``out`` (B, n_links, 4, 4); the poses are split into blocks run in parallel.
+
+_IDENTITY = np.eye(4)[None]
+
+
+def _kernel(kind, parent, child, reverse, col, origin, rod, axis, e1, e2, q, T_base, out, steps, sel, n_links):  # pragma: no cover
+    """Fill ``out`` (B, n_out, 4, 4); the poses are split into blocks run in parallel.
 
     ``rod[s]`` holds ``A, B, C`` with ``R_o Rot(n, t) = A + cos(t) B + sin(t) C``.
     """
     B = q.shape[0]
     n_blocks = min(B, 64)
     for block in numba.prange(n_blocks):
-        _poses(kind, parent, child, reverse, col, origin, rod, axis, e1, e2, q, T_base, out,
+        _poses(kind, parent, child, reverse, col, origin, rod, axis, e1, e2, q, T_base, out, steps, sel, n_links,
                block * B // n_blocks, (block + 1) * B // n_blocks)
 
 
-def _poses(kind, parent, child, reverse, col, origin, rod, axis, e1, e2, q, T_base, out, start, stop):  # pragma: no cover
-    n_steps = kind.shape[0]
+def _poses(kind, parent, child, reverse, col, origin, rod, axis, e1, e2, q, T_base, out, steps, sel,  # pragma: no cover
+           n_links, start, stop):
+    """Poses ``start:stop``: every link written in place (``sel`` empty), or computed in
+    a scratch pose that stays in cache and only the ``sel`` links copied out; ``steps``
+    are the joints to walk (all, or those on the paths to the selected links)."""
     M = np.empty((4, 4))
     J = np.empty((4, 4))
+    n_out = sel.shape[0]
+    scratch = np.empty((n_links if n_out else 1, 4, 4))
     for b in range(start, stop):
-        T = out[b]
+        T = out[b] if n_out == 0 else scratch
         base = b if T_base.shape[0] > 1 else 0  # one identity base serves every pose
         for i in range(4):
             for j in range(4):
                 T[0, i, j] = T_base[base, i, j]  # the root: the base pose, or the identity
-        for s in range(n_steps):
+        for n in range(steps.shape[0]):
+            s = steps[n]
             k = kind[s]
             c0 = col[s]
             if k == FIXED:  # T_parent_child = T_parent_joint
@@ -200,25 +241,46 @@ def _poses(kind, parent, child, reverse, col, origin, rod, axis, e1, e2, q, T_ba
             T[ch, 3, 1] = 0.0
             T[ch, 3, 2] = 0.0
             T[ch, 3, 3] = 1.0
+        for kk in range(n_out):
+            src = sel[kk]
+            for i in range(4):
+                for j in range(4):
+                    out[b, kk, i, j] = T[src, i, j]
 
 
 # The centre of mass's kernel (`fkref.mass`) lives here, by the FK it calls: numba's cache
 # is keyed on the file of the cached function, so a change to `_poses` must reach it too.
+COM_CHUNK = 64  # poses per chunk of the centre of mass's kernel: their FK stays in cache
+
+
 def _com_kernel(kind, parent, child, reverse, col, origin, rod, axis, e1, e2, q, T_base,  # pragma: no cover - compiled
                 m, moment, subtree_mass, c_parent, c_direction, c_point, c_child, c_rotational, c_at_child,
                 c_moved, c_column, c_weight, total, com, J):
-    """Fill ``com`` (B, 3) and ``J`` (B, 3, nv, zeroed) pose by pose: the kept links'
-    FK (`fkref.compiled._poses`), subtree moments, then each column's contribution."""
-    B, k, n_cols = q.shape[0], m.shape[0], c_parent.shape[0]
-    chunk = 64
-    n_chunks = (B + chunk - 1) // chunk
+    """`_com_chunks` on numba's threads, a chunk of `COM_CHUNK` poses at a time."""
+    n_chunks = (q.shape[0] + COM_CHUNK - 1) // COM_CHUNK
     for block in numba.prange(n_chunks):
+        _com_chunks(kind, parent, child, reverse, col, origin, rod, axis, e1, e2, q, T_base, m, moment, subtree_mass,
+                    c_parent, c_direction, c_point, c_child, c_rotational, c_at_child, c_moved, c_column, c_weight,
+                    total, com, J, block, block + 1)
+
+
+def _com_chunks(kind, parent, child, reverse, col, origin, rod, axis, e1, e2, q, T_base,  # pragma: no cover - compiled
+                m, moment, subtree_mass, c_parent, c_direction, c_point, c_child, c_rotational, c_at_child,
+                c_moved, c_column, c_weight, total, com, J, first, last):
+    """Fill ``com`` (B, 3) and ``J`` (B, 3, nv, zeroed) for chunks ``first:last``, pose
+    by pose: the kept links' FK (`_poses`), subtree moments, then each column's
+    contribution."""
+    B, k, n_cols = q.shape[0], m.shape[0], c_parent.shape[0]
+    chunk = COM_CHUNK
+    steps = np.arange(kind.shape[0])  # every step, every link written in place
+    no_sel = np.empty(0, np.int64)
+    for block in range(first, last):
         start = block * chunk
         stop = min(B, start + chunk)
         T = np.empty((stop - start, k, 4, 4))
         base = T_base[start:stop] if T_base.shape[0] > 1 else T_base
-        _poses(kind, parent, child, reverse, col, origin, rod, axis, e1, e2, q[start:stop], base, T,
-                        0, stop - start)
+        _poses(kind, parent, child, reverse, col, origin, rod, axis, e1, e2, q[start:stop], base, T, steps, no_sel,
+               k, 0, stop - start)
         S = np.empty((k, 3))
         for b in range(stop - start):
             Tb = T[b]
@@ -269,7 +331,20 @@ def _com_kernel(kind, parent, child, reverse, col, origin, rod, axis, e1, e2, q,
 if AVAILABLE:
     _poses = numba.njit(cache=True, nogil=True)(_poses)
     kernel = numba.njit(cache=True, nogil=True, parallel=True)(_kernel)
-    com_kernel = numba.njit(cache=True, nogil=True, parallel=True)(_com_kernel)
+    _com_chunks = numba.njit(cache=True, nogil=True)(_com_chunks)
+    _com_kernel = numba.njit(cache=True, nogil=True, parallel=True)(_com_kernel)
+    com_kernel = _com_kernel
 else:  # pragma: no cover
     kernel = None  # type: ignore[assignment]
     com_kernel = None  # type: ignore[assignment]
+
+
+def center_of_mass_kernel(*args: Any) -> None:
+    """`_com_kernel`'s arguments: on numba's threads, or `_com_chunks` on this one
+    (`fkref.threads`)."""
+    B, n_steps = args[10].shape[0], args[0].shape[0]  # q, kind
+    if parallel_worth_it(2 * B * n_steps):  # FK and the moments: about twice an FK's work
+        _com_kernel(*args)
+    else:
+        one_thread: Any = _com_chunks
+        one_thread(*args, 0, (B + COM_CHUNK - 1) // COM_CHUNK)

@@ -46,6 +46,7 @@ from numpy.typing import ArrayLike
 from .errors import ConfigurationError, format_choices
 from .model import JointType
 from .spatial import plane_basis
+from .threads import parallel_worth_it
 
 if TYPE_CHECKING:
     from .config import Configuration
@@ -411,18 +412,33 @@ def _assemble_compiled(structure: dict[str, tuple[np.ndarray, np.ndarray]], C: n
                 weights.append(W[k, t])
         indptr.append(len(cols))
     out = np.zeros((C.shape[0], len(wanted), 6, nv))
-    assert _compiled_assemble is not None
-    _compiled_assemble(C, T, np.array(rows, np.int64), np.array(indptr, np.int64), np.array(cols, np.int64),
-                       np.array(targets, np.int64), np.array(weights, np.float64), _FRAME_CODES[frame], out)
+    assert _compiled_assemble is not None and _compiled_assemble_poses is not None
+    args = (C, T, np.array(rows, np.int64), np.array(indptr, np.int64), np.array(cols, np.int64),
+            np.array(targets, np.int64), np.array(weights, np.float64), _FRAME_CODES[frame], out)
+    # Work in joint steps (`fkref.threads`, ~50 ns): an entry is 6 multiply-adds, a column
+    # of a link's frame change about 20 operations; some 16 of them make a step.
+    if parallel_worth_it(C.shape[0] * (len(cols) + 3 * len(wanted) * nv) // 16):
+        _compiled_assemble(*args)
+    else:
+        _compiled_assemble_poses(*args, 0, C.shape[0])
     return out
 
 
 def _assemble(C, T, rows, indptr, cols, targets, weights, frame, out):  # pragma: no cover - compiled
-    """Per pose (in parallel) and wanted link: its spatial Jacobian from the edge columns
+    """`_assemble_poses` on numba's threads, in blocks of poses."""
+    B = C.shape[0]
+    n_blocks = min(B, 64)
+    for block in numba.prange(n_blocks):
+        _assemble_poses(C, T, rows, indptr, cols, targets, weights, frame, out,
+                        block * B // n_blocks, (block + 1) * B // n_blocks)
+
+
+def _assemble_poses(C, T, rows, indptr, cols, targets, weights, frame, out, start, stop):  # pragma: no cover
+    """Per pose ``start:stop`` and wanted link: its spatial Jacobian from the edge columns
     ``C`` on its path, then (frame 1, 2) the origin's velocity ``v_O + w x x``, and (2)
     both rotated into the link's axes by ``R^T``."""
-    B, nv = C.shape[0], out.shape[3]
-    for b in numba.prange(B):
+    nv = out.shape[3]
+    for b in range(start, stop):
         for i in range(rows.shape[0]):
             J = out[b, i]
             for p in range(indptr[i], indptr[i + 1]):
@@ -482,7 +498,9 @@ def _columns(T, parent, origin, child, direction, rotational, at_child, u, w, c)
 try:  # the compiled path, as for FK (`fkref.compiled`); NumPy otherwise
     import numba
 except ImportError:  # pragma: no cover
-    _compiled_assemble = _compiled_columns = None
+    _compiled_assemble = _compiled_assemble_poses = _compiled_columns = None
 else:
+    _compiled_assemble_poses = numba.njit(cache=True, nogil=True)(_assemble_poses)
+    _assemble_poses = _compiled_assemble_poses  # what _assemble's loop calls, compiled
     _compiled_assemble = numba.njit(cache=True, nogil=True, parallel=True)(_assemble)
     _compiled_columns = numba.njit(cache=True, nogil=True)(_columns)

@@ -183,10 +183,11 @@ def center_of_mass_and_jacobian(robot: Robot, q: Configuration | None = None, ba
             qm[:, start:start + nq] = values[name]
             start += nq
         com, J = np.empty((B, 3)), np.zeros((B, 3, folded.nv))
-        compiled.com_kernel(fk._kind, fk._parent, fk._child, fk._reverse, fk._col, fk._origin, fk._rod, fk._axis, fk._e1,
-                      fk._e2, qm, _base_poses(robot, values), folded.mass, folded.moment, folded.subtree_mass,
-                      folded.parent, folded.direction, folded.point, folded.child, folded.rotational, folded.at_child,
-                      folded.moved, folded.column, folded.weight, total, com, J)
+        compiled.center_of_mass_kernel(fk._kind, fk._parent, fk._child, fk._reverse, fk._col, fk._origin, fk._rod, fk._axis, fk._e1,
+                                       fk._e2, qm, _base_poses(robot, values), folded.mass, folded.moment,
+                                       folded.subtree_mass, folded.parent, folded.direction, folded.point, folded.child,
+                                       folded.rotational, folded.at_child, folded.moved, folded.column, folded.weight,
+                                       total, com, J)
     return com.reshape(batch_shape + (3,)), J.reshape(batch_shape + (3, folded.nv))
 
 

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from collections.abc import Mapping
+from collections.abc import Mapping, Sequence
 from functools import cached_property
 from typing import TYPE_CHECKING
 
@@ -213,7 +213,8 @@ class Robot:
         return apply_mimics(self.mimics, full), batch_shape
 
     # -- kinematics -----------------------------------------------------------------
-    def fk(self, q: Configuration | None = None, batch_size: int | None = None, method: str = "compiled") -> LinkPoses:
+    def fk(self, q: Configuration | None = None, batch_size: int | None = None, method: str = "compiled", *,
+           links: Sequence[str] | None = None, out: np.ndarray | None = None) -> LinkPoses:
         """Every link's pose ``T_frame_link`` for configuration ``q`` (omitted joints: their
         default, else neutral: `neutral_configuration`).
 
@@ -224,6 +225,12 @@ class Robot:
         alias) the maths in machine code (`fkref.compiled`, numba), or without numba
         the NumPy one; ``"numpy"`` reorganized for NumPy (`fkref.fk_numpy`); ``"plain"``
         the plain formulation, the oracle (`fkref.fk`).
+
+        ``links``: only these links, in this order (the compiled path walks only the
+        joints on their paths from the root). ``out``: a float64 C-contiguous array of
+        the result's shape, ``batch_shape + (n_links, 4, 4)``, written in place and
+        returned as ``poses.array``: callers that call FK in a loop reuse its memory
+        instead of paying for fresh pages each call.
 
         Values must be finite; FK of a model of finite numbers may still overflow to
         inf or NaN (`fkref.finite.check_finite` says where).
@@ -243,13 +250,41 @@ class Robot:
             if self.floating_base:
                 R, p = joint_motion(FREE_BASE, values[self.floating_base])
                 T_world_root = make_transform(R, p)
-            if path == "plain":
-                T = forward_kinematics(self._tree, values, T_world_root, B)
-            elif path == "numpy":
-                T = self._numpy_fk.forward_kinematics(values, T_world_root, B)
+            index = None if links is None else self._link_indices(links)
+            names = self.link_names if index is None else tuple(self.link_names[i] for i in index)
+            flat_out = None if out is None else self._check_out(out, batch_shape + (len(names), 4, 4))
+            if path == "compiled":
+                T = self._compiled_fk.forward_kinematics(values, T_world_root, B, flat_out, index)
             else:
-                T = self._compiled_fk.forward_kinematics(values, T_world_root, B)
-        return LinkPoses(T.reshape(batch_shape + T.shape[1:]), self.link_names, self.frame)
+                if path == "plain":
+                    T = forward_kinematics(self._tree, values, T_world_root, B)
+                else:
+                    T = self._numpy_fk.forward_kinematics(values, T_world_root, B)
+                if index is not None:
+                    T = T[:, list(index)]
+                if flat_out is not None:
+                    flat_out[...] = T
+                    T = flat_out
+        return LinkPoses(out if out is not None else T.reshape(batch_shape + T.shape[1:]), names, self.frame)
+
+    def _link_indices(self, links: Sequence[str]) -> tuple[int, ...]:
+        if isinstance(links, str):
+            raise ConfigurationError(f"{self.source}: links must be a sequence of link names, not the string {links!r}")
+        index = {name: i for i, name in enumerate(self.link_names)}
+        try:
+            return tuple(index[name] for name in links)
+        except KeyError as exc:
+            name = exc.args[0]
+            raise UnknownNameError(f"{self.source}: no link {name!r} ({format_choices(name, self.link_names)})") from None
+
+    def _check_out(self, out: np.ndarray, shape: tuple[int, ...]) -> np.ndarray:
+        """``out`` as ``(B, n, 4, 4)``, a view of the caller's memory, or a clear error."""
+        if not isinstance(out, np.ndarray) or out.dtype != np.float64 or out.shape != shape:
+            got = f"{out.dtype} array of shape {out.shape}" if isinstance(out, np.ndarray) else type(out).__name__
+            raise ConfigurationError(f"{self.source}: out must be a float64 array of shape {shape}, got {got}")
+        if not out.flags.c_contiguous or not out.flags.writeable:
+            raise ConfigurationError(f"{self.source}: out must be C-contiguous and writeable")
+        return out.reshape((-1,) + shape[-3:])
 
     maximal_coordinates = fk  # every link's pose: the maximal coordinates of a configuration
 
