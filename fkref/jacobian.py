@@ -38,7 +38,7 @@ parent's side, relative to the URDF child's: the same velocity field negated.
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 from numpy.typing import ArrayLike
@@ -376,17 +376,16 @@ def link_jacobians(
         _check_link(robot, link)
     T, batch_shape = _poses(robot, q, batch_size)
     B = T.shape[0]
-    index = {name: i for i, name in enumerate(robot.link_names)}
-    nv = len(velocity_names(robot))
-    static = _static_columns(robot)
+    plan: _Plan = robot._jacobian_plan
+    static, structure, nv = plan.static, plan.structure, plan.nv
     u, w, c = _flat_columns(static, T)
     C = np.empty((B, 6, len(static.keys)))
     C[:, :3] = np.swapaxes(u + np.cross(c, w), 1, 2)  # the spatial column: the world origin's velocity
     C[:, 3:] = np.swapaxes(w, 1, 2)
-    structure = _structure(robot, static)
     if _compiled_assemble is not None:
-        J = _assemble_compiled(structure, C, T, [index[link] for link in wanted], wanted, nv, frame)
+        J = _assemble_compiled(plan.csr(tuple(wanted)), C, T, len(wanted), nv, frame)
         return {link: J[:, i].reshape(batch_shape + (6, nv)) for i, link in enumerate(wanted)}
+    index = {name: i for i, name in enumerate(robot.link_names)}
     out = {}
     for link in wanted:
         idx, W = structure[link]
@@ -398,49 +397,82 @@ def link_jacobians(
 _FRAME_CODES = {"world": 0, "world_aligned": 1, "local": 2}
 
 
-def _assemble_compiled(structure: dict[str, tuple[np.ndarray, np.ndarray]], C: np.ndarray, T: np.ndarray,
-                       rows: list[int], wanted: tuple[str, ...], nv: int, frame: str) -> np.ndarray:
-    """``(B, len(wanted), 6, nv)``: `_assemble` over flat arrays (CSR of each link's edge
-    columns with their velocity column and weight)."""
-    indptr, cols, targets, weights = [0], [], [], []
-    for link in wanted:
-        idx, W = structure[link]
-        for k, j in enumerate(idx):
-            for t in np.flatnonzero(W[k]):
-                cols.append(j)
-                targets.append(t)
-                weights.append(W[k, t])
-        indptr.append(len(cols))
-    out = np.zeros((C.shape[0], len(wanted), 6, nv))
+class _Plan:
+    """What `link_jacobians` needs of a robot that does not depend on the poses, built
+    once per robot (`Robot._jacobian_plan`): rebuilding it cost more than the arithmetic
+    at the harness's blocks of a few hundred poses."""
+
+    def __init__(self, robot: Robot) -> None:
+        self.static = _static_columns(robot)
+        self.structure = _structure(robot, self.static)
+        self.nv = len(velocity_names(robot))
+        self._index = {name: i for i, name in enumerate(robot.link_names)}
+        self._csr: dict[tuple[str, ...], tuple[np.ndarray, ...]] = {}
+
+    def csr(self, wanted: tuple[str, ...]) -> tuple[np.ndarray, ...]:
+        """``rows, indptr, cols, targets, weights, uptr, ucols`` of `_assemble`: each
+        wanted link's edge columns with their velocity column and weight, and its
+        velocity columns that can be nonzero, each once."""
+        found = self._csr.get(wanted)
+        if found is None:
+            indptr, cols, targets, weights, uptr, ucols = [0], [], [], [], [0], []
+            for link in wanted:
+                idx, W = self.structure[link]
+                for k, j in enumerate(idx):
+                    for t in np.flatnonzero(W[k]):
+                        cols.append(j)
+                        targets.append(t)
+                        weights.append(W[k, t])
+                indptr.append(len(cols))
+                ucols += sorted(set(targets[indptr[-2]:]))
+                uptr.append(len(ucols))
+            found = (np.array([self._index[link] for link in wanted], np.int64), np.array(indptr, np.int64),
+                     np.array(cols, np.int64), np.array(targets, np.int64), np.array(weights, np.float64),
+                     np.array(uptr, np.int64), np.array(ucols, np.int64))
+            self._csr[wanted] = found
+        return found
+
+
+def _assemble_compiled(csr: tuple[np.ndarray, ...], C: np.ndarray, T: np.ndarray, n_wanted: int, nv: int,
+                       frame: str) -> np.ndarray:
+    """``(B, n_wanted, 6, nv)``: `_assemble` over the plan's flat arrays."""
+    out = np.empty((C.shape[0], n_wanted, 6, nv))  # zeroed by the kernel
     assert _compiled_assemble is not None and _compiled_assemble_poses is not None
-    args = (C, T, np.array(rows, np.int64), np.array(indptr, np.int64), np.array(cols, np.int64),
-            np.array(targets, np.int64), np.array(weights, np.float64), _FRAME_CODES[frame], out)
-    # Work in joint steps (`fkref.threads`, ~50 ns): an entry is 6 multiply-adds, a column
-    # of a link's frame change about 20 operations; some 16 of them make a step.
-    if parallel_worth_it(C.shape[0] * (len(cols) + 3 * len(wanted) * nv) // 16):
+    args = (C, T, *csr, _FRAME_CODES[frame], out)
+    # Work in joint steps (`fkref.threads`, ~50 ns): an entry is 6 multiply-adds, a
+    # column's change of frame about 20 operations, some 16 entries make a step; and
+    # the output's first touch, about 1 ns a number (fresh pages), 50 a step.
+    per_pose = (len(csr[2]) + 3 * len(csr[6])) // 16 + n_wanted * 6 * nv // 50
+    if parallel_worth_it(C.shape[0] * per_pose):
         _compiled_assemble(*args)
     else:
-        _compiled_assemble_poses(*args, 0, C.shape[0])
+        one_thread: Any = _compiled_assemble_poses
+        one_thread(*args, 0, C.shape[0])
     return out
 
 
-def _assemble(C, T, rows, indptr, cols, targets, weights, frame, out):  # pragma: no cover - compiled
+def _assemble(C, T, rows, indptr, cols, targets, weights, uptr, ucols, frame, out):  # pragma: no cover - compiled
     """`_assemble_poses` on numba's threads, in blocks of poses."""
     B = C.shape[0]
     n_blocks = min(B, 64)
     for block in numba.prange(n_blocks):
-        _assemble_poses(C, T, rows, indptr, cols, targets, weights, frame, out,
+        _assemble_poses(C, T, rows, indptr, cols, targets, weights, uptr, ucols, frame, out,
                         block * B // n_blocks, (block + 1) * B // n_blocks)
 
 
-def _assemble_poses(C, T, rows, indptr, cols, targets, weights, frame, out, start, stop):  # pragma: no cover
+def _assemble_poses(C, T, rows, indptr, cols, targets, weights, uptr, ucols, frame, out,  # pragma: no cover
+                    start, stop):
     """Per pose ``start:stop`` and wanted link: its spatial Jacobian from the edge columns
     ``C`` on its path, then (frame 1, 2) the origin's velocity ``v_O + w x x``, and (2)
-    both rotated into the link's axes by ``R^T``."""
+    both rotated into the link's axes by ``R^T``: for its nonzero columns ``ucols``
+    only (the others stay zero in every frame), which on a big tree are a few of nv."""
     nv = out.shape[3]
     for b in range(start, stop):
         for i in range(rows.shape[0]):
             J = out[b, i]
+            for r in range(6):  # zeroed here, in parallel, rather than by np.zeros' page faults
+                for t in range(nv):
+                    J[r, t] = 0.0
             for p in range(indptr[i], indptr[i + 1]):
                 k, t, w = cols[p], targets[p], weights[p]
                 for r in range(6):
@@ -449,13 +481,14 @@ def _assemble_poses(C, T, rows, indptr, cols, targets, weights, frame, out, star
                 continue
             li = rows[i]
             x0, x1, x2 = T[b, li, 0, 3], T[b, li, 1, 3], T[b, li, 2, 3]
-            for c in range(nv):
+            R = T[b, li]
+            for p in range(uptr[i], uptr[i + 1]):
+                c = ucols[p]
                 w0, w1, w2 = J[3, c], J[4, c], J[5, c]
                 v0 = J[0, c] + w1 * x2 - w2 * x1
                 v1 = J[1, c] + w2 * x0 - w0 * x2
                 v2 = J[2, c] + w0 * x1 - w1 * x0
                 if frame == 2:
-                    R = T[b, li]
                     J[0, c] = R[0, 0] * v0 + R[1, 0] * v1 + R[2, 0] * v2
                     J[1, c] = R[0, 1] * v0 + R[1, 1] * v1 + R[2, 1] * v2
                     J[2, c] = R[0, 2] * v0 + R[1, 2] * v1 + R[2, 2] * v2

@@ -346,6 +346,10 @@ class Robot:
         return _mass.center_of_mass_and_jacobian(self, q, batch_size)
 
     @cached_property
+    def _jacobian_plan(self) -> _jacobian._Plan:
+        return _jacobian._Plan(self)
+
+    @cached_property
     def _folded_mass(self) -> _mass._Folded:
         return _mass._fold(self)
 
