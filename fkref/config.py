@@ -116,7 +116,7 @@ def normalize(
                 f"{robot}: joint {name!r} ({coord.type.value}): value of shape {value.shape}, "
                 f"expected {expected} or {batched}"
             )
-        if not np.all(np.isfinite(value)):
+        if not np.isfinite(value).all():
             raise ConfigurationError(f"{robot}: joint {name!r}: value is not finite")
         problem = coord.kind.problem(value.reshape(-1, coord.nq))
         if problem is not None:
@@ -133,8 +133,9 @@ def normalize(
     full = {}
     for coord in coords:
         given = values.get(coord.name)
-        value = _neutral_value(coord) if given is None else given
-        full[coord.name] = np.broadcast_to(value.reshape(-1, coord.nq), (B, coord.nq))
+        value = (_neutral_value(coord) if given is None else given).reshape(-1, coord.nq)
+        # Batched values are (B, nq) already: np.broadcast_to costs microseconds a joint.
+        full[coord.name] = value if value.shape[0] == B else np.broadcast_to(value, (B, coord.nq))
     return full, batch_shape
 
 
