@@ -116,6 +116,15 @@ def _tolerance_override(text: str) -> tuple[str, float, float]:
     return (engine, *position_rotation(values, "ENGINE=POSITION_M,ROTATION_RAD", shown=text))
 
 
+def default_jobs() -> int:
+    """The cores this process may run on (its CPU affinity where the OS tells it)."""
+    try:
+        cores = len(os.sched_getaffinity(0))
+    except AttributeError:  # not Linux
+        cores = os.cpu_count() or 1
+    return max(1, min(cores, MAX_JOBS))
+
+
 def _add_run_options(p: argparse.ArgumentParser) -> None:
     from .harness.quantities import QUANTITIES
     from .harness.runner import MAX_POSES
@@ -129,7 +138,8 @@ def _add_run_options(p: argparse.ArgumentParser) -> None:
                    help="override an engine's tolerance, [m] and [rad]")
     p.add_argument("--quantities", type=_quantity_list, default=QUANTITIES, metavar="fk,jacobian,com",
                    help="what to compare: link poses, link Jacobians, centre of mass (default: all)")
-    p.add_argument("--jobs", type=_int_in(1, MAX_JOBS), default=1, help="worker processes (default 1)")
+    p.add_argument("--jobs", type=_int_in(1, MAX_JOBS), default=default_jobs(),
+                   help="worker processes (default: this machine's usable cores, %(default)s here)")
     p.add_argument("--timeout", type=_float_above(0.0, "the timeout must be a positive number of seconds"),
                    default=600.0, help="seconds before a case's worker is killed (default 600)")
     p.add_argument("--out", type=Path, help="write report.json, report.md, report.html, junit.xml, timings.json here")
@@ -200,7 +210,9 @@ def _preflight(robot: Robot, n_poses: int, seed: int, extra: dict[str, Any] | No
     q, n = poses_for(robot, n_poses, seed, extra)
     for start in range(0, n, BATCH):
         stop = min(n, start + BATCH)
-        check_finite(robot, robot.fk(_slice(q, start, stop), batch_size=stop - start))
+        # NumPy's FK (held equal to the compiled one by the tests): the compiled kernels'
+        # first load costs this process half a second, and the workers have them loaded.
+        check_finite(robot, robot.fk(_slice(q, start, stop), batch_size=stop - start, method="numpy"))
 
 
 class _Progress:
@@ -227,11 +239,29 @@ def _run(specs: list[CaseSpec], args: argparse.Namespace) -> RunOutcome:
     from .harness.isolation import interrupts_raise, run_isolated
 
     with interrupts_raise():
-        outcome = run_isolated(specs, jobs=args.jobs, timeout=args.timeout, on_result=_Progress())
+        if getattr(args, "dask", None):
+            outcome = _run_on_dask(specs, args)
+        else:
+            outcome = run_isolated(specs, jobs=args.jobs, timeout=args.timeout, on_result=_Progress())
     if not outcome.complete:
         print(f"fkref: interrupted ({outcome.interrupted}); writing what was finished, marked incomplete",
               file=sys.stderr)
     return outcome
+
+
+def _run_on_dask(specs: list[CaseSpec], args: argparse.Namespace) -> RunOutcome:
+    """``corpus --dask``: the cases as tasks on a Dask cluster (`fkref.harness.executors`);
+    a cluster that cannot be reached or cannot isolate cases is a usage error (exit 2)."""
+    from .harness.executors import ExecutorError, dask_executor, run_on_executor
+
+    address = None if args.dask == "local" else args.dask
+    try:
+        with dask_executor(address, args.jobs) as executor:
+            return run_on_executor(specs, executor, timeout=args.timeout, on_result=_Progress())
+    except ExecutorError as exc:
+        raise UsageError(str(exc)) from None
+    except OSError as exc:  # the scheduler is not there (distributed raises OSError on a connect timeout)
+        raise UsageError(f"fkref corpus: --dask {args.dask}: cannot reach the scheduler: {exc}") from None
 
 
 def _value_text(value: Any) -> str:
@@ -304,6 +334,7 @@ def _report(
         planned=planned,
         command=args.command_line,
         wall_time_s=round(time.monotonic() - started, 2),
+        jobs=args.jobs,
     )
 
 
@@ -683,31 +714,20 @@ def _check_many(args: argparse.Namespace, models: list[str], xacro_items: list[s
     return EXIT_USAGE if unreadable and code in (EXIT_OK, EXIT_FOUND) else code  # bad input, as for one file
 
 
-def cmd_corpus(args: argparse.Namespace) -> int:
+def corpus_cases(args: argparse.Namespace, models: Sequence[Any], tols: dict[str, Tolerance]
+                 ) -> tuple[list[CaseSpec], list[CaseResult], dict[str, list[dict[str, str]]], dict[str, list[str]]]:
+    """``fkref corpus``'s cases of ``models`` (registry entries) with the parsed ``args``
+    (after `_select_engines`): the specs for the workers, fkref's own results (models it
+    rejects, or whose reference overflows), the lint warnings and each case's model
+    arguments for its reproducers."""
     import fkref.adapters as adapters
     import fkref.robots as robots
 
     from .adapters.findings import finding_for
-    from .harness import baseline as _baseline
     from .harness.isolation import CaseSpec
-    from .harness.report import ReportError, load_report
     from .harness.runner import CaseResult, apply_finding, invalid_result
-    from .harness.verdict import Status, is_failure
+    from .harness.verdict import Status
 
-    old = None
-    if args.baseline is not None:
-        try:
-            old = load_report(args.baseline)
-        except ReportError as exc:
-            raise UsageError(f"fkref corpus: {exc}") from None
-    models = robots.select(args.filter)
-    if not models:
-        raise UsageError(f"fkref corpus: no robot matches {args.filter!r} "
-                         f"({format_choices(args.filter or '', [m.name for m in robots.registry()])})")
-    engines = _select_engines(args)
-    tols = _tolerances(args)
-    targets = _targets(args)
-    started = time.monotonic()
     fkref_results: list[CaseResult] = []
     specs: list[CaseSpec] = []
     warnings: dict[str, list[dict[str, str]]] = {}
@@ -741,6 +761,31 @@ def cmd_corpus(args: argparse.Namespace) -> int:
             model_args[name] = [str(m.path)]
             specs += [CaseSpec(source, name, e, fb, args.poses, args.seed, tols[e], quantities=args.quantities)
                       for e in args.engines if m.format in adapters.get_engine(e).formats]  # engines reading it
+    return specs, fkref_results, warnings, model_args
+
+
+def cmd_corpus(args: argparse.Namespace) -> int:
+    import fkref.robots as robots
+
+    from .harness import baseline as _baseline
+    from .harness.report import ReportError, load_report
+    from .harness.verdict import is_failure
+
+    old = None
+    if args.baseline is not None:
+        try:
+            old = load_report(args.baseline)
+        except ReportError as exc:
+            raise UsageError(f"fkref corpus: {exc}") from None
+    models = robots.select(args.filter)
+    if not models:
+        raise UsageError(f"fkref corpus: no robot matches {args.filter!r} "
+                         f"({format_choices(args.filter or '', [m.name for m in robots.registry()])})")
+    engines = _select_engines(args)
+    tols = _tolerances(args)
+    targets = _targets(args)
+    started = time.monotonic()
+    specs, fkref_results, warnings, model_args = corpus_cases(args, models, tols)
     outcome = _run(specs, args)
     report = _report(fkref_results + outcome.results, outcome, args, engines, tols, warnings,
                      len(fkref_results) + len(specs) * len(args.quantities), started, model_args)
@@ -820,6 +865,9 @@ def build_parser() -> argparse.ArgumentParser:
                    default=DEFAULT_FACTOR,
                    help=f"an error this many times the baseline's is a regression (default {DEFAULT_FACTOR:g})")
     p.add_argument("--no-floating-base", action="store_true", help="skip the floating-base variants")
+    p.add_argument("--dask", metavar="ADDRESS",
+                   help="run the cases on the Dask cluster whose scheduler is at ADDRESS, or 'local' for a local "
+                        "cluster of --jobs workers (needs dask[distributed]; see the README)")
     _add_run_options(p)
     p.set_defaults(func=cmd_corpus)
 

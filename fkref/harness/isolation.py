@@ -1,9 +1,10 @@
 """Runs cases in worker processes, so one engine crashing or hanging never stops a run.
 
 Each robot x engine case runs in a worker process (at most ``jobs`` at a time), forked
-from a clean server process that imported the engines once (multiprocessing's
-"forkserver"): cheap to start, and safe even when the calling process has already run
-an engine's thread pool (forking a process after OpenMP ran can hang the child).
+from a clean server process that imported fkref once (multiprocessing's "forkserver"):
+cheap to start, and safe even when the calling process has already run an engine's
+thread pool (forking a process after OpenMP ran can hang the child). Each worker
+imports its engines itself, in parallel with the other workers.
 
 - A worker that dies (segfault, abort, ``os._exit``) is recorded as ``crashed`` with its
   signal or exit code; one that outlives ``timeout`` is killed and recorded the same way.
@@ -171,7 +172,7 @@ def _limit_threads(threads: int) -> None:
         pass
     import sys
 
-    if "torch" in sys.modules:  # imported by the server's preload when pytorch-kinematics is installed
+    if "torch" in sys.modules:  # already imported (it reads the variables above only at import)
         sys.modules["torch"].set_num_threads(threads)
 
 
@@ -204,19 +205,16 @@ def _serve(conn: Connection, lifeline: Connection, threads: int, workdir: str, a
 
 
 def _context(engines: Sequence[str]) -> Any:
-    """The forkserver context, its server preloaded with fkref, the adapters and the
-    engines of this run (imported once there, not once per worker). The server starts
-    with the first run of a process; later runs share it."""
+    """The forkserver context, its server preloaded with fkref, its compiled kernels
+    (`fkref.harness.warm`) and the adapters of this run. Not the engines: each worker
+    imports those it runs when it first runs them, so that with several workers the
+    imports (seconds each: torch, Robotics Toolbox) happen in parallel instead of one
+    after another before any case starts. The server starts with the first run of a
+    process; later runs share it."""
     import fkref.adapters as adapters
 
-    preload = [__name__]
-    for name in dict.fromkeys(engines):
-        module, _ = adapters.ENGINES.get(name, ("", ""))
-        preload.append(module)
-        try:
-            preload.append(adapters.get_engine(name).module)
-        except adapters.EngineUnavailable:
-            pass
+    preload = [__name__, "fkref.harness.warm"]
+    preload += [adapters.ENGINES.get(name, ("", ""))[0] for name in dict.fromkeys(engines)]
     ctx = mp.get_context("forkserver")
     ctx.set_forkserver_preload([m for m in preload if m])
     return ctx
@@ -251,11 +249,13 @@ def run_isolated(
     jobs: int = 1,
     timeout: float = 600.0,
     on_result: Callable[[CaseResult, int, int], None] | None = None,
+    threads: int | None = None,
 ) -> RunOutcome:
     """Run every case in a worker; return the results (in ``specs`` order, one per
     quantity of each), whether the run completed, and the signal that interrupted it
     (SIGINT as KeyboardInterrupt too). ``on_result`` gets each result, the number of
-    results so far and the number planned.
+    results so far and the number planned. ``threads``: each worker's (default: the
+    cores shared among the jobs, `threads_per_worker`).
 
     Workers are reused from case to case (engines warm up once per worker); one that
     dies or hangs is recorded against its case and replaced.
@@ -263,12 +263,13 @@ def run_isolated(
     import fkref.adapters as adapters
 
     ctx = _context([spec.engine for spec in specs])
-    pending = [(i, replace(spec, engine_entry=adapters.ENGINES.get(spec.engine))) for i, spec in enumerate(specs)]
+    pending = [(i, replace(spec, engine_entry=spec.engine_entry or adapters.ENGINES.get(spec.engine)))
+               for i, spec in enumerate(specs)]
     results: dict[int, list[CaseResult]] = {}
     planned = sum(len(spec.quantities) for spec in specs)
     done = 0
     workers: list[_Worker] = []
-    threads = threads_per_worker(jobs)
+    threads = threads_per_worker(jobs) if threads is None else max(1, threads)
     alarm_s = int(timeout) + _ALARM_GRACE_S
 
     def spawn(workdir: str) -> _Worker:
