@@ -5,6 +5,7 @@ workers, daemonic workers refused up front, a dead executor worker recorded, int
 from __future__ import annotations
 
 import concurrent.futures as cf
+import json
 import multiprocessing as mp
 import os
 import signal
@@ -15,11 +16,10 @@ import time
 import pytest
 
 from fkref import robots
+from fkref.cli import main
 from fkref.harness.executors import ExecutorError, _isolated_cases, dask_executor, run_on_executor
 from fkref.harness.isolation import CaseSpec, Interrupted, run_isolated
 from fkref.source import read_source
-
-pytest.importorskip("distributed")  # dask is optional
 
 EDGE = robots.EDGE_CASES_DIR
 ENGINES = ("pinocchio", "mujoco")
@@ -192,3 +192,34 @@ def test_without_dask_the_error_says_what_to_install(monkeypatch):
     monkeypatch.setitem(sys.modules, "distributed", None)  # as if not installed
     with pytest.raises(ExecutorError, match=r"pip install 'dask\[distributed\]'"), dask_executor(None, 1):
         pass
+
+
+def test_corpus_on_a_local_dask_cluster_gives_the_report_of_a_local_run(tmp_path):
+    """`fkref corpus --dask local`: the same results as without it, and its exit status."""
+    args = ["corpus", "edge/joint_types", "--engines", "pinocchio,mujoco", "--poses", "4"]
+    assert main([*args, "--jobs", "1", "--json", str(tmp_path / "local.json")]) == 0
+    assert main([*args, "--jobs", "2", "--dask", "local", "--json", str(tmp_path / "dask.json")]) == 0
+    def results(name):
+        report = json.loads((tmp_path / name).read_text())
+        return [(r["robot"], r["engine"], r["quantity"], r["status"], r.get("max_position_error"))
+                for r in report["results"]]
+
+    assert results("dask.json") == results("local.json")
+    assert {(engine, quantity) for _, engine, quantity, _, _ in results("local.json")} == {
+        (e, q) for e in ("pinocchio", "mujoco") for q in ("fk", "jacobian", "com")}
+
+
+def test_corpus_with_an_unreachable_scheduler_is_a_usage_error(capsys, monkeypatch):
+    monkeypatch.setenv("DASK_DISTRIBUTED__COMM__TIMEOUTS__CONNECT", "1s")
+    import dask
+
+    dask.config.refresh()
+    try:
+        code = main(["corpus", "edge/joint_types", "--engines", "pinocchio", "--poses", "2",
+                     "--dask", "tcp://127.0.0.1:9"])
+    finally:
+        monkeypatch.delenv("DASK_DISTRIBUTED__COMM__TIMEOUTS__CONNECT")
+        dask.config.refresh()
+    assert code == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert err[-1].startswith("fkref corpus: --dask tcp://127.0.0.1:9: cannot reach the scheduler: ")
