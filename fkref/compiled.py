@@ -142,110 +142,145 @@ def _kernel(kind, parent, child, reverse, col, origin, rod, axis, e1, e2, q, T_b
 def _poses(kind, parent, child, reverse, col, origin, rod, axis, e1, e2, q, T_base, out, steps, sel,  # pragma: no cover
            n_links, start, stop):
     """Poses ``start:stop``: every link written in place (``sel`` empty), or computed in
-    a scratch pose that stays in cache and only the ``sel`` links copied out; ``steps``
-    are the joints to walk (all, or those on the paths to the selected links)."""
-    M = np.empty((4, 4))
-    J = np.empty((4, 4))
+    a scratch pose that stays in cache and only the ``sel`` links copied out."""
     n_out = sel.shape[0]
     scratch = np.empty((n_links if n_out else 1, 4, 4))
     for b in range(start, stop):
         T = out[b] if n_out == 0 else scratch
-        base = b if T_base.shape[0] > 1 else 0  # one identity base serves every pose
-        for i in range(4):
-            for j in range(4):
-                T[0, i, j] = T_base[base, i, j]  # the root: the base pose, or the identity
-        for n in range(steps.shape[0]):
-            s = steps[n]
-            k = kind[s]
-            c0 = col[s]
-            if k == FIXED:  # T_parent_child = T_parent_joint
-                for i in range(3):
-                    for j in range(4):
-                        J[i, j] = origin[s, i, j]
-            elif k == ROTATION:  # Rodrigues, folded into the origin's rotation
-                c = np.cos(q[b, c0])
-                sn = np.sin(q[b, c0])
-                for i in range(3):
-                    for j in range(3):
-                        J[i, j] = rod[s, 0, i, j] + c * rod[s, 1, i, j] + sn * rod[s, 2, i, j]
-                    J[i, 3] = origin[s, i, 3]
-            else:
-                # M = M(q), then J = T_parent_joint @ M.
-                for i in range(4):
-                    for j in range(4):
-                        M[i, j] = 1.0 if i == j else 0.0
-                if k == TRANSLATION:
-                    for i in range(3):
-                        M[i, 3] = q[b, c0] * axis[s, i]
-                elif k == PLANAR:
-                    x, y, z = axis[s, 0], axis[s, 1], axis[s, 2]
-                    c = np.cos(q[b, c0 + 2])
-                    sn = np.sin(q[b, c0 + 2])
-                    v = 1.0 - c
-                    M[0, 0] = c + x * x * v
-                    M[0, 1] = x * y * v - z * sn
-                    M[0, 2] = x * z * v + y * sn
-                    M[1, 0] = y * x * v + z * sn
-                    M[1, 1] = c + y * y * v
-                    M[1, 2] = y * z * v - x * sn
-                    M[2, 0] = z * x * v - y * sn
-                    M[2, 1] = z * y * v + x * sn
-                    M[2, 2] = c + z * z * v
-                    for i in range(3):
-                        M[i, 3] = q[b, c0] * e1[s, i] + q[b, c0 + 1] * e2[s, i]
-                elif k == FREE or k == BALL:  # FREE (x, y, z, qw, qx, qy, qz), BALL (qw, qx, qy, qz)
-                    cq = c0 + 3 if k == FREE else c0  # where the quaternion starts
-                    w, x, y, z = q[b, cq], q[b, cq + 1], q[b, cq + 2], q[b, cq + 3]
-                    # As spatial.normalize_quaternion: scale by the largest component
-                    # first, so that squares of huge (tiny) components do not overflow.
-                    big = max(abs(w), abs(x), abs(y), abs(z))
-                    w, x, y, z = w / big, x / big, y / big, z / big
-                    norm = np.sqrt(w * w + x * x + y * y + z * z)
-                    w, x, y, z = w / norm, x / norm, y / norm, z / norm
-                    M[0, 0] = 1 - 2 * (y * y + z * z)
-                    M[0, 1] = 2 * (x * y - z * w)
-                    M[0, 2] = 2 * (x * z + y * w)
-                    M[1, 0] = 2 * (x * y + z * w)
-                    M[1, 1] = 1 - 2 * (x * x + z * z)
-                    M[1, 2] = 2 * (y * z - x * w)
-                    M[2, 0] = 2 * (x * z - y * w)
-                    M[2, 1] = 2 * (y * z + x * w)
-                    M[2, 2] = 1 - 2 * (x * x + y * y)
-                    if k == FREE:  # a ball joint only turns: M's translation stays 0
-                        for i in range(3):
-                            M[i, 3] = q[b, c0 + i]
-                for i in range(3):
-                    for j in range(4):
-                        acc = origin[s, i, 3] if j == 3 else 0.0
-                        for m in range(3):
-                            acc += origin[s, i, m] * M[m, j]
-                        J[i, j] = acc
-            if reverse[s]:  # walked from the URDF child to its parent: the inverse
-                for i in range(3):
-                    for j in range(3):
-                        M[i, j] = J[j, i]
-                for i in range(3):
-                    M[i, 3] = -(M[i, 0] * J[0, 3] + M[i, 1] * J[1, 3] + M[i, 2] * J[2, 3])
-                for i in range(3):
-                    for j in range(4):
-                        J[i, j] = M[i, j]
-            # T_root_child = T_root_parent @ J
-            p, ch = parent[s], child[s]
-            for i in range(3):
-                for j in range(4):
-                    acc = T[p, i, 3] if j == 3 else 0.0
-                    for m in range(3):
-                        acc += T[p, i, m] * J[m, j]
-                    T[ch, i, j] = acc
-            T[ch, 3, 0] = 0.0
-            T[ch, 3, 1] = 0.0
-            T[ch, 3, 2] = 0.0
-            T[ch, 3, 3] = 1.0
-        for kk in range(n_out):
-            src = sel[kk]
+        _pose(kind, parent, child, reverse, col, origin, rod, axis, e1, e2, q, T_base, b, T, steps)
+        for k in range(n_out):
+            src = sel[k]
             for i in range(4):
                 for j in range(4):
-                    out[b, kk, i, j] = T[src, i, j]
+                    out[b, k, i, j] = T[src, i, j]
+
+
+def _pose(kind, parent, child, reverse, col, origin, rod, axis, e1, e2, q, T_base, b, T, steps):  # pragma: no cover
+    """One pose's links into ``T`` (n_links, 4, 4): for each step, its joint's transform
+    ``J = T_parent_joint @ M(q)`` as twelve scalars (kept in registers), inverted for a
+    joint walked backwards, then ``T[child] = T[parent] @ J``."""
+    base = b if T_base.shape[0] > 1 else 0  # one identity base serves every pose
+    for i in range(4):
+        for j in range(4):
+            T[0, i, j] = T_base[base, i, j]  # the root: the base pose, or the identity
+    for n in range(steps.shape[0]):
+        s = steps[n]
+        k = kind[s]
+        if k == ROTATION:  # Rodrigues, folded into the origin's rotation
+            t = q[b, col[s]]
+            c, sn = np.cos(t), np.sin(t)
+            j00 = rod[s, 0, 0, 0] + c * rod[s, 1, 0, 0] + sn * rod[s, 2, 0, 0]
+            j01 = rod[s, 0, 0, 1] + c * rod[s, 1, 0, 1] + sn * rod[s, 2, 0, 1]
+            j02 = rod[s, 0, 0, 2] + c * rod[s, 1, 0, 2] + sn * rod[s, 2, 0, 2]
+            j10 = rod[s, 0, 1, 0] + c * rod[s, 1, 1, 0] + sn * rod[s, 2, 1, 0]
+            j11 = rod[s, 0, 1, 1] + c * rod[s, 1, 1, 1] + sn * rod[s, 2, 1, 1]
+            j12 = rod[s, 0, 1, 2] + c * rod[s, 1, 1, 2] + sn * rod[s, 2, 1, 2]
+            j20 = rod[s, 0, 2, 0] + c * rod[s, 1, 2, 0] + sn * rod[s, 2, 2, 0]
+            j21 = rod[s, 0, 2, 1] + c * rod[s, 1, 2, 1] + sn * rod[s, 2, 2, 1]
+            j22 = rod[s, 0, 2, 2] + c * rod[s, 1, 2, 2] + sn * rod[s, 2, 2, 2]
+            j03, j13, j23 = origin[s, 0, 3], origin[s, 1, 3], origin[s, 2, 3]
+        elif k == FIXED:  # T_parent_child = T_parent_joint
+            j00, j01, j02, j03 = origin[s, 0, 0], origin[s, 0, 1], origin[s, 0, 2], origin[s, 0, 3]
+            j10, j11, j12, j13 = origin[s, 1, 0], origin[s, 1, 1], origin[s, 1, 2], origin[s, 1, 3]
+            j20, j21, j22, j23 = origin[s, 2, 0], origin[s, 2, 1], origin[s, 2, 2], origin[s, 2, 3]
+        elif k == TRANSLATION:  # T_parent_joint with its translation moved along the axis
+            t = q[b, col[s]]
+            t0, t1, t2 = t * axis[s, 0], t * axis[s, 1], t * axis[s, 2]
+            j00, j01, j02 = origin[s, 0, 0], origin[s, 0, 1], origin[s, 0, 2]
+            j10, j11, j12 = origin[s, 1, 0], origin[s, 1, 1], origin[s, 1, 2]
+            j20, j21, j22 = origin[s, 2, 0], origin[s, 2, 1], origin[s, 2, 2]
+            j03 = origin[s, 0, 3] + j00 * t0 + j01 * t1 + j02 * t2
+            j13 = origin[s, 1, 3] + j10 * t0 + j11 * t1 + j12 * t2
+            j23 = origin[s, 2, 3] + j20 * t0 + j21 * t1 + j22 * t2
+        else:
+            (j00, j01, j02, j03, j10, j11, j12, j13,
+             j20, j21, j22, j23) = _other_motion(k, s, col[s], origin, axis, e1, e2, q, b)
+        if reverse[s]:  # walked from the URDF child to its parent: the inverse
+            j01, j10 = j10, j01
+            j02, j20 = j20, j02
+            j12, j21 = j21, j12
+            x, y, z = j03, j13, j23
+            j03 = -(j00 * x + j01 * y + j02 * z)
+            j13 = -(j10 * x + j11 * y + j12 * z)
+            j23 = -(j20 * x + j21 * y + j22 * z)
+        p, ch = parent[s], child[s]
+        a00, a01, a02, a03 = T[p, 0, 0], T[p, 0, 1], T[p, 0, 2], T[p, 0, 3]
+        a10, a11, a12, a13 = T[p, 1, 0], T[p, 1, 1], T[p, 1, 2], T[p, 1, 3]
+        a20, a21, a22, a23 = T[p, 2, 0], T[p, 2, 1], T[p, 2, 2], T[p, 2, 3]
+        T[ch, 0, 0] = a00 * j00 + a01 * j10 + a02 * j20
+        T[ch, 0, 1] = a00 * j01 + a01 * j11 + a02 * j21
+        T[ch, 0, 2] = a00 * j02 + a01 * j12 + a02 * j22
+        T[ch, 0, 3] = a03 + a00 * j03 + a01 * j13 + a02 * j23
+        T[ch, 1, 0] = a10 * j00 + a11 * j10 + a12 * j20
+        T[ch, 1, 1] = a10 * j01 + a11 * j11 + a12 * j21
+        T[ch, 1, 2] = a10 * j02 + a11 * j12 + a12 * j22
+        T[ch, 1, 3] = a13 + a10 * j03 + a11 * j13 + a12 * j23
+        T[ch, 2, 0] = a20 * j00 + a21 * j10 + a22 * j20
+        T[ch, 2, 1] = a20 * j01 + a21 * j11 + a22 * j21
+        T[ch, 2, 2] = a20 * j02 + a21 * j12 + a22 * j22
+        T[ch, 2, 3] = a23 + a20 * j03 + a21 * j13 + a22 * j23
+        T[ch, 3, 0] = 0.0
+        T[ch, 3, 1] = 0.0
+        T[ch, 3, 2] = 0.0
+        T[ch, 3, 3] = 1.0
+
+
+def _other_motion(k, s, c0, origin, axis, e1, e2, q, b):  # pragma: no cover - compiled
+    """``T_parent_joint @ M(q)`` for translation, planar, free and ball joints (rarer than
+    revolute and fixed ones: the general product), as twelve scalars row by row; no
+    array is allocated (an allocation per joint doubled the kernel's time)."""
+    m00, m01, m02, m10, m11, m12, m20, m21, m22 = 1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0
+    t0, t1, t2 = 0.0, 0.0, 0.0
+    if k == TRANSLATION:
+        t = q[b, c0]
+        t0, t1, t2 = t * axis[s, 0], t * axis[s, 1], t * axis[s, 2]
+    elif k == PLANAR:
+        x, y, z = axis[s, 0], axis[s, 1], axis[s, 2]
+        c = np.cos(q[b, c0 + 2])
+        sn = np.sin(q[b, c0 + 2])
+        v = 1.0 - c
+        m00 = c + x * x * v
+        m01 = x * y * v - z * sn
+        m02 = x * z * v + y * sn
+        m10 = y * x * v + z * sn
+        m11 = c + y * y * v
+        m12 = y * z * v - x * sn
+        m20 = z * x * v - y * sn
+        m21 = z * y * v + x * sn
+        m22 = c + z * z * v
+        u, w = q[b, c0], q[b, c0 + 1]
+        t0 = u * e1[s, 0] + w * e2[s, 0]
+        t1 = u * e1[s, 1] + w * e2[s, 1]
+        t2 = u * e1[s, 2] + w * e2[s, 2]
+    elif k == FREE or k == BALL:  # FREE (x, y, z, qw, qx, qy, qz), BALL (qw, qx, qy, qz)
+        cq = c0 + 3 if k == FREE else c0  # where the quaternion starts
+        w, x, y, z = q[b, cq], q[b, cq + 1], q[b, cq + 2], q[b, cq + 3]
+        # As spatial.normalize_quaternion: scale by the largest component
+        # first, so that squares of huge (tiny) components do not overflow.
+        big = max(abs(w), abs(x), abs(y), abs(z))
+        w, x, y, z = w / big, x / big, y / big, z / big
+        norm = np.sqrt(w * w + x * x + y * y + z * z)
+        w, x, y, z = w / norm, x / norm, y / norm, z / norm
+        m00 = 1 - 2 * (y * y + z * z)
+        m01 = 2 * (x * y - z * w)
+        m02 = 2 * (x * z + y * w)
+        m10 = 2 * (x * y + z * w)
+        m11 = 1 - 2 * (x * x + z * z)
+        m12 = 2 * (y * z - x * w)
+        m20 = 2 * (x * z - y * w)
+        m21 = 2 * (y * z + x * w)
+        m22 = 1 - 2 * (x * x + y * y)
+        if k == FREE:  # a ball joint only turns: M's translation stays 0
+            t0, t1, t2 = q[b, c0], q[b, c0 + 1], q[b, c0 + 2]
+    o00, o01, o02, o03 = origin[s, 0, 0], origin[s, 0, 1], origin[s, 0, 2], origin[s, 0, 3]
+    o10, o11, o12, o13 = origin[s, 1, 0], origin[s, 1, 1], origin[s, 1, 2], origin[s, 1, 3]
+    o20, o21, o22, o23 = origin[s, 2, 0], origin[s, 2, 1], origin[s, 2, 2], origin[s, 2, 3]
+    return (o00 * m00 + o01 * m10 + o02 * m20, o00 * m01 + o01 * m11 + o02 * m21,
+            o00 * m02 + o01 * m12 + o02 * m22, o03 + o00 * t0 + o01 * t1 + o02 * t2,
+            o10 * m00 + o11 * m10 + o12 * m20, o10 * m01 + o11 * m11 + o12 * m21,
+            o10 * m02 + o11 * m12 + o12 * m22, o13 + o10 * t0 + o11 * t1 + o12 * t2,
+            o20 * m00 + o21 * m10 + o22 * m20, o20 * m01 + o21 * m11 + o22 * m21,
+            o20 * m02 + o21 * m12 + o22 * m22, o23 + o20 * t0 + o21 * t1 + o22 * t2)
 
 
 # The centre of mass's kernel (`fkref.mass`) lives here, by the FK it calls: numba's cache
@@ -329,6 +364,8 @@ def _com_chunks(kind, parent, child, reverse, col, origin, rod, axis, e1, e2, q,
 
 
 if AVAILABLE:
+    _other_motion = numba.njit(cache=True, nogil=True)(_other_motion)
+    _pose = numba.njit(cache=True, nogil=True)(_pose)
     _poses = numba.njit(cache=True, nogil=True)(_poses)
     kernel = numba.njit(cache=True, nogil=True, parallel=True)(_kernel)
     _com_chunks = numba.njit(cache=True, nogil=True)(_com_chunks)
