@@ -2,6 +2,7 @@
 DIR``): cases, wall time, time inside engine calls against the harness's, per engine.
 
     python -m benchmarks.corpus_time reports/timings.json
+    python -m benchmarks.corpus_time reports/timings.json --readme README.md
 
 ``python -m benchmarks.fk_speed --corpus`` runs a corpus and prints the same summary.
 """
@@ -13,6 +14,8 @@ import json
 import sys
 from pathlib import Path
 from typing import Any
+
+from . import readme
 
 
 def summarize(timings: dict[str, Any], jobs: int, wall_s: float | None = None) -> dict[str, Any]:
@@ -42,7 +45,7 @@ def line(c: dict[str, Any]) -> str:
             + ", ".join(f"{e} {s:.1f} s" for e, s in c["engine_time_by_engine_s"].items() if e != "fkref"))
 
 
-def _jobs(command: str) -> int:
+def _jobs(command: str) -> int:  # timings.json before it recorded its jobs
     words = command.split()
     return int(words[words.index("--jobs") + 1]) if "--jobs" in words[:-1] else 1
 
@@ -50,9 +53,11 @@ def _jobs(command: str) -> int:
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("timings", type=Path, help="a corpus run's timings.json")
+    parser.add_argument("--readme", type=Path, help="write the summary into this README's benchmark block")
     args = parser.parse_args(argv)
     timings = json.loads(args.timings.read_text())
-    print(line(summarize(timings, _jobs(timings.get("command", "")))))
+    text = line(summarize(timings, timings.get("jobs") or _jobs(timings.get("command", ""))))
+    readme.publish("corpus_time", text, args.readme)
     return 0
 
 

@@ -4,11 +4,16 @@
     python -m benchmarks.fk_speed --json out.json
     python -m benchmarks.fk_speed --corpus        # also time a whole `fkref corpus` run
     python -m benchmarks.fk_speed --scaling       # also fkref at B = 1 000 000 (memory, time)
+    python -m benchmarks.fk_speed --threads       # also the threads policy, with a busy core
+    python -m benchmarks.fk_speed --adapters --threads --corpus --json benchmarks/results.json --readme README.md
 
 Microseconds per pose, every link frame, for panda, talos_reduced, tiago_dual and a
 generated 241-link chain (robots/models/deep_chain.urdf), at B = 1, 100 and 10 000:
 - fkref: ``robot.fk(q)``, batched (returns every link's (B, 4, 4) pose; the compiled
-  path runs on every core: ``NUMBA_NUM_THREADS=1`` for one);
+  path runs on every core above `fkref.compiled.PARALLEL_MIN_WORK`: ``NUMBA_NUM_THREADS=1``
+  for one), and ``robot.fk(q, out=buffer)``, the same into memory reused from call to call;
+- the memory-write limit: ``np.copyto`` of an array of the output's size into another
+  (what merely writing the output costs, measured in the same run);
 - Pinocchio: ``framesForwardKinematics`` per pose from Python (poses stay in ``data``);
 - MuJoCo: ``qpos`` set and ``mj_kinematics`` per pose;
 - pytorch-kinematics: ``forward_kinematics`` batched, float64 and float32, CPU;
@@ -39,7 +44,7 @@ import numpy as np
 import fkref
 from fkref import adapters, robots
 
-from . import corpus_time
+from . import corpus_time, fk_threads, readme
 
 ROBOTS = ("panda", "talos_reduced", "tiago_dual", "edge/deep_chain")
 BATCHES = (1, 100, 10_000)
@@ -99,6 +104,10 @@ def bench_robot(name: str, batches: tuple[int, ...], min_time: float) -> list[di
         values, _ = robot.joint_values(q)
         times: dict[str, float] = {}
         times["fkref"] = best_time(lambda: robot.fk(q), min_time) / B
+        buffer = np.empty((B, len(robot.link_names), 4, 4))
+        times["fkref out="] = best_time(lambda: robot.fk(q, out=buffer), min_time) / B
+        source_array = np.ones_like(buffer)
+        times["memory-write limit"] = best_time(lambda: np.copyto(buffer, source_array), min_time) / B
 
         q_pin = pin_model.to_engine(values, B)
         m, d = pin_model.model, pin_model.data
@@ -219,6 +228,27 @@ def adapter_table(rows: list[dict[str, Any]]) -> str:
     return "\n".join(lines)
 
 
+GOAL_ROBOTS = ("panda", "talos_reduced")  # issue 15's goals are stated on these, at B = 10 000
+GOAL_BATCH = 10_000
+
+
+def goals(rows: list[dict[str, Any]]) -> str:
+    """Issue 15's FK goals against this run: at least 3x Pinocchio per pose, and within
+    1.5x of the memory-write limit, at B = 10 000 on panda and talos_reduced."""
+    lines = []
+    for r in rows:
+        if r["robot"] not in GOAL_ROBOTS or r["batch"] != GOAL_BATCH:
+            continue
+        t = r["us_per_pose"]
+        speedup = t["pinocchio"] / t["fkref"]
+        speedup_out = t["pinocchio"] / t["fkref out="]
+        limit = t["fkref out="] / t["memory-write limit"]
+        lines.append(f"- {r['robot']}, B = {GOAL_BATCH:,}: {speedup:.1f}x Pinocchio ({speedup_out:.1f}x with `out=`; "
+                     f"goal 3x: {'met' if max(speedup, speedup_out) >= 3 else 'not met'}); `out=` at "
+                     f"{limit:.2f}x the memory-write limit (goal at most 1.5x: {'met' if limit <= 1.5 else 'not met'})")
+    return "\n".join(lines)
+
+
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--robots", nargs="*", default=list(ROBOTS))
@@ -229,8 +259,12 @@ def main(argv: list[str] | None = None) -> int:
                         help="also time every installed engine through its adapter, at B = 100")
     parser.add_argument("--scaling", action="store_true", help="also time fkref on panda at B = 10 000 and 1 000 000")
     parser.add_argument("--jobs", type=int, default=2, help="workers for the corpus run (default 2)")
+    parser.add_argument("--threads", action="store_true",
+                        help="also the threads policy, quiet and with a busy core (benchmarks/fk_threads.py)")
     parser.add_argument("--json", type=Path, help="write the figures here")
+    parser.add_argument("--readme", type=Path, help="write the tables into this README's benchmark blocks")
     args = parser.parse_args(argv)
+    blocks: dict[str, str] = {}
     rows = []
     for name in args.robots:
         rows += bench_robot(name, tuple(args.batches), args.min_time)
@@ -242,7 +276,8 @@ def main(argv: list[str] | None = None) -> int:
         "rows": rows,
     }
     print("Microseconds per pose (ratio: engine / fkref)\n")
-    print(table(rows))
+    blocks["fk_speed"] = table(rows) + "\n\n" + goals(rows)
+    print(blocks["fk_speed"])
     if args.scaling:
         result["scaling"] = scaling = bench_scaling("panda", (10_000, 1_000_000), args.min_time)
         print("\nfkref alone, panda: " + "; ".join(
@@ -251,12 +286,22 @@ def main(argv: list[str] | None = None) -> int:
     if args.adapters:
         result["adapters"] = rows_a = [bench_adapters(name, 100, args.min_time) for name in args.robots]
         print("\nEvery engine through its adapter, microseconds per pose (ratio: engine / fkref), B = 100:\n")
-        print(adapter_table(rows_a))
+        blocks["fk_adapters"] = adapter_table(rows_a)
+        print(blocks["fk_adapters"])
+    if args.threads:
+        result["threads"] = rows_t = fk_threads.measure(fk_threads.ROBOTS, fk_threads.BATCHES, 1.0)
+        print("\nThe threads policy, microseconds per pose (benchmarks/fk_threads.py):\n")
+        blocks["fk_threads"] = fk_threads.table(rows_t)
+        print(blocks["fk_threads"])
     if args.corpus:
         result["corpus"] = c = bench_corpus(args.jobs)
-        print("\n" + corpus_time.line(c))
+        blocks["corpus_time"] = corpus_time.line(c)
+        print("\n" + blocks["corpus_time"])
     if args.json:
         args.json.write_text(json.dumps(result, indent=1) + "\n")
+    if args.readme:
+        for name, text in blocks.items():
+            readme.write_block(args.readme, name, text)
     return 0
 
 

@@ -2,6 +2,7 @@
 
     python -m benchmarks.jacobian_speed                  # the README's table
     python -m benchmarks.jacobian_speed --json out.json
+    python -m benchmarks.jacobian_speed --json benchmarks/jacobian_results.json --readme README.md
 
 Microseconds per pose for panda and talos_reduced:
 - every link's Jacobian at its origin, in world_aligned axes (Pinocchio's
@@ -31,6 +32,7 @@ from typing import Any
 
 from fkref import robots
 
+from . import readme
 from .fk_speed import best_time
 
 ROBOTS = ("panda", "talos_reduced")
@@ -111,15 +113,25 @@ def table(rows: list[dict[str, Any]], block: int) -> str:
     return "\n".join(lines)
 
 
+def goals(rows: list[dict[str, Any]]) -> str:
+    """Issue 15's goal against this run: every link's Jacobians at least 3x Pinocchio."""
+    return "\n".join(
+        f"- {r['robot']}: every link's Jacobian {r['ratio']:.1f}x Pinocchio ({r['ratio_one_thread']:.1f}x on one "
+        f"thread); goal 3x: {'met' if r['ratio'] >= 3 else 'not met'}"
+        for r in rows if r["quantity"].startswith("jacobians"))
+
+
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(prog="python -m benchmarks.jacobian_speed", description=__doc__.splitlines()[0])
     parser.add_argument("--robots", nargs="*", default=list(ROBOTS))
     parser.add_argument("--block", type=int, default=256, help="poses per robot.jacobians call (default 256)")
     parser.add_argument("--min-time", type=float, default=0.5)
     parser.add_argument("--json", type=Path)
+    parser.add_argument("--readme", type=Path, help="write the table into this README's benchmark block")
     args = parser.parse_args(argv)
     rows = [row for name in args.robots for row in bench(name, args.block, args.min_time)]
-    print(table(rows, args.block))
+    text = table(rows, args.block) + "\n\n" + goals(rows)
+    readme.publish("jacobian_speed", text, args.readme)
     if args.json:
         args.json.write_text(json.dumps({"machine": platform.platform(), "python": sys.version.split()[0],
                                          "block": args.block, "rows": rows}, indent=1) + "\n")

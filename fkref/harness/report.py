@@ -47,7 +47,7 @@ NONFINITE_SUFFIX = "_nonfinite"
 
 # Per-result and summary keys that differ on every run: timings.json only.
 TIMING_KEYS = ("load_time_s", "engine_time_s", "total_time_s")
-SUMMARY_TIMING_KEYS = ("wall_time_s",)
+SUMMARY_TIMING_KEYS = ("wall_time_s", "jobs")  # jobs: the machine's cores by default, so not in report.json
 
 REPORT_KINDS = ("json", "markdown", "html", "junit", "timings")
 DEFAULT_FILE_NAMES = {"json": "report.json", "markdown": "report.md", "html": "report.html",
@@ -68,6 +68,7 @@ def build_report(
     complete: bool,
     command: str,
     wall_time_s: float,
+    jobs: int | None = None,
     interrupted: str | None = None,
     strict: bool = False,
     warnings: Mapping[str, Sequence[Any]] | None = None,
@@ -107,6 +108,7 @@ def build_report(
             "by_status": dict(sorted(counts.items())),
             "failures": sum(is_failure(cast(ResultJSON, r), strict) for r in entries),
             "wall_time_s": wall_time_s,
+            **({} if jobs is None else {"jobs": jobs}),
         },
         "results": entries,
     }
@@ -230,7 +232,7 @@ def render_timings(report: Report) -> str:
         "schema": TIMINGS_SCHEMA_NAME,
         "created": report.get("created"),
         "command": report.get("command"),
-        **{k: summary.get(k) for k in SUMMARY_TIMING_KEYS},
+        **{k: summary.get(k) for k in SUMMARY_TIMING_KEYS if k in summary},
     }
     cases = [{"robot": r.get("robot"), "engine": r.get("engine"), "quantity": r.get("quantity", "fk"), **{k: r.get(k) for k in TIMING_KEYS}}
              for r in report.get("results", [])]

@@ -96,6 +96,7 @@ class SummaryJSON(TypedDict, total=False):
     by_status: dict[str, int]
     failures: int
     wall_time_s: float
+    jobs: int  # timings.json only, as wall_time_s
 
 
 class ToleranceJSON(TypedDict, total=False):

@@ -29,4 +29,7 @@ def warm_up() -> None:
         model.center_of_mass_and_jacobian(q)
 
 
-warm_up()
+try:
+    warm_up()
+except Exception:  # noqa: BLE001 - only a head start: the server must start even if it fails (its preload
+    pass  # lets nothing but ImportError through), and each worker then loads the kernels itself
