@@ -76,6 +76,8 @@ def _isolated_cases(specs: Sequence[CaseSpec], timeout: float) -> list[dict[str,
     if _daemonic():  # a heterogeneous cluster may have such workers beyond the probe's
         raise ExecutorError(_daemonic_message(_in_dask_worker()))
     outcome = run_isolated(specs, jobs=1, timeout=timeout, threads=1)
+    if not outcome.complete:  # the node was told to stop (SIGTERM): the caller records the task's cases
+        raise RuntimeError(f"interrupted on the executor's worker ({outcome.interrupted})")
     return [result.to_json() for result in outcome.results]
 
 
@@ -120,6 +122,8 @@ def run_on_executor(
             try:
                 flat = [CaseResult.from_json(r) for r in future.result()]
                 per_case = [len(specs[i].quantities) for i in task]
+                if len(flat) != sum(per_case):  # never matched up by position with a result missing
+                    raise RuntimeError(f"the task returned {len(flat)} of {sum(per_case)} results")
                 starts = [sum(per_case[:k]) for k in range(len(task))]
                 task_results = {i: flat[start:start + n] for i, start, n in zip(task, starts, per_case)}
             except Exception as exc:  # noqa: BLE001 - the executor's worker failed, not the cases: recorded
