@@ -1,6 +1,9 @@
 """The compiled path of the reference FK: `fkref.fk`'s formulation, one pose at a time
 in machine code (numba), every link of a pose written while it is in cache, blocks of
-poses spread over the cores (``numba.prange``; ``NUMBA_NUM_THREADS`` caps them).
+poses spread over the cores (``numba.prange``; ``NUMBA_NUM_THREADS`` caps them) when
+the call is big enough to gain from it (`fkref.threads`), else on the calling thread.
+With ``links``, only the joints on the paths to those links are walked, in a scratch
+pose, and only those links are written out.
 
 Per joint, from constants prepared once (`CompiledFK` holds the tree as flat arrays):
 ``T_parent_child = T_parent_joint @ M(q)`` with the motion by the type's kernel code
