@@ -258,10 +258,8 @@ def _run_on_dask(specs: list[CaseSpec], args: argparse.Namespace) -> RunOutcome:
     try:
         with dask_executor(address, args.jobs) as executor:
             return run_on_executor(specs, executor, timeout=args.timeout, on_result=_Progress())
-    except ExecutorError as exc:
+    except ExecutorError as exc:  # no dask, daemonic workers, no scheduler at the address
         raise UsageError(str(exc)) from None
-    except OSError as exc:  # the scheduler is not there (distributed raises OSError on a connect timeout)
-        raise UsageError(f"fkref corpus: --dask {args.dask}: cannot reach the scheduler: {exc}") from None
 
 
 def _value_text(value: Any) -> str:

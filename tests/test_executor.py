@@ -222,4 +222,4 @@ def test_corpus_with_an_unreachable_scheduler_is_a_usage_error(capsys, monkeypat
         dask.config.refresh()
     assert code == 2
     err = capsys.readouterr().err.strip().splitlines()
-    assert err[-1].startswith("fkref corpus: --dask tcp://127.0.0.1:9: cannot reach the scheduler: ")
+    assert err[-1].startswith("fkref: cannot reach the Dask scheduler at tcp://127.0.0.1:9: ")

@@ -166,5 +166,8 @@ def dask_executor(address: str | None = None, workers: int = 2) -> Iterator[cf.E
                 n_workers=workers, threads_per_worker=1, processes=True, dashboard_address=":0"))
             client = stack.enter_context(distributed.Client(cluster))
         else:
-            client = stack.enter_context(distributed.Client(address))
+            try:
+                client = stack.enter_context(distributed.Client(address))
+            except OSError as exc:  # distributed's connect timeout is an OSError
+                raise ExecutorError(f"fkref: cannot reach the Dask scheduler at {address}: {_one_line(exc)}") from None
         yield client.get_executor()
