@@ -41,7 +41,8 @@ _DASK_DAEMON_FIX = ('call dask.config.set({"distributed.worker.daemon": False}) 
 
 
 class ExecutorError(FkrefError):
-    """The executor cannot run isolated cases (its workers are daemonic), or Dask is missing."""
+    """The executor cannot run isolated cases (its workers are daemonic), Dask is
+    missing, or its scheduler cannot be reached: one line, saying what to do."""
 
 
 def _daemonic() -> bool:
