@@ -229,15 +229,13 @@ def _pose(kind, parent, child, reverse, col, origin, rod, axis, e1, e2, q, T_bas
 
 
 def _other_motion(k, s, c0, origin, axis, e1, e2, q, b):  # pragma: no cover - compiled
-    """``T_parent_joint @ M(q)`` for translation, planar, free and ball joints (rarer than
-    revolute and fixed ones: the general product), as twelve scalars row by row; no
-    array is allocated (an allocation per joint doubled the kernel's time)."""
+    """``T_parent_joint @ M(q)`` for planar, free and ball joints (rarer than the fixed,
+    revolute and prismatic ones `_pose` writes out: the general product), as twelve
+    scalars row by row; no array is allocated (an allocation per joint doubled the
+    kernel's time)."""
     m00, m01, m02, m10, m11, m12, m20, m21, m22 = 1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0
     t0, t1, t2 = 0.0, 0.0, 0.0
-    if k == TRANSLATION:
-        t = q[b, c0]
-        t0, t1, t2 = t * axis[s, 0], t * axis[s, 1], t * axis[s, 2]
-    elif k == PLANAR:
+    if k == PLANAR:
         x, y, z = axis[s, 0], axis[s, 1], axis[s, 2]
         c = np.cos(q[b, c0 + 2])
         sn = np.sin(q[b, c0 + 2])
