@@ -97,7 +97,7 @@ def _poses(robot: Robot, q: Configuration | None, batch_size: int | None) -> tup
 def _edge_columns(robot: Robot, T: np.ndarray, keys: set[str] | None = None) -> dict[str, list[_Column]]:
     """The columns each tree edge contributes, keyed by the edge's child link; the
     floating base under the key ``""`` (it moves every link). Only ``keys`` if given."""
-    index = {name: i for i, name in enumerate(robot.link_names)}
+    index = robot.link_index
     offsets = _offsets(robot)
     B = T.shape[0]
     out: dict[str, list[_Column]] = {}
@@ -176,7 +176,7 @@ class _StaticColumns:
 
 
 def _static_columns(robot: Robot) -> _StaticColumns:
-    index = {name: i for i, name in enumerate(robot.link_names)}
+    index = robot.link_index
     offsets = _offsets(robot)
     rows: list[tuple[str, int, float, int, np.ndarray, int, np.ndarray, bool, bool]] = []
     eye = np.eye(3)
@@ -385,7 +385,7 @@ def link_jacobians(
     if _compiled_assemble is not None:
         J = _assemble_compiled(plan.csr(tuple(wanted)), C, T, len(wanted), nv, frame)
         return {link: J[:, i].reshape(batch_shape + (6, nv)) for i, link in enumerate(wanted)}
-    index = {name: i for i, name in enumerate(robot.link_names)}
+    index = robot.link_index
     out = {}
     for link in wanted:
         idx, W = structure[link]
@@ -406,7 +406,7 @@ class _Plan:
         self.static = _static_columns(robot)
         self.structure = _structure(robot, self.static)
         self.nv = len(velocity_names(robot))
-        self._index = {name: i for i, name in enumerate(robot.link_names)}
+        self._index = robot.link_index
         self._csr: dict[tuple[str, ...], tuple[np.ndarray, ...]] = {}
 
     def csr(self, wanted: tuple[str, ...]) -> tuple[np.ndarray, ...]:

@@ -128,7 +128,7 @@ def _fold(robot: Robot) -> _Folded:
     fk._rod = np.array([rodrigues_terms(o[:3, :3], a) for o, a in zip(fk._origin, fk._axis)]).reshape(-1, 3, 3, 3)
     fk._e1, fk._e2 = full._e1[idx], full._e2[idx]
     # Masses moved into their kept link: m and m c (c in the kept link's frame).
-    index = {name: i for i, name in enumerate(robot.link_names)}
+    index = robot.link_index
     m_kept, moment = np.zeros(n_kept), np.zeros((n_kept, 3))
     for name, link_mass, centre in _masses(robot):
         i = index[name]
@@ -140,7 +140,6 @@ def _fold(robot: Robot) -> _Folded:
     static = _static_columns(robot)
     parent = np.where(static.parent < 0, -1, anchor[np.maximum(static.parent, 0)])
     frame = np.where((static.parent < 0)[:, None, None], np.eye(4), T_anchor[np.maximum(static.parent, 0)]) @ static.origin
-    order = {name: i for i, name in enumerate(robot.link_names)}
     total = mass(robot)  # 0 for a massless model, which the callers reject first
     return _Folded(
         fk=fk, mass=m_kept, moment=moment, subtree_mass=subtree,
@@ -149,7 +148,7 @@ def _fold(robot: Robot) -> _Folded:
         point=np.ascontiguousarray(frame[:, :3, 3]),
         child=anchor[static.child].astype(np.int64),
         rotational=static.rotational, at_child=static.at_child,
-        moved=np.array([anchor[order[key or robot.root_link]] for key in static.keys], np.int64),
+        moved=np.array([anchor[index[key or robot.root_link]] for key in static.keys], np.int64),
         column=static.column.astype(np.int64),
         weight=static.weight / total if total > 0 else static.weight,
         total=total, nv=len(velocity_names(robot)),
@@ -210,7 +209,7 @@ def _numpy_com(robot: Robot, q: Configuration | None, batch_size: int | None, to
     batch_shape = poses.batch_shape
     n = len(robot.link_names)
     T = np.asarray(poses.array).reshape(-1, n, 4, 4)
-    order = {name: i for i, name in enumerate(robot.link_names)}
+    order = robot.link_index
     items = _masses(robot)
     idx = np.array([order[name] for name, _, _ in items], dtype=np.intp)
     m = np.array([link_mass for _, link_mass, _ in items], dtype=np.float64).reshape(-1)

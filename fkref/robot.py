@@ -103,6 +103,12 @@ class Robot:
         return tuple(name for name in self.link_names if name not in auxiliary)
 
     @cached_property
+    def link_index(self) -> dict[str, int]:
+        """Each link's position in ``link_names`` (and in ``fk(q).array``); shared, not
+        to be modified (a plain dict, so that a robot still pickles)."""
+        return {name: i for i, name in enumerate(self.link_names)}
+
+    @cached_property
     def named_parents(self) -> dict[str, str | None]:
         """Each named link's nearest named ancestor (None at the root): the tree of
         ``named_links``, the auxiliary frames between skipped."""
@@ -270,9 +276,8 @@ class Robot:
     def _link_indices(self, links: Sequence[str]) -> tuple[int, ...]:
         if isinstance(links, str):
             raise ConfigurationError(f"{self.source}: links must be a sequence of link names, not the string {links!r}")
-        index = {name: i for i, name in enumerate(self.link_names)}
         try:
-            return tuple(index[name] for name in links)
+            return tuple(self.link_index[name] for name in links)
         except KeyError as exc:
             name = exc.args[0]
             raise UnknownNameError(f"{self.source}: no link {name!r} ({format_choices(name, self.link_names)})") from None

@@ -100,3 +100,17 @@ def test_the_policy_keeps_small_calls_on_one_thread(monkeypatch):
     many = numba.get_num_threads() > 1
     assert threads.parallel_worth_it(999) is False
     assert threads.parallel_worth_it(1000) is many
+
+
+def test_a_robot_pickles_after_its_caches_are_built():
+    """The per-robot caches (link index, compiled plans, Jacobian structure) stay plain
+    data: a robot can still be sent to another process."""
+    import pickle
+
+    robot = robots.get("panda").load()
+    q = robot.random_configuration(rng=0, batch_size=3)
+    expected = robot.fk(q, links=["panda_hand"]).array
+    robot.jacobians(q)
+    copy = pickle.loads(pickle.dumps(robot))
+    np.testing.assert_array_equal(copy.fk(q, links=["panda_hand"]).array, expected)
+    assert copy.link_index == robot.link_index
