@@ -117,12 +117,10 @@ def _tolerance_override(text: str) -> tuple[str, float, float]:
 
 
 def default_jobs() -> int:
-    """The cores this process may run on (its CPU affinity where the OS tells it)."""
-    try:
-        cores = len(os.sched_getaffinity(0))
-    except AttributeError:  # not Linux
-        cores = os.cpu_count() or 1
-    return max(1, min(cores, MAX_JOBS))
+    """One worker per core this process may run on (`fkref.threads.usable_cores`)."""
+    from .threads import usable_cores
+
+    return min(usable_cores(), MAX_JOBS)
 
 
 def _add_run_options(p: argparse.ArgumentParser) -> None:

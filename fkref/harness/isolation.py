@@ -39,6 +39,7 @@ from multiprocessing.connection import Connection, wait
 from typing import TYPE_CHECKING, Any
 
 from ..source import ModelSource
+from ..threads import usable_cores
 from .quantities import QUANTITIES
 from .runner import CaseResult, _one_line, run_case
 from .verdict import Status
@@ -104,7 +105,7 @@ def interrupts_raise() -> Iterator[None]:
 
 def threads_per_worker(jobs: int) -> int:
     """Threads each worker may use so that ``jobs`` workers fill the cores, no more."""
-    return max(1, (os.cpu_count() or 1) // max(1, jobs))
+    return max(1, usable_cores() // max(1, jobs))
 
 
 def _per_quantity(spec: CaseSpec, status: Status, reason: str, seconds: float) -> list[CaseResult]:
