@@ -1,9 +1,9 @@
-"""The compiled path of the reference FK: `fkref.fk`'s formulation, one pose at a time
-in machine code (numba), every link of a pose written while it is in cache, blocks of
-poses spread over the cores (``numba.prange``; ``NUMBA_NUM_THREADS`` caps them) when
-the call is big enough to gain from it (`fkref.threads`), else on the calling thread.
-With ``links``, only the joints on the paths to those links are walked, in a scratch
-pose, and only those links are written out.
+"""The compiled path of the reference FK: `fkref.fk`'s formulation in machine code
+(numba), `LANES` poses at a time side by side so that each joint's arithmetic runs on
+vectors of poses (SIMD, with sin and cos of its own, `_sincos`), blocks of poses spread
+over the cores (``numba.prange``; ``NUMBA_NUM_THREADS`` caps them) when the call is big
+enough to gain from it (`fkref.threads`), else on the calling thread. With ``links``,
+only the joints on the paths to those links are walked and only those links written out.
 
 Per joint, from constants prepared once (`CompiledFK` holds the tree as flat arrays):
 ``T_parent_child = T_parent_joint @ M(q)`` with the motion by the type's kernel code
@@ -129,6 +129,40 @@ class CompiledFK:
 
 _IDENTITY = np.eye(4)[None]
 
+LANES = 16  # poses a block of `_poses` carries through the joints together (4 AVX2 vectors)
+
+# sin and cos for the kernel's loops over lanes, which the C library's calls would keep
+# scalar (about 22 ns a pair against 3): fdlibm's reduction by pi/2 in three parts
+# (k * _PIO2_1 and k * _PIO2_2 are exact for |k| < 2**20) and its kernels on [-pi/4, pi/4]
+# (k_sin.c, k_cos.c). Within 2**-52 of the C library's results in absolute terms
+# (tests/test_numerics.py); an angle beyond `SINCOS_LIMIT` (or NaN) gets the C library's.
+SINCOS_LIMIT = 2.0**19 * np.pi / 2
+_INV_PIO2 = 6.36619772367581382433e-01
+_PIO2_1 = 1.57079632673412561417e+00  # the first 33 bits of pi/2
+_PIO2_2 = 6.07710050630396597660e-11  # the next 33 bits
+_PIO2_3 = 2.02226624871116645580e-21  # the 53 after them
+_S1, _S2, _S3 = -1.66666666666666324348e-01, 8.33333333332248946124e-03, -1.98412698298579493134e-04
+_S4, _S5, _S6 = 2.75573137070700676789e-06, -2.50507602534068634195e-08, 1.58969099521155010221e-10
+_C1, _C2, _C3 = 4.16666666666666019037e-02, -1.38888888888741095749e-03, 2.48015872894767294178e-05
+_C4, _C5, _C6 = -2.75573143513906633035e-07, 2.08757232129817482790e-09, -1.13596475577881948265e-11
+
+
+def _sincos(x):  # pragma: no cover - compiled
+    """``(sin(x), cos(x))`` for ``|x| <= SINCOS_LIMIT``, without a branch or a call, so
+    that a loop of them compiles to SIMD."""
+    k = np.round(x * _INV_PIO2)
+    r = ((x - k * _PIO2_1) - k * _PIO2_2) - k * _PIO2_3  # x - k pi/2, in [-pi/4, pi/4]
+    z = r * r
+    s = r + (z * r) * (_S1 + z * (_S2 + z * (_S3 + z * (_S4 + z * (_S5 + z * _S6)))))
+    h = 0.5 * z
+    w = 1.0 - h
+    c = w + (((1.0 - w) - h) + z * (z * (_C1 + z * (_C2 + z * (_C3 + z * (_C4 + z * (_C5 + z * _C6)))))))
+    quadrant = k - 4.0 * np.floor(k * 0.25)  # k mod 4, exactly
+    odd = quadrant == 1.0 or quadrant == 3.0
+    sin_x = c if odd else s
+    cos_x = s if odd else c
+    return (-sin_x if quadrant >= 2.0 else sin_x), (-cos_x if quadrant == 1.0 or quadrant == 2.0 else cos_x)
+
 
 def _kernel(kind, parent, child, reverse, col, origin, rod, axis, e1, e2, q, T_base, out, steps, sel, n_links):  # pragma: no cover
     """Fill ``out`` (B, n_out, 4, 4); the poses are split into blocks run in parallel.
@@ -144,88 +178,89 @@ def _kernel(kind, parent, child, reverse, col, origin, rod, axis, e1, e2, q, T_b
 
 def _poses(kind, parent, child, reverse, col, origin, rod, axis, e1, e2, q, T_base, out, steps, sel,  # pragma: no cover
            n_links, start, stop):
-    """Poses ``start:stop``: every link written in place (``sel`` empty), or computed in
-    a scratch pose that stays in cache and only the ``sel`` links copied out."""
+    """Poses ``start:stop`` into ``out``: every link (``sel`` empty) or the ``sel`` links.
+
+    `LANES` poses at a time, each link's pose held across them lane-innermost (``P[link,
+    entry, lane]``, the top three rows of its 4 x 4), and each joint's transform too
+    (``J[entry, lane]``), so that every loop over the lanes is one entry's arithmetic on
+    vectors of poses (SIMD); then written out pose by pose. (The loops run to ``w``, known
+    only at run time: LLVM unrolls a loop of a constant 16 into scalar code instead; and
+    a loop that computes all twelve entries at once stays scalar.)
+    """
     n_out = sel.shape[0]
-    scratch = np.empty((n_links if n_out else 1, 4, 4))
-    for b in range(start, stop):
-        T = out[b] if n_out == 0 else scratch
-        _pose(kind, parent, child, reverse, col, origin, rod, axis, e1, e2, q, T_base, b, T, steps)
-        for k in range(n_out):
-            src = sel[k]
-            for i in range(4):
-                for j in range(4):
-                    out[b, k, i, j] = T[src, i, j]
-
-
-def _pose(kind, parent, child, reverse, col, origin, rod, axis, e1, e2, q, T_base, b, T, steps):  # pragma: no cover
-    """One pose's links into ``T`` (n_links, 4, 4): for each step, its joint's transform
-    ``J = T_parent_joint @ M(q)`` as twelve scalars (kept in registers), inverted for a
-    joint walked backwards, then ``T[child] = T[parent] @ J``."""
-    base = b if T_base.shape[0] > 1 else 0  # one identity base serves every pose
-    for i in range(4):
-        for j in range(4):
-            T[0, i, j] = T_base[base, i, j]  # the root: the base pose, or the identity
-    for n in range(steps.shape[0]):
-        s = steps[n]
-        k = kind[s]
-        if k == ROTATION:  # Rodrigues, folded into the origin's rotation
-            t = q[b, col[s]]
-            c, sn = np.cos(t), np.sin(t)
-            j00 = rod[s, 0, 0, 0] + c * rod[s, 1, 0, 0] + sn * rod[s, 2, 0, 0]
-            j01 = rod[s, 0, 0, 1] + c * rod[s, 1, 0, 1] + sn * rod[s, 2, 0, 1]
-            j02 = rod[s, 0, 0, 2] + c * rod[s, 1, 0, 2] + sn * rod[s, 2, 0, 2]
-            j10 = rod[s, 0, 1, 0] + c * rod[s, 1, 1, 0] + sn * rod[s, 2, 1, 0]
-            j11 = rod[s, 0, 1, 1] + c * rod[s, 1, 1, 1] + sn * rod[s, 2, 1, 1]
-            j12 = rod[s, 0, 1, 2] + c * rod[s, 1, 1, 2] + sn * rod[s, 2, 1, 2]
-            j20 = rod[s, 0, 2, 0] + c * rod[s, 1, 2, 0] + sn * rod[s, 2, 2, 0]
-            j21 = rod[s, 0, 2, 1] + c * rod[s, 1, 2, 1] + sn * rod[s, 2, 2, 1]
-            j22 = rod[s, 0, 2, 2] + c * rod[s, 1, 2, 2] + sn * rod[s, 2, 2, 2]
-            j03, j13, j23 = origin[s, 0, 3], origin[s, 1, 3], origin[s, 2, 3]
-        elif k == FIXED:  # T_parent_child = T_parent_joint
-            j00, j01, j02, j03 = origin[s, 0, 0], origin[s, 0, 1], origin[s, 0, 2], origin[s, 0, 3]
-            j10, j11, j12, j13 = origin[s, 1, 0], origin[s, 1, 1], origin[s, 1, 2], origin[s, 1, 3]
-            j20, j21, j22, j23 = origin[s, 2, 0], origin[s, 2, 1], origin[s, 2, 2], origin[s, 2, 3]
-        elif k == TRANSLATION:  # T_parent_joint with its translation moved along the axis
-            t = q[b, col[s]]
-            t0, t1, t2 = t * axis[s, 0], t * axis[s, 1], t * axis[s, 2]
-            j00, j01, j02 = origin[s, 0, 0], origin[s, 0, 1], origin[s, 0, 2]
-            j10, j11, j12 = origin[s, 1, 0], origin[s, 1, 1], origin[s, 1, 2]
-            j20, j21, j22 = origin[s, 2, 0], origin[s, 2, 1], origin[s, 2, 2]
-            j03 = origin[s, 0, 3] + j00 * t0 + j01 * t1 + j02 * t2
-            j13 = origin[s, 1, 3] + j10 * t0 + j11 * t1 + j12 * t2
-            j23 = origin[s, 2, 3] + j20 * t0 + j21 * t1 + j22 * t2
-        else:
-            (j00, j01, j02, j03, j10, j11, j12, j13,
-             j20, j21, j22, j23) = _other_motion(k, s, col[s], origin, axis, e1, e2, q, b)
-        if reverse[s]:  # walked from the URDF child to its parent: the inverse
-            j01, j10 = j10, j01
-            j02, j20 = j20, j02
-            j12, j21 = j21, j12
-            x, y, z = j03, j13, j23
-            j03 = -(j00 * x + j01 * y + j02 * z)
-            j13 = -(j10 * x + j11 * y + j12 * z)
-            j23 = -(j20 * x + j21 * y + j22 * z)
-        p, ch = parent[s], child[s]
-        a00, a01, a02, a03 = T[p, 0, 0], T[p, 0, 1], T[p, 0, 2], T[p, 0, 3]
-        a10, a11, a12, a13 = T[p, 1, 0], T[p, 1, 1], T[p, 1, 2], T[p, 1, 3]
-        a20, a21, a22, a23 = T[p, 2, 0], T[p, 2, 1], T[p, 2, 2], T[p, 2, 3]
-        T[ch, 0, 0] = a00 * j00 + a01 * j10 + a02 * j20
-        T[ch, 0, 1] = a00 * j01 + a01 * j11 + a02 * j21
-        T[ch, 0, 2] = a00 * j02 + a01 * j12 + a02 * j22
-        T[ch, 0, 3] = a03 + a00 * j03 + a01 * j13 + a02 * j23
-        T[ch, 1, 0] = a10 * j00 + a11 * j10 + a12 * j20
-        T[ch, 1, 1] = a10 * j01 + a11 * j11 + a12 * j21
-        T[ch, 1, 2] = a10 * j02 + a11 * j12 + a12 * j22
-        T[ch, 1, 3] = a13 + a10 * j03 + a11 * j13 + a12 * j23
-        T[ch, 2, 0] = a20 * j00 + a21 * j10 + a22 * j20
-        T[ch, 2, 1] = a20 * j01 + a21 * j11 + a22 * j21
-        T[ch, 2, 2] = a20 * j02 + a21 * j12 + a22 * j22
-        T[ch, 2, 3] = a23 + a20 * j03 + a21 * j13 + a22 * j23
-        T[ch, 3, 0] = 0.0
-        T[ch, 3, 1] = 0.0
-        T[ch, 3, 2] = 0.0
-        T[ch, 3, 3] = 1.0
+    lanes = max(1, min(LANES, stop - start))  # a call for one pose allocates for one
+    P = np.empty((n_links, 12, lanes))  # the block's poses, lane-innermost
+    J = np.empty((12, lanes))  # the step's T_parent_child, per lane
+    angle = np.empty(lanes)
+    sn = np.empty(lanes)
+    cs = np.empty(lanes)
+    one_base = T_base.shape[0] == 1  # one identity base serves every pose
+    for b0 in range(start, stop, lanes):
+        w = min(lanes, stop - b0)
+        for e in range(12):  # the root: the base pose, or the identity
+            for i in range(w):
+                P[0, e, i] = T_base[0 if one_base else b0 + i, e // 4, e % 4]
+        for n in range(steps.shape[0]):
+            s = steps[n]
+            k, c0 = kind[s], col[s]
+            if k == ROTATION:  # Rodrigues, folded into the origin's rotation: A + cos B + sin C
+                for i in range(w):
+                    angle[i] = q[b0 + i, c0]
+                for i in range(w):  # in a loop of its own, which is SIMD (with the gather above, it was not)
+                    sn[i], cs[i] = _sincos(angle[i])
+                for i in range(w):  # the rare angle `_sincos` does not reduce
+                    if not abs(angle[i]) <= SINCOS_LIMIT:
+                        sn[i], cs[i] = np.sin(angle[i]), np.cos(angle[i])
+                for e in range(9):
+                    r, c = e // 3, e % 3
+                    a, bc, bs = rod[s, 0, r, c], rod[s, 1, r, c], rod[s, 2, r, c]
+                    for i in range(w):
+                        J[4 * r + c, i] = a + cs[i] * bc + sn[i] * bs
+                for r in range(3):
+                    t = origin[s, r, 3]
+                    for i in range(w):
+                        J[4 * r + 3, i] = t
+            elif k == FIXED or k == TRANSLATION:  # T_parent_joint, moved along the axis
+                for e in range(12):
+                    t = origin[s, e // 4, e % 4]
+                    for i in range(w):
+                        J[e, i] = t
+                if k == TRANSLATION:
+                    for r in range(3):
+                        d = origin[s, r, 0] * axis[s, 0] + origin[s, r, 1] * axis[s, 1] + origin[s, r, 2] * axis[s, 2]
+                        for i in range(w):
+                            J[4 * r + 3, i] += q[b0 + i, c0] * d
+            else:
+                for i in range(w):
+                    (J[0, i], J[1, i], J[2, i], J[3, i], J[4, i], J[5, i], J[6, i], J[7, i],
+                     J[8, i], J[9, i], J[10, i], J[11, i]) = _other_motion(k, s, c0, origin, axis, e1, e2, q, b0 + i)
+            if reverse[s]:  # walked from the URDF child to its parent: the inverse
+                for i in range(w):
+                    j01, j02, j10, j12, j20, j21 = J[1, i], J[2, i], J[4, i], J[6, i], J[8, i], J[9, i]
+                    J[1, i], J[2, i], J[4, i], J[6, i], J[8, i], J[9, i] = j10, j20, j01, j21, j02, j12
+                    x, y, z = J[3, i], J[7, i], J[11, i]
+                    J[3, i] = -(J[0, i] * x + J[1, i] * y + J[2, i] * z)
+                    J[7, i] = -(J[4, i] * x + J[5, i] * y + J[6, i] * z)
+                    J[11, i] = -(J[8, i] * x + J[9, i] * y + J[10, i] * z)
+            p, ch = parent[s], child[s]
+            for r in range(3):  # T_root_child = T_root_parent @ T_parent_child, entry by entry
+                for c in range(3):
+                    for i in range(w):
+                        P[ch, 4 * r + c, i] = (P[p, 4 * r, i] * J[c, i] + P[p, 4 * r + 1, i] * J[4 + c, i]
+                                               + P[p, 4 * r + 2, i] * J[8 + c, i])
+                for i in range(w):
+                    P[ch, 4 * r + 3, i] = (P[p, 4 * r + 3, i] + P[p, 4 * r, i] * J[3, i]
+                                           + P[p, 4 * r + 1, i] * J[7, i] + P[p, 4 * r + 2, i] * J[11, i])
+        for i in range(w):
+            b = b0 + i
+            for k in range(n_links if n_out == 0 else n_out):
+                link = k if n_out == 0 else sel[k]
+                for e in range(12):
+                    out[b, k, e // 4, e % 4] = P[link, e, i]
+                out[b, k, 3, 0] = 0.0
+                out[b, k, 3, 1] = 0.0
+                out[b, k, 3, 2] = 0.0
+                out[b, k, 3, 3] = 1.0
 
 
 def _other_motion(k, s, c0, origin, axis, e1, e2, q, b):  # pragma: no cover - compiled
@@ -366,7 +401,7 @@ def _com_chunks(kind, parent, child, reverse, col, origin, rod, axis, e1, e2, q,
 
 if AVAILABLE:
     _other_motion = numba.njit(cache=True, nogil=True)(_other_motion)
-    _pose = numba.njit(cache=True, nogil=True)(_pose)
+    _sincos = numba.njit(cache=True, nogil=True)(_sincos)
     _poses = numba.njit(cache=True, nogil=True)(_poses)
     kernel = numba.njit(cache=True, nogil=True, parallel=True)(_kernel)
     _com_chunks = numba.njit(cache=True, nogil=True)(_com_chunks)

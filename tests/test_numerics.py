@@ -25,7 +25,7 @@ from fkref.frames import LinkPoses
 from fkref.model import Joint, JointType, Limits, Link
 from fkref.spatial import normalize_quaternion, quat_wxyz_to_matrix
 from fkref.strategies import joint_values
-from tests.tolerances import CLOSED_FORM
+from tests.tolerances import CLOSED_FORM, SINCOS
 
 METHODS = ("plain", "numpy", "fast")
 
@@ -455,3 +455,41 @@ def test_non_finite_floating_base_is_named():
 def test_finite_poses_pass():
     robot = mimic_chain(50, multiplier=-1.0)
     assert check_finite(robot, robot.fk(robot.random_configuration(0, 16))) is None
+
+
+def _angles_for_sincos() -> np.ndarray:
+    from fkref.compiled import SINCOS_LIMIT
+
+    rng = np.random.default_rng(7)
+    k = np.arange(-2000, 2001) * (np.pi / 2)  # where the reduction cancels most
+    return np.concatenate([
+        rng.uniform(-4, 4, 20_000), rng.uniform(-SINCOS_LIMIT, SINCOS_LIMIT, 5_000), rng.uniform(-1e3, 1e3, 5_000),
+        k, np.nextafter(k, np.inf), np.nextafter(k, -np.inf), [0.0, -0.0, 1e-300, -1e-300, 5e-324],
+        [np.pi / 4, -np.pi / 4, np.nextafter(np.pi / 4, 1), SINCOS_LIMIT, -SINCOS_LIMIT],
+    ])
+
+
+def test_the_kernels_sin_and_cos_agree_with_the_c_librarys():
+    """The compiled FK's own sin and cos (written for SIMD), across the range it reduces."""
+    from fkref.compiled import _sincos
+
+    angles = _angles_for_sincos()
+    ours = np.array([_sincos(float(t)) for t in angles])
+    np.testing.assert_allclose(ours[:, 0], [math.sin(t) for t in angles], atol=SINCOS, rtol=0)
+    np.testing.assert_allclose(ours[:, 1], [math.cos(t) for t in angles], atol=SINCOS, rtol=0)
+
+
+@pytest.mark.parametrize("method", ["compiled", "numpy", "plain"])
+def test_a_revolute_joint_at_angles_beyond_the_kernels_reduction(method):
+    """Angles past `SINCOS_LIMIT` take the C library's sin and cos, one lane at a time,
+    among ordinary angles in the same block of poses."""
+    from fkref.compiled import SINCOS_LIMIT
+
+    robot = fkref.parse_urdf(
+        '<robot name="t"><link name="a"/><link name="b"/><joint name="j" type="continuous"><parent link="a"/>'
+        '<child link="b"/><axis xyz="0 0 1"/></joint></robot>', source="one_joint.urdf")
+    angles = np.array([0.3, SINCOS_LIMIT * 1.5, -1e10, 2.0, 1e15, SINCOS_LIMIT, -SINCOS_LIMIT * 1.0000001] * 5)
+    T = robot.fk({"j": angles}, method=method)["b"]
+    np.testing.assert_allclose(T[:, 0, 0], np.cos(angles), atol=CLOSED_FORM, rtol=0)
+    np.testing.assert_allclose(T[:, 1, 0], np.sin(angles), atol=CLOSED_FORM, rtol=0)
+    np.testing.assert_allclose(T[:, 0, 1], -np.sin(angles), atol=CLOSED_FORM, rtol=0)
