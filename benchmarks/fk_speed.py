@@ -22,7 +22,9 @@ generated 241-link chain (robots/models/deep_chain.urdf), at B = 1, 100 and 10 0
   on distinct poses (20, or 1 for the 241-link chain, where one pose takes ~50 s) and
   shown in every row.
 The ratio column is engine time / fkref time at the same B (above 1: fkref is faster).
-Each figure is the best of 3 repeats, each repeat at least ``--min-time`` seconds.
+Each figure is the best of 3 repeats, each repeat at least ``--min-time`` seconds. The goal
+lines under the table come from a second measurement at B = 10 000: fkref, fkref out=,
+the memory-write limit and Pinocchio taking turns in 15 windows, medians compared.
 """
 
 from __future__ import annotations
@@ -136,12 +138,18 @@ def bench_robot(name: str, batches: tuple[int, ...], min_time: float) -> list[di
             times["pytorch-kinematics float64"] = best_time(lambda: pk_model.chain.forward_kinematics(th64), min_time) / B
             times["pytorch-kinematics float32"] = best_time(lambda: chain32.forward_kinematics(th32), min_time) / B
 
+        if name in GOAL_ROBOTS and B == GOAL_BATCH:  # the goals' ratios, with the four taking turns
+            goal_ways = {"fkref": lambda: robot.fk(q), "fkref out=": lambda: robot.fk(q, out=buffer),
+                         "memory-write limit": lambda: np.copyto(buffer, source_array), "pinocchio": pin_loop}
+            goal_times = fk_threads.interleaved(goal_ways, seconds=max(3.0, 15 * min_time))
         n_slow = min(B, SLOW_POSES)
         slow_values = {k: v[:n_slow] for k, v in values.items()}
         times["yourdfpy adapter"] = best_time(lambda: yd_model.link_poses(slow_values, n_slow), min_time) / n_slow
         times["yourdfpy per link"] = naive_per_pose
         rows.append({"robot": name, "links": len(robot.link_names), "dof": robot.nq, "batch": B,
                      "us_per_pose": {k: v * 1e6 for k, v in times.items()}})
+        if name in GOAL_ROBOTS and B == GOAL_BATCH:
+            rows[-1]["goal_us_per_pose"] = {k: v / B * 1e6 for k, v in goal_times.items()}
         print(f"  {name} B={B}: " + ", ".join(f"{k} {v * 1e6:.3g}" for k, v in times.items()), file=sys.stderr, flush=True)
     return rows
 
@@ -234,12 +242,15 @@ GOAL_BATCH = 10_000
 
 def goals(rows: list[dict[str, Any]]) -> str:
     """Issue 15's FK goals against this run: at least 3x Pinocchio per pose, and within
-    1.5x of the memory-write limit, at B = 10 000 on panda and talos_reduced."""
+    1.5x of the memory-write limit, at B = 10 000 on panda and talos_reduced. The ratios
+    are of medians over windows in which the four take turns (`fk_threads.interleaved`):
+    the table's best-of-three times, each taken at its own moment, move with the
+    machine's load (the limit by 2x from one run to the next on this machine)."""
     lines = []
     for r in rows:
         if r["robot"] not in GOAL_ROBOTS or r["batch"] != GOAL_BATCH:
             continue
-        t = r["us_per_pose"]
+        t = r["goal_us_per_pose"]
         speedup = t["pinocchio"] / t["fkref"]
         speedup_out = t["pinocchio"] / t["fkref out="]
         limit = t["fkref out="] / t["memory-write limit"]
