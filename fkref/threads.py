@@ -23,9 +23,11 @@ except ImportError:  # pragma: no cover - numba is a dependency; this keeps fkre
 
 __all__ = ["PARALLEL_MIN_WORK", "parallel_worth_it", "usable_cores"]
 
-# Work is counted in joint steps (one joint's transform composed for one pose, about 50 ns
-# on one core): 50 000 of them are about 2.5 ms, several time slices' worth of waiting.
-PARALLEL_MIN_WORK = 50_000
+# Work is counted in joint steps (one joint's transform composed for one pose, about 30 ns
+# on one core since the FK kernel went SIMD): 200 000 of them are about 6 ms, more than a
+# time slice's wait. (At 50 000, with a core busy, panda at B = 10 000 took 1.56x its
+# one-thread time: benchmarks/fk_threads.py.)
+PARALLEL_MIN_WORK = 200_000
 
 
 def parallel_worth_it(work: int) -> bool:
