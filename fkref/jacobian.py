@@ -439,10 +439,10 @@ def _assemble_compiled(csr: tuple[np.ndarray, ...], C: np.ndarray, T: np.ndarray
     out = np.empty((C.shape[0], n_wanted, 6, nv))  # zeroed by the kernel
     assert _compiled_assemble is not None and _compiled_assemble_poses is not None
     args = (C, T, *csr, _FRAME_CODES[frame], out)
-    # Work in joint steps (`fkref.threads`, ~50 ns): an entry is 6 multiply-adds, a
-    # column's change of frame about 20 operations, some 16 entries make a step; and
-    # the output's first touch, about 1 ns a number (fresh pages), 50 a step.
-    per_pose = (len(csr[2]) + 3 * len(csr[6])) // 16 + n_wanted * 6 * nv // 50
+    # Work in joint steps (`fkref.threads`, ~30 ns): an entry is 6 multiply-adds, a
+    # column's change of frame about 20 operations, some 10 entries make a step; and
+    # the output's first touch, about 1 ns a number (fresh pages), 30 a step.
+    per_pose = (len(csr[2]) + 3 * len(csr[6])) // 10 + n_wanted * 6 * nv // 30
     if parallel_worth_it(C.shape[0] * per_pose):
         _compiled_assemble(*args)
     else:
