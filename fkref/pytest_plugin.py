@@ -30,6 +30,24 @@ def pytest_addoption(parser: pytest.Parser) -> None:
     parser.addini("fkref_poses", "random poses per engine, on top of 5 edge cases", default="256")
 
 
+def pytest_configure(config: pytest.Config) -> None:
+    """Refuse a bad ``fkref_poses`` once, as a usage error, rather than in every test."""
+    if config.getini("fkref_models"):
+        _poses(config)
+
+
+def _poses(config: pytest.Config) -> int:
+    raw = config.getini("fkref_poses")
+    try:
+        poses = int(raw)
+    except ValueError:
+        poses = -1
+    if poses < 0:
+        raise pytest.UsageError(f"{config.inipath}: fkref_poses = {raw!r}: expected a whole number of random poses "
+                                "per engine (0 or more; default 256)")
+    return poses
+
+
 def pytest_collect_file(file_path: Path, parent: pytest.Collector) -> pytest.Collector | None:
     patterns = parent.config.getini("fkref_models")
     if not patterns:
@@ -56,7 +74,7 @@ class ModelCheck(pytest.Item):
 
         config = self.config
         engines = config.getini("fkref_engines") or None
-        poses = int(config.getini("fkref_poses"))
+        poses = _poses(config)
         assert_engines_agree(self.path, engines=engines, poses=poses)
 
     def repr_failure(self, excinfo: pytest.ExceptionInfo[BaseException], style: Any = None) -> str:

@@ -143,6 +143,15 @@ def test_pytest_plugin_one_test_per_model_as_the_readme_configures_it(repo: Path
     assert "Traceback" not in result.stdout
 
 
+@pytest.mark.parametrize("poses", ["many", "-3", "2.5"])
+def test_pytest_plugin_rejects_a_bad_poses_setting_in_one_line(repo: Path, poses: str) -> None:
+    (repo / "pytest.ini").write_text(f"[pytest]\nfkref_models = urdf/*.urdf\nfkref_poses = {poses}\n")
+    result = _pytest_in(repo)
+    assert result.returncode == pytest.ExitCode.USAGE_ERROR, result.stdout + result.stderr
+    assert f"pytest.ini: fkref_poses = '{poses}': expected a whole number" in result.stderr
+    assert "Traceback" not in result.stdout + result.stderr
+
+
 def test_pytest_plugin_is_idle_without_models(tmp_path: Path) -> None:
     shutil.copy(MODELS / BAD, tmp_path / BAD)
     (tmp_path / "test_x.py").write_text("def test_x():\n    assert 1 + 1 == 2\n")
