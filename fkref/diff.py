@@ -3,7 +3,8 @@
 Joints are matched by name (``--map old=new`` for renames), links by name. The report:
 
 - structure: per joint in both models, what changed (type, origin compared as
-  transforms, unit axis, limits as written, parent/child, mimic), before and after;
+  transforms, unit axis, limits as written, default value, parent/child, mimic), before
+  and after;
   links and joints found in only one model;
 - effect: the same poses for both models (5 edge-case poses, then ``--poses`` uniform
   ones drawn within both models' limits: the intersection of a common joint's sampling
@@ -19,8 +20,9 @@ Each change is of one of three kinds:
   one model, which stays neutral): always a difference;
 - ``placement``: an origin or a parent/child change: the poses judge it (a fixed joint
   split in two changes both on the first half, yet every common link stays put);
-- ``none``: no effect on FK (limits, revolute <-> continuous, fixed joints and links in
-  only one model): listed, a difference only under ``--strict``.
+- ``none``: no effect on FK (limits, a joint's default value, revolute <-> continuous,
+  fixed joints and links in only one model): listed, a difference only under
+  ``--strict``.
 
 Exit status: 0 equivalent within ``--tolerance``, 1 they differ, 2 bad input (one line).
 """
@@ -65,7 +67,7 @@ class Change:
 
     joint: str  # the old model's name
     new_joint: str
-    field: str  # type, origin, axis, limits, parent, child, mimic
+    field: str  # type, origin, axis, limits, default, parent, child, mimic
     before: Any
     after: Any
     kind: str  # MOTION, PLACEMENT or NONE
@@ -172,6 +174,15 @@ def _limits_json(j: Joint) -> dict[str, float | None]:
     return {"lower": lim.lower, "upper": lim.upper, "effort": lim.effort, "velocity": lim.velocity}
 
 
+def _default(j: Joint) -> tuple[float, ...] | None:
+    """The joint's default value, its type's neutral one if it names none; None for a
+    mimic joint or a fixed one (no value of their own)."""
+    kind = j.type.kind
+    if j.mimic is not None or kind.nq == 0:
+        return None
+    return tuple(float(v) for v in (kind.neutral if j.default is None else j.default))
+
+
 def _mimic_json(j: Joint) -> dict[str, Any] | None:
     m = j.mimic
     return None if m is None else {"joint": m.joint, "multiplier": m.multiplier, "offset": m.offset}
@@ -213,6 +224,12 @@ def _compare_joint(a: Joint, b: Joint, joint_map: Mapping[str, str], tol: tuple[
                 f"{angle:.3g} rad apart{flip}")
     if a.limits != b.limits:
         add("limits", _limits_json(a), _limits_json(b), NONE, "limits do not enter FK")
+    if ka.nq == kb.nq and _default(a) is not None and _default(b) is not None:
+        da, db = _default(a), _default(b)
+        if max(abs(x - y) for x, y in zip(da, db)) > max(pos_tol, rot_tol):
+            add("default", list(da), list(db), NONE,
+                "the value a configuration that leaves the joint out takes (MJCF's qpos0); the FK of a "
+                "given configuration does not change")
     for side in ("parent", "child"):
         if getattr(a, side) != getattr(b, side):
             add(side, getattr(a, side), getattr(b, side), PLACEMENT)

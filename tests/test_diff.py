@@ -339,3 +339,26 @@ def test_html_draws_the_tree_coloured_by_what_changed(capsys, tmp_path):
     assert colour_of == {"base": REFERENCE_COLOUR, "l1": CHANGED_COLOUR, "l2": REFERENCE_COLOUR,
                          "tool": ENGINE_COLOUR, "tip": ENGINE_COLOUR, "side": REFERENCE_COLOUR,
                          "extra": MISSING_COLOUR}
+
+
+def _mjcf_free_body(pos: str) -> str:
+    return (f'<mujoco model="m"><worldbody><body name="box" pos="{pos}"><freejoint name="float"/>'
+            '<geom type="box" size="0.1 0.1 0.1"/><body name="lid" pos="0 0 0.2"><joint name="hinge" type="hinge" '
+            'axis="0 1 0"/><geom type="sphere" size="0.05"/></body></body></worldbody></mujoco>')
+
+
+def test_a_free_bodys_starting_pose_is_a_default_change(capsys, tmp_path):
+    """MJCF places a free body by its qpos0 (the joint's default), not by an origin: a
+    moved body changes no FK of a given configuration, but the change is listed."""
+    old, new = tmp_path / "old.xml", tmp_path / "new.xml"
+    old.write_text(_mjcf_free_body("0 0 1"))
+    new.write_text(_mjcf_free_body("0.5 0 1"))
+    path = tmp_path / "d.json"
+    code, out, _ = run_args(capsys, str(old), str(new), "--json", str(path))
+    data = json.loads(path.read_text())
+    assert code == EXIT_OK, out
+    [change] = data["changes"]
+    assert change["field"] == "default" and change["affects_fk"] == "none"
+    assert change["before"][:3] == [0.0, 0.0, 1.0] and change["after"][:3] == [0.5, 0.0, 1.0]
+    assert "default" in out
+    assert run_args(capsys, str(old), str(new), "--strict")[0] == EXIT_FOUND
