@@ -224,8 +224,8 @@ def _compare_joint(a: Joint, b: Joint, joint_map: Mapping[str, str], tol: tuple[
                 f"{angle:.3g} rad apart{flip}")
     if a.limits != b.limits:
         add("limits", _limits_json(a), _limits_json(b), NONE, "limits do not enter FK")
-    if ka.nq == kb.nq and _default(a) is not None and _default(b) is not None:
-        da, db = _default(a), _default(b)
+    da, db = _default(a), _default(b)
+    if da is not None and db is not None and len(da) == len(db):
         if max(abs(x - y) for x, y in zip(da, db)) > max(pos_tol, rot_tol):
             add("default", list(da), list(db), NONE,
                 "the value a configuration that leaves the joint out takes (MJCF's qpos0); the FK of a "
