@@ -265,7 +265,7 @@ def _poses(kind, parent, child, reverse, col, origin, rod, axis, e1, e2, q, T_ba
 
 def _other_motion(k, s, c0, origin, axis, e1, e2, q, b):  # pragma: no cover - compiled
     """``T_parent_joint @ M(q)`` for planar, free and ball joints (rarer than the fixed,
-    revolute and prismatic ones `_pose` writes out: the general product), as twelve
+    revolute and prismatic ones `_poses` writes out: the general product), as twelve
     scalars row by row; no array is allocated (an allocation per joint doubled the
     kernel's time)."""
     m00, m01, m02, m10, m11, m12, m20, m21, m22 = 1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0

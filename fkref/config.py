@@ -15,6 +15,7 @@ The flat vector concatenates the joints' values in ``robot.joint_names`` order.
 
 from __future__ import annotations
 
+import math
 from collections.abc import Mapping
 from dataclasses import dataclass
 
@@ -107,8 +108,9 @@ def normalize(
     batch: int | None = batch_size
     for name, raw in q.items():
         coord = by_name[name]
+        kind = coord.kind
         value = as_real_array(raw, f"{robot}: joint {name!r}")
-        shape = coord.kind.shape
+        shape = kind.shape
         if value.ndim not in (len(shape), len(shape) + 1) or value.shape[value.ndim - len(shape):] != shape:
             expected = "()" if not shape else f"({shape[0]},)"
             batched = "(B,)" if not shape else f"(B, {shape[0]})"
@@ -116,11 +118,15 @@ def normalize(
                 f"{robot}: joint {name!r} ({coord.type.value}): value of shape {value.shape}, "
                 f"expected {expected} or {batched}"
             )
-        if not np.isfinite(value).all():
+        # One number (a pose at a time, the common loop) without numpy's reductions,
+        # which cost microseconds a joint.
+        finite = math.isfinite(value.item()) if value.size == 1 else bool(np.isfinite(value).all())
+        if not finite:
             raise ConfigurationError(f"{robot}: joint {name!r}: value is not finite")
-        problem = coord.kind.problem(value.reshape(-1, coord.nq))
-        if problem is not None:
-            raise ConfigurationError(f"{robot}: joint {name!r}: {problem}")
+        if kind.checks_values:
+            problem = kind.problem(value.reshape(-1, kind.nq))
+            if problem is not None:
+                raise ConfigurationError(f"{robot}: joint {name!r}: {problem}")
         if value.ndim == len(shape) + 1:
             if batch is not None and value.shape[0] != batch:
                 raise ConfigurationError(

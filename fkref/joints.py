@@ -245,6 +245,11 @@ class JointKind:
     problem: Callable[[np.ndarray], str | None] = _no_problem
 
     @property
+    def checks_values(self) -> bool:
+        """Whether `problem` can find anything (the quaternion types'): the others skip it."""
+        return self.problem is not _no_problem
+
+    @property
     def shape(self) -> tuple[int, ...]:
         """An unbatched value's shape: ``()`` for one coordinate, else ``(nq,)``."""
         return () if self.nq == 1 else (self.nq,)
