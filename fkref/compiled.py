@@ -132,7 +132,7 @@ _IDENTITY = np.eye(4)[None]
 LANES = 16  # poses a block of `_poses` carries through the joints together (4 AVX2 vectors)
 
 # sin and cos for the kernel's loops over lanes, which the C library's calls would keep
-# scalar (about 22 ns a pair against 3): fdlibm's reduction by pi/2 in three parts
+# scalar (about 22 ns a pair against 3 on this project's machine): fdlibm's reduction by pi/2 in three parts
 # (k * _PIO2_1 and k * _PIO2_2 are exact for |k| < 2**20) and its kernels on [-pi/4, pi/4]
 # (k_sin.c, k_cos.c). Within 2**-52 of the C library's results in absolute terms
 # (tests/test_numerics.py); an angle beyond `SINCOS_LIMIT` (or NaN) gets the C library's.
