@@ -43,7 +43,8 @@ def _poses(config: pytest.Config) -> int:
     except ValueError:
         poses = -1
     if poses < 0:
-        raise pytest.UsageError(f"{config.inipath}: fkref_poses = {raw!r}: expected a whole number of random poses "
+        where = config.inipath or "pytest's options"  # the ini file, or -o fkref_poses=... without one
+        raise pytest.UsageError(f"{where}: fkref_poses = {raw!r}: expected a whole number of random poses "
                                 "per engine (0 or more; default 256)")
     return poses
 

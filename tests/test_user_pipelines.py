@@ -152,6 +152,13 @@ def test_pytest_plugin_rejects_a_bad_poses_setting_in_one_line(repo: Path, poses
     assert "Traceback" not in result.stdout + result.stderr
 
 
+def test_pytest_plugin_names_the_options_when_no_ini_file_set_the_poses(tmp_path: Path) -> None:
+    result = subprocess.run([sys.executable, "-m", "pytest", "-p", "no:cacheprovider", "-q", "-o", "fkref_models=*.urdf",
+                             "-o", "fkref_poses=some"], cwd=tmp_path, capture_output=True, text=True, timeout=600)
+    assert result.returncode == pytest.ExitCode.USAGE_ERROR, result.stdout + result.stderr
+    assert "pytest's options: fkref_poses = 'some': expected a whole number" in result.stderr
+
+
 def test_pytest_plugin_is_idle_without_models(tmp_path: Path) -> None:
     shutil.copy(MODELS / BAD, tmp_path / BAD)
     (tmp_path / "test_x.py").write_text("def test_x():\n    assert 1 + 1 == 2\n")
