@@ -10,7 +10,7 @@
 Microseconds per pose, every link frame, for panda, talos_reduced, tiago_dual and a
 generated 241-link chain (robots/models/deep_chain.urdf), at B = 1, 100 and 10 000:
 - fkref: ``robot.fk(q)``, batched (returns every link's (B, 4, 4) pose; the compiled
-  path runs on every core above `fkref.compiled.PARALLEL_MIN_WORK`: ``NUMBA_NUM_THREADS=1``
+  path runs on every core above `fkref.threads.PARALLEL_MIN_WORK`: ``NUMBA_NUM_THREADS=1``
   for one), and ``robot.fk(q, out=buffer)``, the same into memory reused from call to call;
 - the memory-write limit: ``np.copyto`` of an array of the output's size into another
   (what merely writing the output costs, measured in the same run);
