@@ -349,9 +349,11 @@ def _com_chunks(kind, parent, child, reverse, col, origin, rod, axis, e1, e2, q,
         start = block * chunk
         stop = min(B, start + chunk)
         T = np.empty((stop - start, k, 4, 4))
-        base = T_base[start:stop] if T_base.shape[0] > 1 else T_base
-        _poses(kind, parent, child, reverse, col, origin, rod, axis, e1, e2, q[start:stop], base, T, steps, no_sel,
-               k, 0, stop - start)
+        # Contiguous copies: the same array types as FK's call, so numba compiles `_poses`
+        # once for both (slices were another signature, which doubled the first compile).
+        base = np.ascontiguousarray(T_base[start:stop] if T_base.shape[0] > 1 else T_base)
+        _poses(kind, parent, child, reverse, col, origin, rod, axis, e1, e2, np.ascontiguousarray(q[start:stop]), base,
+               T, steps, no_sel, k, 0, stop - start)
         S = np.empty((k, 3))
         for b in range(stop - start):
             Tb = T[b]
