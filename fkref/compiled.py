@@ -132,15 +132,17 @@ _IDENTITY = np.eye(4)[None]
 LANES = 16  # poses a block of `_poses` carries through the joints together (4 AVX2 vectors)
 
 # sin and cos for the kernel's loops over lanes, which the C library's calls would keep
-# scalar (about 22 ns a pair against 3 on this project's machine): fdlibm's reduction by pi/2 in three parts
-# (k * _PIO2_1 and k * _PIO2_2 are exact for |k| < 2**20) and its kernels on [-pi/4, pi/4]
-# (k_sin.c, k_cos.c). Within 2**-52 of the C library's results in absolute terms
-# (tests/test_numerics.py); an angle beyond `SINCOS_LIMIT` (or NaN) gets the C library's.
+# scalar (about 22 ns a pair against 3 on this project's machine): fdlibm's reduction by
+# pi/2 in three parts of 33 bits each (k * _PIO2_1 and k * _PIO2_2 are exact for
+# |k| < 2**20, and x - k * _PIO2_1 is exact by Sterbenz's lemma) and its kernels on
+# [-pi/4, pi/4] (k_sin.c, k_cos.c). Within 2**-52 of the C library's results in absolute
+# terms (tests/test_numerics.py); an angle beyond `SINCOS_LIMIT` (or NaN) gets the C
+# library's.
 SINCOS_LIMIT = 2.0**19 * np.pi / 2
 _INV_PIO2 = 6.36619772367581382433e-01
 _PIO2_1 = 1.57079632673412561417e+00  # the first 33 bits of pi/2
 _PIO2_2 = 6.07710050630396597660e-11  # the next 33 bits
-_PIO2_3 = 2.02226624871116645580e-21  # the 53 after them
+_PIO2_3 = 2.02226624871116645580e-21  # the next 33 (pi/2 to about 99 bits in all)
 _S1, _S2, _S3 = -1.66666666666666324348e-01, 8.33333333332248946124e-03, -1.98412698298579493134e-04
 _S4, _S5, _S6 = 2.75573137070700676789e-06, -2.50507602534068634195e-08, 1.58969099521155010221e-10
 _C1, _C2, _C3 = 4.16666666666666019037e-02, -1.38888888888741095749e-03, 2.48015872894767294178e-05
