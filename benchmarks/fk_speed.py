@@ -138,17 +138,16 @@ def bench_robot(name: str, batches: tuple[int, ...], min_time: float) -> list[di
             times["pytorch-kinematics float64"] = best_time(lambda: pk_model.chain.forward_kinematics(th64), min_time) / B
             times["pytorch-kinematics float32"] = best_time(lambda: chain32.forward_kinematics(th32), min_time) / B
 
-        if name in GOAL_ROBOTS and B == GOAL_BATCH:  # the goals' ratios, with the four taking turns
-            goal_ways = {"fkref": lambda: robot.fk(q), "fkref out=": lambda: robot.fk(q, out=buffer),
-                         "memory-write limit": lambda: np.copyto(buffer, source_array), "pinocchio": pin_loop}
-            goal_times = fk_threads.interleaved(goal_ways, seconds=max(3.0, 15 * min_time))
         n_slow = min(B, SLOW_POSES)
         slow_values = {k: v[:n_slow] for k, v in values.items()}
         times["yourdfpy adapter"] = best_time(lambda: yd_model.link_poses(slow_values, n_slow), min_time) / n_slow
         times["yourdfpy per link"] = naive_per_pose
         rows.append({"robot": name, "links": len(robot.link_names), "dof": robot.nq, "batch": B,
                      "us_per_pose": {k: v * 1e6 for k, v in times.items()}})
-        if name in GOAL_ROBOTS and B == GOAL_BATCH:
+        if name in GOAL_ROBOTS and B == GOAL_BATCH:  # the goals' ratios, with the four taking turns
+            goal_ways = {"fkref": lambda: robot.fk(q), "fkref out=": lambda: robot.fk(q, out=buffer),
+                         "memory-write limit": lambda: np.copyto(buffer, source_array), "pinocchio": pin_loop}
+            goal_times = fk_threads.interleaved(goal_ways, seconds=max(3.0, 15 * min_time))
             rows[-1]["goal_us_per_pose"] = {k: v / B * 1e6 for k, v in goal_times.items()}
         print(f"  {name} B={B}: " + ", ".join(f"{k} {v * 1e6:.3g}" for k, v in times.items()), file=sys.stderr, flush=True)
     return rows
