@@ -283,6 +283,8 @@ class Engine(abc.ABC):
         name: the engine's name in fkref (``--engines``, reports).
         distribution: the PyPI distribution whose version is the engine's version.
         module: the Python module the adapter imports (whether the engine is installed).
+        imports: every module `load` imports, what starting the engine costs (the
+            engine server, `fkref serve`, imports them ahead; default: ``module``).
         extra: fkref's optional dependency that installs it (``pip install fkref[EXTRA]``).
         formats: the model formats it loads (`fkref.source.ModelSource.format`).
         tolerance: how far it may be from the reference and still agree, with why.
@@ -302,6 +304,7 @@ class Engine(abc.ABC):
     name: ClassVar[str]
     distribution: ClassVar[str]
     module: ClassVar[str]
+    imports: ClassVar[tuple[str, ...]] = ()
     extra: ClassVar[str]
     formats: ClassVar[tuple[str, ...]] = ("urdf",)
     tolerance: ClassVar[Tolerance] = FLOAT64
@@ -312,6 +315,10 @@ class Engine(abc.ABC):
     adapts: ClassVar[str] = ""
     jacobians: ClassVar[str] = ""
     centre_of_mass: ClassVar[str] = ""
+
+    def engine_imports(self) -> tuple[str, ...]:
+        """The modules that starting this engine imports (`imports`, else `module`)."""
+        return self.imports or (self.module,)
 
     def version(self) -> str:
         """The installed engine's version, from package metadata (no import)."""

@@ -982,6 +982,7 @@ class DrakeEngine(Engine):
     name = "drake"
     distribution = "drake"
     module = "pydrake"
+    imports = ("pydrake.multibody.parsing", "pydrake.multibody.plant", "pydrake.multibody.tree", "pydrake.math")
     extra = "drake"
     formats = ("urdf", "mjcf", "sdf")
     findings = FINDINGS + MJCF_SDF_FINDINGS

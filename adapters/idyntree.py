@@ -242,6 +242,7 @@ class IdyntreeEngine(Engine):
     name = "idyntree"
     distribution = "idyntree"
     module = "idyntree"
+    imports = ("idyntree.bindings",)
     extra = "idyntree"
     findings = FINDINGS
     # Double precision throughout (FLOAT64, the default tolerance).

@@ -128,6 +128,7 @@ class IkpyEngine(Engine):
     name = "ikpy"
     distribution = "ikpy"
     module = "ikpy"
+    imports = ("ikpy.chain", "ikpy.logs")
     extra = "ikpy"
     findings = FINDINGS
     # Its random models leave out planar and floating joints (unsupported) and non-unit

@@ -549,6 +549,7 @@ class KinpyEngine(Engine):
     formats = ("urdf", "mjcf", "sdf")
     distribution = "kinpy"
     module = "kinpy"
+    imports = ("kinpy", "kinpy.chain")
     extra = "kinpy"
     findings = FINDINGS
     # Its random models leave out planar and floating joints (unsupported), missing axes

@@ -1181,6 +1181,7 @@ class PybulletEngine(Engine):
     name = "pybullet"
     distribution = "pybullet"
     module = "pybullet"
+    imports = ("pybullet", "pybullet_utils.bullet_client")
     extra = "pybullet"
     formats = ("urdf", "mjcf", "sdf")
     findings = FINDINGS + MJCF_SDF_FINDINGS

@@ -590,6 +590,7 @@ class PytorchKinematicsEngine(Engine):
     formats = ("urdf", "mjcf", "sdf")
     distribution = "pytorch-kinematics"
     module = "pytorch_kinematics"
+    imports = ("torch", "pytorch_kinematics", "pytorch_kinematics.mjcf", "pytorch_kinematics.transforms")
     extra = "pytorch-kinematics"
     findings = FINDINGS
     findings_outside_corpus = (MJCF_JOINT_TYPE_KEYERROR,)

@@ -193,6 +193,7 @@ class Pytransform3dEngine(Engine):
     name = "pytransform3d"
     distribution = "pytransform3d"
     module = "pytransform3d"
+    imports = ("pytransform3d.urdf",)
     extra = "pytransform3d"
     findings = FINDINGS
     # Its random models leave out planar and floating joints (its parser rejects them) and

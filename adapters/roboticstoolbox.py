@@ -228,6 +228,7 @@ class RoboticstoolboxEngine(Engine):
     name = "roboticstoolbox"
     distribution = "roboticstoolbox-python"
     module = "roboticstoolbox"
+    imports = ("roboticstoolbox", "roboticstoolbox.models.URDF.URDFRobot")
     extra = "roboticstoolbox"
     findings = FINDINGS
     # Its random models leave out planar and floating joints (unsupported) and axes off

@@ -146,6 +146,8 @@ def _add_run_options(p: argparse.ArgumentParser) -> None:
     p.add_argument("--html", type=Path, help="write the HTML report here")
     p.add_argument("--junit", type=Path, help="write JUnit XML here")
     p.add_argument("--strict", action="store_true", help="known findings and lint warnings fail the run too")
+    p.add_argument("--no-server", action="store_true",
+                   help="start the engines here even when an engine server (fkref serve) runs")
 
 
 def _select_engines(args: argparse.Namespace) -> dict[str, dict[str, str]]:
@@ -240,7 +242,11 @@ def _run(specs: list[CaseSpec], args: argparse.Namespace) -> RunOutcome:
         if getattr(args, "dask", None):
             outcome = _run_on_dask(specs, args)
         else:
-            outcome = run_isolated(specs, jobs=args.jobs, timeout=args.timeout, on_result=_Progress())
+            outcome = run_isolated(specs, jobs=args.jobs, timeout=args.timeout, on_result=_Progress(),
+                                   use_server=not args.no_server)
+    if outcome.engine_server is not None:
+        print(f"fkref: workers forked from the engine server (pid {outcome.engine_server}, fkref serve)",
+              file=sys.stderr)
     if not outcome.complete:
         print(f"fkref: interrupted ({outcome.interrupted}); writing what was finished, marked incomplete",
               file=sys.stderr)
@@ -374,6 +380,19 @@ def _exit_code(report: Report, strict: bool, extra_failure: bool = False) -> int
 
 
 # -- commands --------------------------------------------------------------------------
+def cmd_serve(args: argparse.Namespace) -> int:
+    """``fkref serve``: the engine server in the foreground (`fkref.harness.server`)."""
+    from .harness.server import IDLE_TIMEOUT_S, ServerError, serve
+
+    minutes = args.idle_timeout
+    idle_s = IDLE_TIMEOUT_S if minutes is None else (minutes * 60 or None)
+    try:
+        stopped_by = serve(idle_s, log=lambda line: print(f"fkref serve: {line}", file=sys.stderr, flush=True))
+    except ServerError as exc:
+        raise UsageError(f"fkref serve: {exc}") from None
+    return EXIT_OK if stopped_by is None else EXIT_SIGNAL.get(stopped_by, 130)
+
+
 def cmd_engines(args: argparse.Namespace) -> int:
     import fkref.adapters as adapters
 
@@ -892,6 +911,12 @@ def build_parser() -> argparse.ArgumentParser:
 
     p = sub.add_parser("engines", help="installed engines and their versions")
     p.set_defaults(func=cmd_engines)
+
+    p = sub.add_parser("serve", help="an engine server: keeps every installed engine imported, so that check and "
+                       "corpus start their cases at once")
+    p.add_argument("--idle-timeout", type=_int_in(0, 7 * 24 * 60), default=None, metavar="MINUTES",
+                   help="exit after this many minutes without work (default 30; 0: never)")
+    p.set_defaults(func=cmd_serve)
     return parser
 
 

@@ -136,6 +136,16 @@ class ThreadsEngine(_TestEngine):
         raise LoadFailed(f"numba={numba.get_num_threads()} torch={torch_threads}")
 
 
+class EnvironmentEngine(_TestEngine):
+    """Says, as its load failure, what its worker's environment and folder are: the
+    caller's $TEST_ECHO_VALUE, and the run's temporary folder."""
+
+    name = "environment"
+
+    def load(self, robot, source):
+        raise LoadFailed(f"echo={os.environ.get('TEST_ECHO_VALUE')} folder={os.path.basename(os.getcwd())[:14]}")
+
+
 # Name -> (module, class), for tests that register them in adapters.ENGINES.
 TEST_ENGINES = {
     "self-killing": (__name__, "SelfKillingEngine"),
@@ -146,4 +156,5 @@ TEST_ENGINES = {
     "unsupporting": (__name__, "UnsupportingEngine"),
     "partial": (__name__, "PartialEngine"),
     "threads": (__name__, "ThreadsEngine"),
+    "environment": (__name__, "EnvironmentEngine"),
 }

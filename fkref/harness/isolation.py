@@ -19,6 +19,9 @@ imports its engines itself, in parallel with the other workers.
   working directory (MuJoCo's ``MUJOCO_LOG.TXT``) leave nothing in the user's.
 - SIGINT and SIGTERM (inside `interrupts_raise`) stop the run, kill the workers, and
   return what was finished, marked incomplete with the signal's name.
+- When an engine server runs for this environment (``fkref serve``, `fkref.harness.server`),
+  the workers are forked from it instead, its engines already imported; everything else
+  above holds the same.
 The model is sent to every worker as the bytes read once by the parent (`ModelSource`),
 so standard input and process substitution work, and every worker reads the same text.
 """
@@ -77,6 +80,7 @@ class RunOutcome:
     results: list[CaseResult]  # in the specs' order, one per quantity; fewer when interrupted
     complete: bool
     interrupted: str | None = None  # "SIGINT" or "SIGTERM"
+    engine_server: int | None = None  # the pid of the engine server that forked the workers, if one did
 
 
 class Interrupted(BaseException):
@@ -177,9 +181,14 @@ def _limit_threads(threads: int) -> None:
         sys.modules["torch"].set_num_threads(threads)
 
 
-def _serve(conn: Connection, lifeline: Connection, threads: int, workdir: str, alarm_s: int) -> None:
-    """A worker: run the cases it is sent, one at a time, until told to stop (None)."""
+def _serve(conn: Connection, lifeline: Connection, threads: int, workdir: str, alarm_s: int,
+           environ: dict[str, str]) -> None:
+    """A worker: run the cases it is sent, one at a time, until told to stop (None), in
+    ``environ``, the caller's environment when it started the worker (the forkserver's
+    own is the one it had when it started)."""
     _die_with_parent(lifeline)
+    os.environ.clear()
+    os.environ.update(environ)
     # Engines' C++ parsers print warnings on stderr ("Unknown tag ..."); results go back
     # through the pipe, so the worker's stderr is dropped.
     devnull = os.open(os.devnull, os.O_WRONLY)
@@ -251,6 +260,7 @@ def run_isolated(
     timeout: float = 600.0,
     on_result: Callable[[CaseResult, int, int], None] | None = None,
     threads: int | None = None,
+    use_server: bool = True,
 ) -> RunOutcome:
     """Run every case in a worker; return the results (in ``specs`` order, one per
     quantity of each), whether the run completed, and the signal that interrupted it
@@ -259,11 +269,17 @@ def run_isolated(
     cores shared among the jobs, `threads_per_worker`).
 
     Workers are reused from case to case (engines warm up once per worker); one that
-    dies or hangs is recorded against its case and replaced.
+    dies or hangs is recorded against its case and replaced. ``use_server``: fork them
+    from a running engine server that matches this process (`server.find_server`),
+    else (or when it cannot be reached) from this run's own forkserver.
     """
     import fkref.adapters as adapters
 
+    from . import server as engine_server
+
     ctx = _context([spec.engine for spec in specs])
+    served = engine_server.find_server() if use_server and specs else None
+    served_pid: int | None = None
     pending = [(i, replace(spec, engine_entry=spec.engine_entry or adapters.ENGINES.get(spec.engine)))
                for i, spec in enumerate(specs)]
     results: dict[int, list[CaseResult]] = {}
@@ -274,10 +290,20 @@ def run_isolated(
     alarm_s = int(timeout) + _ALARM_GRACE_S
 
     def spawn(workdir: str) -> _Worker:
+        nonlocal served, served_pid
         parent, child = ctx.Pipe(duplex=True)
         life_r, life_w = ctx.Pipe(duplex=False)
-        process = ctx.Process(target=_serve, args=(child, life_r, threads, workdir, alarm_s), daemon=True)
-        process.start()
+        process: Any = None
+        if served is not None:
+            try:
+                process = served.start_worker(child, life_r, threads, workdir, alarm_s, dict(os.environ))
+                served_pid = served.pid
+            except (OSError, engine_server.ServerError):  # gone since: this run's own workers from now on
+                served = None
+        if process is None:
+            process = ctx.Process(target=_serve, args=(child, life_r, threads, workdir, alarm_s, dict(os.environ)),
+                                  daemon=True)
+            process.start()
         child.close()
         life_r.close()
         return _Worker(process, parent, life_w)
@@ -348,4 +374,5 @@ def run_isolated(
                     worker.process.join(5)
                 worker.conn.close()
                 worker.lifeline.close()
-    return RunOutcome([r for i in sorted(results) for r in results[i]], complete, interrupted)
+    return RunOutcome([r for i in sorted(results) for r in results[i]], complete, interrupted,
+                      engine_server=served_pid)

@@ -1,0 +1,406 @@
+"""The engine server (``fkref serve``): a resident process that has imported fkref, its
+compiled kernels and every installed engine, and forks the workers of ``check`` and
+``corpus`` on request, so that a command skips the engines' imports (seconds: torch,
+Robotics Toolbox) and starts its cases at once.
+
+It never runs an engine itself: each worker is forked from its clean state and then runs
+exactly as a worker of `isolation.run_isolated`'s own forkserver does (the same
+``_serve``, the same pipes, a watchdog on the caller's lifeline, the caller's
+environment and temporary folder). The caller sees a process handle with a pid, an exit
+status (the server reaps the worker and reports its status, so a crash is named by its
+signal as before) and ``kill``.
+
+Which commands it serves: those whose `fingerprint` matches its own, the socket's name.
+The fingerprint covers the interpreter, ``sys.path``, every installed distribution's
+name and version, fkref's own source files, and the environment variables read when
+modules are imported (``PYTHON*``, ``LD_*``, the thread and engine variables of
+`_IMPORT_ENV`). So after an upgrade, an edit to fkref or a change of those variables a
+command no longer finds the old server and starts its engines itself (the old one exits
+when idle). The rest of the environment is the caller's, set in each worker.
+
+The socket lives in a folder only its user can enter (``FKREF_RUNTIME_DIR``, else
+``$XDG_RUNTIME_DIR/fkref``, else ``/tmp/fkref-UID``), and the server also checks each
+caller's uid.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import hashlib
+import importlib
+import importlib.metadata
+import os
+import pickle
+import re
+import select
+import signal
+import socket
+import struct
+import sys
+import tempfile
+import time
+from collections.abc import Callable
+from dataclasses import dataclass
+from multiprocessing.connection import Connection
+from pathlib import Path
+from typing import Any
+
+__all__ = ["EngineServer", "ServedProcess", "ServerError", "find_server", "fingerprint", "runtime_dir", "serve"]
+
+RUNTIME_DIR_ENV = "FKREF_RUNTIME_DIR"
+IDLE_TIMEOUT_S = 30 * 60  # `fkref serve`'s default: a server nobody uses goes away
+_CONNECT_TIMEOUT_S = 10.0
+# Variables that libraries read when they are imported (the server imported them with its
+# own values): a command with other values must not be served by it.
+_IMPORT_ENV = re.compile(r"(PYTHON|LD_|NUMBA_|OMP_|MKL_|OPENBLAS_|KMP_|GOTO|BLIS_|TORCH|PYTORCH_|CUDA|MUJOCO|DRAKE|"
+                         r"FKREF_)")
+_LENGTH = struct.Struct("!I")
+_PID = struct.Struct("!q")
+_STATUS = struct.Struct("!i")
+
+
+class ServerError(Exception):
+    """The engine server cannot start or be reached (one line)."""
+
+
+def runtime_dir() -> Path:
+    """The folder of the servers' sockets, created private to this user."""
+    if os.environ.get(RUNTIME_DIR_ENV):
+        path = Path(os.environ[RUNTIME_DIR_ENV])
+    elif os.environ.get("XDG_RUNTIME_DIR"):
+        path = Path(os.environ["XDG_RUNTIME_DIR"]) / "fkref"
+    else:
+        path = Path(tempfile.gettempdir()) / f"fkref-{os.getuid()}"
+    try:
+        path.mkdir(mode=0o700, parents=True, exist_ok=True)
+        info = path.stat()
+    except OSError as exc:
+        raise ServerError(f"{path}: cannot make the engine server's folder: {exc.strerror}") from None
+    if info.st_uid != os.getuid() or info.st_mode & 0o077:
+        raise ServerError(f"{path}: the engine server's folder must belong to this user alone (mode 700)")
+    return path
+
+
+def _source_files() -> list[Path]:
+    import fkref
+    import fkref.adapters
+    import fkref.robots
+
+    roots = {Path(module.__file__).parent for module in (fkref, fkref.adapters, fkref.robots) if module.__file__}
+    return sorted(file for root in roots for file in root.rglob("*.py"))
+
+
+def fingerprint() -> str:
+    """What a server must share with a command to serve it (see the module's docstring)."""
+    digest = hashlib.sha256()
+    digest.update(repr((sys.executable, sys.version, sys.path)).encode())
+    packages = sorted({(d.metadata["Name"] or "", d.version) for d in importlib.metadata.distributions()})
+    digest.update(repr(packages).encode())
+    digest.update(repr(sorted((k, v) for k, v in os.environ.items() if _IMPORT_ENV.match(k))).encode())
+    for file in _source_files():
+        digest.update(str(file).encode())
+        digest.update(file.read_bytes())
+    return digest.hexdigest()[:20]
+
+
+def _socket_path() -> Path:
+    return runtime_dir() / f"{fingerprint()}.sock"
+
+
+def _recv_exactly(sock: socket.socket, n: int) -> bytes:
+    data = b""
+    while len(data) < n:
+        chunk = sock.recv(n - len(data))
+        if not chunk:
+            break
+        data += chunk
+    return data
+
+
+def _send_message(sock: socket.socket, message: dict[str, Any], fds: list[int] = []) -> None:  # noqa: B006 - read only
+    payload = pickle.dumps(message)
+    socket.send_fds(sock, [_LENGTH.pack(len(payload)) + payload], fds)
+
+
+def _recv_message(sock: socket.socket, max_fds: int = 0) -> tuple[dict[str, Any], list[int]]:
+    data, fds, _, _ = socket.recv_fds(sock, 65536, max_fds)
+    if len(data) < _LENGTH.size:
+        data += _recv_exactly(sock, _LENGTH.size - len(data))
+    (length,) = _LENGTH.unpack(data[:_LENGTH.size])
+    payload = data[_LENGTH.size:]
+    payload += _recv_exactly(sock, length - len(payload))
+    if len(payload) != length:
+        for fd in fds:
+            os.close(fd)
+        raise EOFError("the message ended early")
+    message = pickle.loads(payload)  # noqa: S301 - the socket's folder and the peer's uid are this user's
+    return message, list(fds)
+
+
+class ServedProcess:
+    """A worker forked by the engine server: the handful of `multiprocessing.Process`
+    methods that `isolation.run_isolated` uses. Its exit status comes from the server,
+    which reaps it; the pidfd (Linux) makes ``kill`` safe from pid reuse."""
+
+    def __init__(self, pid: int, pidfd: int | None, status: socket.socket) -> None:
+        self.pid = pid
+        self._pidfd = pidfd
+        self._status: socket.socket | None = status
+        self._exitcode: int | None = None
+
+    def _poll(self, timeout: float | None) -> None:
+        if self._status is None:
+            return
+        ready, _, _ = select.select([self._status], [], [], timeout)
+        if not ready:
+            return
+        data = _recv_exactly(self._status, _STATUS.size)
+        if len(data) == _STATUS.size:
+            (self._exitcode,) = _STATUS.unpack(data)
+        # else the server is gone without a word; its workers die with it (a parent-death signal)
+        self._status.close()
+        self._status = None
+        if self._pidfd is not None:
+            os.close(self._pidfd)
+            self._pidfd = None
+
+    @property
+    def exitcode(self) -> int | None:
+        self._poll(0)
+        return self._exitcode
+
+    def is_alive(self) -> bool:
+        self._poll(0)
+        return self._status is not None
+
+    def join(self, timeout: float | None = None) -> None:
+        self._poll(timeout)
+
+    def kill(self) -> None:
+        if not self.is_alive():
+            return
+        with contextlib.suppress(ProcessLookupError):
+            if self._pidfd is not None:
+                signal.pidfd_send_signal(self._pidfd, signal.SIGKILL)
+            else:
+                os.kill(self.pid, signal.SIGKILL)
+
+
+@dataclass(frozen=True)
+class EngineServer:
+    """A running server that matches this process (`find_server`)."""
+
+    path: Path
+    pid: int
+
+    def start_worker(self, conn: Connection, lifeline: Connection, threads: int, workdir: str,
+                     alarm_s: int, environ: dict[str, str]) -> ServedProcess:
+        """Fork a worker running ``isolation._serve(conn, lifeline, ...)``; the two
+        connections' ends are passed to it, and the caller closes its copies."""
+        sock = socket.socket(socket.AF_UNIX, socket.SOCK_STREAM)
+        try:
+            sock.settimeout(_CONNECT_TIMEOUT_S)
+            sock.connect(str(self.path))
+            _send_message(sock, {"op": "worker", "threads": threads, "workdir": workdir, "alarm_s": alarm_s,
+                                 "environ": environ}, [conn.fileno(), lifeline.fileno()])
+            data, fds, _, _ = socket.recv_fds(sock, _PID.size, 1)
+            data += _recv_exactly(sock, _PID.size - len(data))
+            if len(data) != _PID.size:
+                raise ServerError(f"the engine server at {self.path} did not start a worker")
+            sock.settimeout(None)
+        except BaseException:
+            sock.close()
+            raise
+        (pid,) = _PID.unpack(data)
+        return ServedProcess(pid, fds[0] if fds else None, sock)
+
+
+def _ping(path: Path) -> int | None:
+    """The pid of the server listening at ``path``, or None."""
+    if not path.exists():
+        return None
+    try:
+        with socket.socket(socket.AF_UNIX, socket.SOCK_STREAM) as sock:
+            sock.settimeout(_CONNECT_TIMEOUT_S)
+            sock.connect(str(path))
+            _send_message(sock, {"op": "ping"})
+            reply, _ = _recv_message(sock)
+        return int(reply["pid"])
+    except (OSError, EOFError, ValueError, KeyError, pickle.UnpicklingError, struct.error):
+        return None
+
+
+def find_server() -> EngineServer | None:
+    """The engine server that serves this process (same `fingerprint`), if one runs."""
+    try:
+        path = _socket_path()
+    except (ServerError, OSError):
+        return None
+    pid = _ping(path)
+    return None if pid is None else EngineServer(path, pid)
+
+
+def _preload(log: Callable[[str], None]) -> None:
+    """Import what the workers would: fkref's kernels (one-thread only, `warm`), the
+    harness, every installed engine's adapter and engine. Nothing is run: a process
+    forked from one whose engines ran threads (OpenMP) can hang."""
+    start = time.perf_counter()
+    import fkref.adapters as adapters
+
+    from . import isolation, warm  # noqa: F401 - imported for the workers
+
+    imported, failed = [], []
+    for name in adapters.ENGINES:
+        try:
+            engine = adapters.get_engine(name)
+            if engine.why_unavailable():
+                continue
+            for module in engine.engine_imports():
+                importlib.import_module(module)
+            imported.append(name)
+        except Exception as exc:  # noqa: BLE001 - the worker imports it again and records what fails
+            failed.append(f"{name} ({adapters.one_line(exc)})")
+    log(f"imported {len(imported)} engines in {time.perf_counter() - start:.1f} s: {', '.join(imported) or 'none'}"
+        + (f"; failed: {'; '.join(failed)}" if failed else ""))
+
+
+def _child(fds: list[int], request: dict[str, Any], close: list[socket.socket]) -> None:
+    """In the forked worker: become the caller's worker, then exit (never return)."""
+    code = 1
+    try:
+        signal.set_wakeup_fd(-1)
+        for signum in (signal.SIGCHLD, signal.SIGINT, signal.SIGTERM):
+            signal.signal(signum, signal.SIG_DFL)
+        for sock in close:
+            sock.close()
+        devnull = os.open(os.devnull, os.O_RDWR)
+        os.dup2(devnull, 0)
+        os.dup2(devnull, 1)  # engines' prints must not land in the server's terminal
+        from .isolation import _serve
+
+        _serve(Connection(fds[0]), Connection(fds[1], writable=False), int(request["threads"]),
+               str(request["workdir"]), int(request["alarm_s"]), dict(request["environ"]))
+        code = 0
+    finally:
+        os._exit(code)
+
+
+def _peer_uid(sock: socket.socket) -> int:
+    creds = sock.getsockopt(socket.SOL_SOCKET, socket.SO_PEERCRED, struct.calcsize("3i"))
+    return int(struct.unpack("3i", creds)[1])
+
+
+def serve(idle_timeout_s: float | None = IDLE_TIMEOUT_S, log: Callable[[str], None] = print) -> str | None:
+    """Run the engine server until it has been idle (no worker, no request) for
+    ``idle_timeout_s`` (None: never), its socket is removed or taken over, or SIGINT or
+    SIGTERM arrives; return that signal's name, or None."""
+    path = _socket_path()
+    pid = _ping(path)
+    if pid is not None:
+        raise ServerError(f"an engine server already runs for this environment: pid {pid}, socket {path}")
+    stop: list[str] = []
+
+    def on_signal(signum: int, frame: Any) -> None:
+        stop.append(signal.Signals(signum).name)
+
+    old = {s: signal.signal(s, on_signal) for s in (signal.SIGINT, signal.SIGTERM)}
+    _preload(log)
+    wake_r, wake_w = socket.socketpair()
+    wake_r.setblocking(False)
+    wake_w.setblocking(False)
+    signal.signal(signal.SIGCHLD, lambda signum, frame: None)  # wakes select through the wakeup fd
+    old_wakeup = signal.set_wakeup_fd(wake_w.fileno())
+    listener = socket.socket(socket.AF_UNIX, socket.SOCK_STREAM)
+    with contextlib.suppress(FileNotFoundError):
+        path.unlink()  # a dead server's (the ping above found nobody listening)
+    listener.bind(str(path))
+    listener.listen(64)
+    inode = path.stat().st_ino
+    children: dict[int, socket.socket] = {}
+    last_activity = time.monotonic()
+    log(f"ready (pid {os.getpid()}), socket {path}; "
+        + (f"exits after {idle_timeout_s / 60:g} min idle" if idle_timeout_s else "no idle timeout"))
+
+    def reap() -> None:
+        nonlocal last_activity
+        while children:
+            try:
+                pid, status = os.waitpid(-1, os.WNOHANG)
+            except ChildProcessError:
+                return
+            if pid == 0:
+                return
+            last_activity = time.monotonic()
+            sock = children.pop(pid, None)
+            if sock is not None:
+                with contextlib.suppress(OSError):
+                    sock.sendall(_STATUS.pack(os.waitstatus_to_exitcode(status)))
+                sock.close()
+
+    def handle(sock: socket.socket) -> None:
+        sock.settimeout(_CONNECT_TIMEOUT_S)
+        fds: list[int] = []
+        try:
+            if _peer_uid(sock) != os.getuid():
+                sock.close()
+                return
+            request, fds = _recv_message(sock, max_fds=2)
+            if request.get("op") == "ping":
+                _send_message(sock, {"pid": os.getpid()})
+            elif request.get("op") == "worker" and len(fds) == 2:
+                pid = os.fork()
+                if pid == 0:
+                    _child(fds, request, [listener, wake_r, wake_w, sock, *children.values()])
+                pidfd = os.pidfd_open(pid) if hasattr(os, "pidfd_open") else None
+                try:
+                    socket.send_fds(sock, [_PID.pack(pid)], [] if pidfd is None else [pidfd])
+                finally:
+                    if pidfd is not None:
+                        os.close(pidfd)
+                children[pid] = sock
+                return
+        except (OSError, EOFError, ValueError, pickle.UnpicklingError, struct.error):
+            pass
+        finally:
+            for fd in fds:
+                os.close(fd)
+        sock.close()
+
+    try:
+        while not stop:
+            reap()
+            idle_for = time.monotonic() - last_activity
+            if idle_timeout_s and not children and idle_for >= idle_timeout_s:
+                log(f"idle for {idle_for / 60:.0f} min: stopping")
+                break
+            try:
+                if path.stat().st_ino != inode:
+                    log(f"{path} was replaced: stopping")
+                    break
+            except FileNotFoundError:
+                log(f"{path} was removed: stopping")
+                break
+            ready, _, _ = select.select([listener, wake_r], [], [], 5.0)
+            with contextlib.suppress(BlockingIOError):
+                while wake_r.recv(4096):
+                    pass
+            if listener in ready:
+                sock, _ = listener.accept()
+                last_activity = time.monotonic()
+                handle(sock)
+    finally:
+        with contextlib.suppress(OSError):
+            if path.stat().st_ino == inode:
+                path.unlink()
+        listener.close()
+        signal.set_wakeup_fd(old_wakeup)
+        signal.signal(signal.SIGCHLD, signal.SIG_DFL)
+        for signum, handler in old.items():
+            signal.signal(signum, handler)
+        wake_r.close()
+        wake_w.close()
+        for sock in children.values():  # their workers die with this process (a parent-death signal)
+            sock.close()
+    if stop:
+        log(f"stopped ({stop[0]})")
+    return stop[0] if stop else None

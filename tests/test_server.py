@@ -1,0 +1,168 @@
+"""The engine server (`fkref serve`, `fkref.harness.server`): workers forked from it give
+the same results as a run's own, and crash, hang, stop and refuse the same way."""
+
+from __future__ import annotations
+
+import os
+import signal
+import subprocess
+import sys
+from collections.abc import Iterator
+from pathlib import Path
+
+import pytest
+
+from fkref import robots
+from fkref.harness import server
+from fkref.harness.isolation import CaseSpec, run_isolated
+from fkref.source import read_source
+
+EDGE = robots.EDGE_CASES_DIR
+
+
+def _start(runtime: Path, idle_timeout_s: float | None = None, argv: list[str] | None = None) -> subprocess.Popen:
+    """A server with this process's sys.path (the fingerprint includes it) in ``runtime``."""
+    code = ("import sys; sys.path[:] = " + repr(sys.path) + "\n"
+            + (f"from fkref.cli import main; sys.exit(main({argv!r}))" if argv is not None else
+               f"from fkref.harness.server import serve; serve({idle_timeout_s!r}, "
+               "log=lambda m: print(m, file=sys.stderr, flush=True))"))
+    return subprocess.Popen([sys.executable, "-c", code], stderr=subprocess.PIPE, text=True,
+                            env={**os.environ, server.RUNTIME_DIR_ENV: str(runtime)})
+
+
+def _wait_ready(process: subprocess.Popen) -> list[str]:
+    lines = []
+    assert process.stderr is not None
+    for line in process.stderr:
+        lines.append(line)
+        if line.startswith("ready"):
+            return lines
+    raise AssertionError(f"the server never got ready: {''.join(lines)}")
+
+
+@pytest.fixture(scope="module")
+def engine_server(tmp_path_factory: pytest.TempPathFactory) -> Iterator[int]:
+    runtime = tmp_path_factory.mktemp("runtime")
+    runtime.chmod(0o700)
+    old = os.environ.get(server.RUNTIME_DIR_ENV)
+    os.environ[server.RUNTIME_DIR_ENV] = str(runtime)
+    process = _start(runtime)
+    try:
+        _wait_ready(process)
+        yield process.pid
+    finally:
+        process.terminate()
+        process.wait(30)
+        if old is None:
+            del os.environ[server.RUNTIME_DIR_ENV]
+        else:
+            os.environ[server.RUNTIME_DIR_ENV] = old
+
+
+def _table(outcome):
+    return [(r.engine, r.quantity, r.status, r.max_position_error, r.max_rotation_error, r.links) for r in outcome.results]
+
+
+def test_served_workers_give_the_same_results(engine_server):
+    source = read_source(EDGE / "joint_types.urdf")
+    specs = [CaseSpec(source, "edge/joint_types", engine, n_poses=8) for engine in ("pinocchio", "mujoco", "kinpy")]
+    served = run_isolated(specs, jobs=2)
+    own = run_isolated(specs, jobs=2, use_server=False)
+    assert served.engine_server == engine_server and own.engine_server is None
+    assert served.complete and own.complete
+    assert _table(served) == _table(own)
+    assert {r.status for r in served.results} >= {"agree"}
+
+
+def test_served_workers_crash_and_hang_as_a_runs_own(engine_server, test_engines):
+    source = read_source(EDGE / "joint_types.urdf")
+    specs = [CaseSpec(source, "edge/joint_types", "self-killing", n_poses=4),
+             CaseSpec(source, "edge/joint_types", "hanging", n_poses=4),
+             CaseSpec(source, "edge/joint_types", "mujoco", n_poses=4)]
+    outcome = run_isolated(specs, jobs=2, timeout=3.0)
+    assert outcome.engine_server == engine_server and outcome.complete
+    assert [r.status for r in outcome.results] == ["crashed"] * 6 + ["agree", "agree", "unsupported"]
+    assert "worker killed by signal SIGKILL" in outcome.results[0].reason
+    assert "timed out after 3 s" in outcome.results[3].reason
+
+
+def test_served_workers_have_the_callers_environment_and_thread_limits(engine_server, test_engines, monkeypatch):
+    monkeypatch.setenv("TEST_ECHO_VALUE", "from-the-caller")  # not an import-time variable: served
+    source = read_source(EDGE / "joint_types.urdf")
+    specs = [CaseSpec(source, "edge/joint_types", engine, n_poses=4, quantities=("fk",))
+             for engine in ("environment", "threads")]
+    served = run_isolated(specs, jobs=2)
+    own = run_isolated(specs, jobs=2, use_server=False)
+    assert served.engine_server == engine_server
+    assert [r.reason for r in served.results] == [r.reason for r in own.results]
+    assert "echo=from-the-caller folder=fkref-workers-" in served.results[0].reason
+    assert "numba=1" in served.results[1].reason
+
+
+def test_check_says_it_used_the_server_and_no_server_opts_out(engine_server):
+    argv = ["check", str(EDGE / "joint_types.urdf"), "--engines", "pinocchio", "--poses", "4", "--quantities", "fk"]
+    code = "import sys; sys.path[:] = " + repr(sys.path) + "\nfrom fkref.cli import main; sys.exit(main(sys.argv[1:]))"
+    served = subprocess.run([sys.executable, "-c", code, *argv], capture_output=True, text=True, timeout=300)
+    own = subprocess.run([sys.executable, "-c", code, *argv, "--no-server"], capture_output=True, text=True,
+                         timeout=300)
+    assert served.returncode == own.returncode == 0, served.stderr + own.stderr
+    assert f"engine server (pid {engine_server}" in served.stderr
+    assert "engine server" not in own.stderr
+    assert served.stdout == own.stdout
+
+
+def test_another_environment_is_not_served(engine_server, monkeypatch):
+    assert server.find_server() is not None
+    monkeypatch.setenv("OMP_NUM_THREADS", "7")  # read by engines at import: the server's differ
+    assert server.find_server() is None
+    source = read_source(EDGE / "joint_types.urdf")
+    outcome = run_isolated([CaseSpec(source, "edge/joint_types", "pinocchio", n_poses=4, quantities=("fk",))])
+    assert outcome.engine_server is None and outcome.results[0].status == "agree"
+
+
+def test_a_second_server_for_the_same_environment_is_refused(engine_server):
+    runtime = Path(os.environ[server.RUNTIME_DIR_ENV])
+    process = _start(runtime, argv=["serve"])
+    _, err = process.communicate(timeout=300)
+    assert process.returncode == 2
+    assert err.strip().splitlines()[-1].startswith(f"fkref serve: an engine server already runs for this "
+                                                   f"environment: pid {engine_server}")
+
+
+def test_a_server_exits_when_idle_and_removes_its_socket(tmp_path):
+    runtime = tmp_path / "runtime"
+    runtime.mkdir(mode=0o700)
+    process = _start(runtime, idle_timeout_s=1.0)
+    _wait_ready(process)
+    assert len(list(runtime.glob("*.sock"))) == 1
+    process.wait(60)
+    assert process.returncode == 0
+    assert list(runtime.glob("*.sock")) == []
+
+
+def test_sigterm_stops_a_server(tmp_path):
+    runtime = tmp_path / "runtime"
+    runtime.mkdir(mode=0o700)
+    process = _start(runtime)
+    _wait_ready(process)
+    process.send_signal(signal.SIGTERM)
+    _, err = process.communicate(timeout=60)
+    assert "stopped (SIGTERM)" in err and list(runtime.glob("*.sock")) == []
+
+
+def test_a_folder_others_can_enter_is_refused(tmp_path, monkeypatch):
+    open_folder = tmp_path / "open"
+    open_folder.mkdir()
+    open_folder.chmod(0o755)
+    monkeypatch.setenv(server.RUNTIME_DIR_ENV, str(open_folder))
+    with pytest.raises(server.ServerError, match="must belong to this user alone"):
+        server.runtime_dir()
+    assert server.find_server() is None  # and a run starts its own workers
+
+
+def test_the_fingerprint_follows_fkrefs_source(monkeypatch):
+    before = server.fingerprint()
+    files = server._source_files()
+    assert Path(server.__file__) in files and any(f.name == "pinocchio.py" for f in files)
+    monkeypatch.setattr(server, "_source_files", lambda: files[1:])
+    assert server.fingerprint() != before
