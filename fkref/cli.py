@@ -1,4 +1,4 @@
-"""The ``fkref`` command line: ``check``, ``corpus``, ``fk``, ``engines``.
+"""The ``fkref`` command line: ``check``, ``corpus``, ``fk``, ``diff``, ``engines``, ``serve``.
 
 Exit status: 0 when everything is within tolerance (``unsupported`` is said plainly and
 exits 0), 1 when a discrepancy, a load failure, a crash, an fkref error or a regression

@@ -7,8 +7,11 @@ import os
 import signal
 import subprocess
 import sys
-from collections.abc import Iterator
+import threading
+import time
+from collections.abc import Callable, Iterator
 from pathlib import Path
+from typing import Any
 
 import pytest
 
@@ -20,14 +23,31 @@ from fkref.source import read_source
 EDGE = robots.EDGE_CASES_DIR
 
 
-def _start(runtime: Path, idle_timeout_s: float | None = None, argv: list[str] | None = None) -> subprocess.Popen:
-    """A server with this process's sys.path (the fingerprint includes it) in ``runtime``."""
+def _start(runtime: Path, idle_timeout_s: float | None = 300.0, argv: list[str] | None = None) -> subprocess.Popen:
+    """A server with this process's sys.path (the fingerprint includes it) in ``runtime``
+    (the idle timeout a backstop: every test also stops its servers, `servers`)."""
     code = ("import sys; sys.path[:] = " + repr(sys.path) + "\n"
             + (f"from fkref.cli import main; sys.exit(main({argv!r}))" if argv is not None else
                f"from fkref.harness.server import serve; serve({idle_timeout_s!r}, "
                "log=lambda m: print(m, file=sys.stderr, flush=True))"))
-    return subprocess.Popen([sys.executable, "-c", code], stderr=subprocess.PIPE, text=True,
-                            env={**os.environ, server.RUNTIME_DIR_ENV: str(runtime)})
+    return subprocess.Popen([sys.executable, "-c", code], stdout=subprocess.DEVNULL, stderr=subprocess.PIPE,
+                            text=True, env={**os.environ, server.RUNTIME_DIR_ENV: str(runtime)})
+
+
+@pytest.fixture
+def servers() -> Iterator[Callable[..., subprocess.Popen]]:
+    """`_start`, and every server it started killed at the end of the test, passed or not."""
+    started: list[subprocess.Popen] = []
+
+    def start(*args: Any, **kwargs: Any) -> subprocess.Popen:
+        started.append(_start(*args, **kwargs))
+        return started[-1]
+
+    yield start
+    for process in started:
+        if process.poll() is None:
+            process.kill()
+            process.wait(30)
 
 
 def _wait_ready(process: subprocess.Popen) -> list[str]:
@@ -51,7 +71,7 @@ def engine_server(tmp_path_factory: pytest.TempPathFactory) -> Iterator[int]:
         _wait_ready(process)
         yield process.pid
     finally:
-        process.terminate()
+        process.kill()
         process.wait(30)
         if old is None:
             del os.environ[server.RUNTIME_DIR_ENV]
@@ -120,19 +140,19 @@ def test_another_environment_is_not_served(engine_server, monkeypatch):
     assert outcome.engine_server is None and outcome.results[0].status == "agree"
 
 
-def test_a_second_server_for_the_same_environment_is_refused(engine_server):
+def test_a_second_server_for_the_same_environment_is_refused(engine_server, servers):
     runtime = Path(os.environ[server.RUNTIME_DIR_ENV])
-    process = _start(runtime, argv=["serve"])
+    process = servers(runtime, argv=["serve"])
     _, err = process.communicate(timeout=300)
     assert process.returncode == 2
     assert err.strip().splitlines()[-1].startswith(f"fkref serve: an engine server already runs for this "
                                                    f"environment: pid {engine_server}")
 
 
-def test_a_server_exits_when_idle_and_removes_its_socket(tmp_path):
+def test_a_server_exits_when_idle_and_removes_its_socket(tmp_path, servers):
     runtime = tmp_path / "runtime"
     runtime.mkdir(mode=0o700)
-    process = _start(runtime, idle_timeout_s=1.0)
+    process = servers(runtime, idle_timeout_s=1.0)
     _wait_ready(process)
     assert len(list(runtime.glob("*.sock"))) == 1
     process.wait(60)
@@ -140,10 +160,10 @@ def test_a_server_exits_when_idle_and_removes_its_socket(tmp_path):
     assert list(runtime.glob("*.sock")) == []
 
 
-def test_sigterm_stops_a_server(tmp_path):
+def test_sigterm_stops_a_server(tmp_path, servers):
     runtime = tmp_path / "runtime"
     runtime.mkdir(mode=0o700)
-    process = _start(runtime)
+    process = servers(runtime)
     _wait_ready(process)
     process.send_signal(signal.SIGTERM)
     _, err = process.communicate(timeout=60)
@@ -166,3 +186,20 @@ def test_the_fingerprint_follows_fkrefs_source(monkeypatch):
     assert Path(server.__file__) in files and any(f.name == "pinocchio.py" for f in files)
     monkeypatch.setattr(server, "_source_files", lambda: files[1:])
     assert server.fingerprint() != before
+
+
+def test_a_server_stopped_mid_run_leaves_its_case_crashed(tmp_path, servers, test_engines, monkeypatch):
+    runtime = tmp_path / "runtime"
+    runtime.mkdir(mode=0o700)
+    monkeypatch.setenv(server.RUNTIME_DIR_ENV, str(runtime))  # a server of this test's own
+    process = servers(runtime)
+    _wait_ready(process)
+    spec = CaseSpec(read_source(EDGE / "joint_types.urdf"), "edge/joint_types", "hanging", n_poses=4,
+                    quantities=("fk",))
+    threading.Timer(3.0, process.kill).start()  # while the hanging engine loads
+    start = time.monotonic()
+    outcome = run_isolated([spec], timeout=120.0)
+    assert outcome.engine_server == process.pid
+    assert time.monotonic() - start < 60  # its worker died with the server, not at the timeout
+    [result] = outcome.results
+    assert result.status == "crashed" and result.reason == "worker vanished"

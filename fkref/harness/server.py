@@ -11,8 +11,8 @@ status (the server reaps the worker and reports its status, so a crash is named 
 signal as before) and ``kill``.
 
 Which commands it serves: those whose `fingerprint` matches its own, the socket's name.
-The fingerprint covers the interpreter, ``sys.path``, every installed distribution's
-name and version, fkref's own source files, and the environment variables read when
+The fingerprint covers the interpreter, ``sys.path``, every installed distribution
+(its name, version and install time), fkref's own source files, and the environment variables read when
 modules are imported (``PYTHON*``, ``LD_*``, the thread and engine variables of
 `_IMPORT_ENV`). So after an upgrade, an edit to fkref or a change of those variables a
 command no longer finds the old server and starts its engines itself (the old one exits
@@ -28,7 +28,6 @@ from __future__ import annotations
 import contextlib
 import hashlib
 import importlib
-import importlib.metadata
 import os
 import pickle
 import re
@@ -49,7 +48,9 @@ __all__ = ["EngineServer", "ServedProcess", "ServerError", "find_server", "finge
 
 RUNTIME_DIR_ENV = "FKREF_RUNTIME_DIR"
 IDLE_TIMEOUT_S = 30 * 60  # `fkref serve`'s default: a server nobody uses goes away
-_CONNECT_TIMEOUT_S = 10.0
+_CONNECT_TIMEOUT_S = 10.0  # a server that does not fork a worker in this long is not used
+_PING_TIMEOUT_S = 2.0  # a server that does not answer in this long (stopped, ^Z) is not used
+_MAX_SOCKET_PATH = 100  # AF_UNIX paths end at 107 bytes
 # Variables that libraries read when they are imported (the server imported them with its
 # own values): a command with other values must not be served by it.
 _IMPORT_ENV = re.compile(r"(PYTHON|LD_|NUMBA_|OMP_|MKL_|OPENBLAS_|KMP_|GOTO|BLIS_|TORCH|PYTORCH_|CUDA|MUJOCO|DRAKE|"
@@ -90,12 +91,28 @@ def _source_files() -> list[Path]:
     return sorted(file for root in roots for file in root.rglob("*.py"))
 
 
+def _installed() -> list[tuple[str, int]]:
+    """Every installed distribution on ``sys.path`` as its metadata folder's name (which
+    holds the version) and time (a reinstall writes a new one), and the ``.pth`` files:
+    a folder listing, far cheaper than reading every distribution's metadata."""
+    found = []
+    for folder in sys.path:
+        try:
+            entries = list(os.scandir(folder or "."))
+        except OSError:
+            continue
+        for entry in entries:
+            if entry.name.endswith((".dist-info", ".egg-info", ".egg-link", ".pth")):
+                with contextlib.suppress(OSError):
+                    found.append((os.path.join(folder, entry.name), entry.stat().st_mtime_ns))
+    return sorted(found)
+
+
 def fingerprint() -> str:
     """What a server must share with a command to serve it (see the module's docstring)."""
     digest = hashlib.sha256()
     digest.update(repr((sys.executable, sys.version, sys.path)).encode())
-    packages = sorted({(d.metadata["Name"] or "", d.version) for d in importlib.metadata.distributions()})
-    digest.update(repr(packages).encode())
+    digest.update(repr(_installed()).encode())
     digest.update(repr(sorted((k, v) for k, v in os.environ.items() if _IMPORT_ENV.match(k))).encode())
     for file in _source_files():
         digest.update(str(file).encode())
@@ -104,7 +121,11 @@ def fingerprint() -> str:
 
 
 def _socket_path() -> Path:
-    return runtime_dir() / f"{fingerprint()}.sock"
+    path = runtime_dir() / f"{fingerprint()}.sock"
+    if len(os.fsencode(path)) > _MAX_SOCKET_PATH:
+        raise ServerError(f"{path}: too long for a socket's path (at most {_MAX_SOCKET_PATH} bytes): "
+                          f"set {RUNTIME_DIR_ENV} to a shorter folder")
+    return path
 
 
 def _recv_exactly(sock: socket.socket, n: int) -> bytes:
@@ -221,7 +242,7 @@ def _ping(path: Path) -> int | None:
         return None
     try:
         with socket.socket(socket.AF_UNIX, socket.SOCK_STREAM) as sock:
-            sock.settimeout(_CONNECT_TIMEOUT_S)
+            sock.settimeout(_PING_TIMEOUT_S)
             sock.connect(str(path))
             _send_message(sock, {"op": "ping"})
             reply, _ = _recv_message(sock)
@@ -323,7 +344,7 @@ def serve(idle_timeout_s: float | None = IDLE_TIMEOUT_S, log: Callable[[str], No
 
     def reap() -> None:
         nonlocal last_activity
-        while children:
+        while True:  # every finished child, also one whose caller went away before its pid was sent
             try:
                 pid, status = os.waitpid(-1, os.WNOHANG)
             except ChildProcessError:
