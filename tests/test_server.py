@@ -203,3 +203,10 @@ def test_a_server_stopped_mid_run_leaves_its_case_crashed(tmp_path, servers, tes
     assert time.monotonic() - start < 60  # its worker died with the server, not at the timeout
     [result] = outcome.results
     assert result.status == "crashed" and result.reason == "worker vanished"
+
+
+def test_looking_for_a_server_makes_no_folder(tmp_path, monkeypatch):
+    missing = tmp_path / "nowhere"
+    monkeypatch.setenv(server.RUNTIME_DIR_ENV, str(missing))
+    assert server.find_server() is None
+    assert not missing.exists()

@@ -64,8 +64,9 @@ class ServerError(Exception):
     """The engine server cannot start or be reached (one line)."""
 
 
-def runtime_dir() -> Path:
-    """The folder of the servers' sockets, created private to this user."""
+def runtime_dir(create: bool = True) -> Path:
+    """The folder of the servers' sockets, private to this user (created if ``create``;
+    else `ServerError` when it does not exist)."""
     if os.environ.get(RUNTIME_DIR_ENV):
         path = Path(os.environ[RUNTIME_DIR_ENV])
     elif os.environ.get("XDG_RUNTIME_DIR"):
@@ -73,10 +74,11 @@ def runtime_dir() -> Path:
     else:
         path = Path(tempfile.gettempdir()) / f"fkref-{os.getuid()}"
     try:
-        path.mkdir(mode=0o700, parents=True, exist_ok=True)
+        if create:
+            path.mkdir(mode=0o700, parents=True, exist_ok=True)
         info = path.stat()
     except OSError as exc:
-        raise ServerError(f"{path}: cannot make the engine server's folder: {exc.strerror}") from None
+        raise ServerError(f"{path}: cannot use the engine server's folder: {exc.strerror}") from None
     if info.st_uid != os.getuid() or info.st_mode & 0o077:
         raise ServerError(f"{path}: the engine server's folder must belong to this user alone (mode 700)")
     return path
@@ -120,8 +122,8 @@ def fingerprint() -> str:
     return digest.hexdigest()[:20]
 
 
-def _socket_path() -> Path:
-    path = runtime_dir() / f"{fingerprint()}.sock"
+def _socket_path(create: bool = True) -> Path:
+    path = runtime_dir(create) / f"{fingerprint()}.sock"
     if len(os.fsencode(path)) > _MAX_SOCKET_PATH:
         raise ServerError(f"{path}: too long for a socket's path (at most {_MAX_SOCKET_PATH} bytes): "
                           f"set {RUNTIME_DIR_ENV} to a shorter folder")
@@ -254,7 +256,7 @@ def _ping(path: Path) -> int | None:
 def find_server() -> EngineServer | None:
     """The engine server that serves this process (same `fingerprint`), if one runs."""
     try:
-        path = _socket_path()
+        path = _socket_path(create=False)  # looking makes no folder
     except (ServerError, OSError):
         return None
     pid = _ping(path)
