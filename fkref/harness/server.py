@@ -321,24 +321,28 @@ def serve(idle_timeout_s: float | None = IDLE_TIMEOUT_S, log: Callable[[str], No
     pid = _ping(path)
     if pid is not None:
         raise ServerError(f"an engine server already runs for this environment: pid {pid}, socket {path}")
+    _preload(log)  # Ctrl-C still interrupts it (an import that hangs)
+    listener = socket.socket(socket.AF_UNIX, socket.SOCK_STREAM)
+    with contextlib.suppress(FileNotFoundError):
+        path.unlink()  # a dead server's (the ping above found nobody listening)
+    try:
+        listener.bind(str(path))
+        listener.listen(64)
+        inode = path.stat().st_ino
+    except OSError as exc:
+        listener.close()
+        raise ServerError(f"{path}: cannot listen there: {exc.strerror}") from None
     stop: list[str] = []
 
     def on_signal(signum: int, frame: Any) -> None:
         stop.append(signal.Signals(signum).name)
 
     old = {s: signal.signal(s, on_signal) for s in (signal.SIGINT, signal.SIGTERM)}
-    _preload(log)
     wake_r, wake_w = socket.socketpair()
     wake_r.setblocking(False)
     wake_w.setblocking(False)
     signal.signal(signal.SIGCHLD, lambda signum, frame: None)  # wakes select through the wakeup fd
     old_wakeup = signal.set_wakeup_fd(wake_w.fileno())
-    listener = socket.socket(socket.AF_UNIX, socket.SOCK_STREAM)
-    with contextlib.suppress(FileNotFoundError):
-        path.unlink()  # a dead server's (the ping above found nobody listening)
-    listener.bind(str(path))
-    listener.listen(64)
-    inode = path.stat().st_ino
     children: dict[int, socket.socket] = {}
     last_activity = time.monotonic()
     log(f"ready (pid {os.getpid()}), socket {path}; "
@@ -408,7 +412,10 @@ def serve(idle_timeout_s: float | None = IDLE_TIMEOUT_S, log: Callable[[str], No
                 while wake_r.recv(4096):
                     pass
             if listener in ready:
-                sock, _ = listener.accept()
+                try:
+                    sock, _ = listener.accept()
+                except OSError:  # out of file descriptors, or the caller gave up: the next one may do
+                    continue
                 last_activity = time.monotonic()
                 handle(sock)
     finally:
