@@ -189,10 +189,12 @@ def _serve(conn: Connection, lifeline: Connection, threads: int, workdir: str, a
     _die_with_parent(lifeline)
     os.environ.clear()
     os.environ.update(environ)
-    # Engines' C++ parsers print warnings on stderr ("Unknown tag ..."); results go back
-    # through the pipe, so the worker's stderr is dropped.
-    devnull = os.open(os.devnull, os.O_WRONLY)
-    os.dup2(devnull, 2)
+    # Engines' C++ parsers print warnings on stderr ("Unknown tag ...") and banners on
+    # stdout (pybullet's build time); results go back through the pipe, so the worker's
+    # standard streams are dropped, whichever terminal its server was started from.
+    devnull = os.open(os.devnull, os.O_RDWR)
+    for stream in (0, 1, 2):
+        os.dup2(devnull, stream)
     signal.signal(signal.SIGINT, signal.SIG_IGN)  # Ctrl-C is the parent's to handle
     signal.signal(signal.SIGTERM, signal.SIG_DFL)
     signal.signal(signal.SIGALRM, signal.SIG_DFL)  # the default action ends the process
@@ -293,16 +295,16 @@ def run_isolated(
         nonlocal served, served_pid
         parent, child = ctx.Pipe(duplex=True)
         life_r, life_w = ctx.Pipe(duplex=False)
+        environ = dict(os.environ)
         process: Any = None
         if served is not None:
             try:
-                process = served.start_worker(child, life_r, threads, workdir, alarm_s, dict(os.environ))
+                process = served.start_worker(child, life_r, threads, workdir, alarm_s, environ)
                 served_pid = served.pid
             except (OSError, engine_server.ServerError):  # gone since: this run's own workers from now on
                 served = None
         if process is None:
-            process = ctx.Process(target=_serve, args=(child, life_r, threads, workdir, alarm_s, dict(os.environ)),
-                                  daemon=True)
+            process = ctx.Process(target=_serve, args=(child, life_r, threads, workdir, alarm_s, environ), daemon=True)
             process.start()
         child.close()
         life_r.close()

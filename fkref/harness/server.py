@@ -296,9 +296,6 @@ def _child(fds: list[int], request: dict[str, Any], close: list[socket.socket]) 
             signal.signal(signum, signal.SIG_DFL)
         for sock in close:
             sock.close()
-        devnull = os.open(os.devnull, os.O_RDWR)
-        os.dup2(devnull, 0)
-        os.dup2(devnull, 1)  # engines' prints must not land in the server's terminal
         from .isolation import _serve
 
         _serve(Connection(fds[0]), Connection(fds[1], writable=False), int(request["threads"]),
