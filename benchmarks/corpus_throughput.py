@@ -32,7 +32,7 @@ from pathlib import Path
 from typing import Any
 
 import fkref
-from fkref import robots
+from fkref import corpus
 from fkref.cli import _select_engines, _tolerances, build_parser, corpus_cases
 from fkref.harness.executors import dask_executor, run_on_executor
 from fkref.harness.isolation import CaseSpec, RunOutcome, run_isolated
@@ -48,12 +48,12 @@ def corpus_specs(n_robots: int, poses: int = 256) -> list[CaseSpec]:
     `fkref.cli.corpus_cases`; those fkref itself rejects run no engine)."""
     args = build_parser().parse_args(["corpus", "--poses", str(poses)])
     _select_engines(args)  # every installed engine, as the corpus's default
-    return corpus_cases(args, robots.registry()[:n_robots], _tolerances(args))[0]
+    return corpus_cases(args, corpus.registry()[:n_robots], _tolerances(args))[0]
 
 
 def warm_up_specs(specs: list[CaseSpec]) -> list[CaseSpec]:
     """One small case per engine of ``specs``."""
-    source = robots.get(WARM_UP_ROBOT).model_source
+    source = corpus.get(WARM_UP_ROBOT).model_source
     return [CaseSpec(source, WARM_UP_ROBOT, e, n_poses=1) for e in dict.fromkeys(s.engine for s in specs)]
 
 

@@ -8,9 +8,9 @@
     python -m benchmarks.fk_speed --adapters --threads --corpus --json benchmarks/results.json --readme README.md
 
 Microseconds per pose, every link frame, for panda, talos_reduced, tiago_dual and a
-generated 241-link chain (robots/models/deep_chain.urdf), at B = 1, 100 and 10 000:
+generated 241-link chain (fkref/corpus/models/deep_chain.urdf), at B = 1, 100 and 10 000:
 - fkref: ``robot.fk(q)``, batched (returns every link's (B, 4, 4) pose; the compiled
-  path runs on every core above `fkref.threads.PARALLEL_MIN_WORK`: ``NUMBA_NUM_THREADS=1``
+  path runs on every core above `fkref.kinematics.threads.PARALLEL_MIN_WORK`: ``NUMBA_NUM_THREADS=1``
   for one), and ``robot.fk(q, out=buffer)``, the same into memory reused from call to call;
 - the memory-write limit: ``np.copyto`` of an array of the output's size into another
   (what merely writing the output costs, measured in the same run);
@@ -44,7 +44,8 @@ from typing import Any
 import numpy as np
 
 import fkref
-from fkref import adapters, robots
+from fkref import corpus
+from fkref.engines import base, registry
 
 from . import corpus_time, fk_threads, readme
 
@@ -76,14 +77,14 @@ def bench_robot(name: str, batches: tuple[int, ...], min_time: float) -> list[di
     import torch
     import yourdfpy
 
-    model_entry = robots.get(name)
+    model_entry = corpus.get(name)
     robot = model_entry.load()
     urdf = model_entry.urdf
     source = model_entry.model_source
-    pin_model = adapters.get_engine("pinocchio").load(robot, source)
-    mj_model = adapters.get_engine("mujoco").load(robot, source)
-    pk_model = adapters.get_engine("pytorch-kinematics").load(robot, source)
-    yd_model = adapters.get_engine("yourdfpy").load(robot, source)
+    pin_model = registry.get_engine("pinocchio").load(robot, source)
+    mj_model = registry.get_engine("mujoco").load(robot, source)
+    pk_model = registry.get_engine("pytorch-kinematics").load(robot, source)
+    yd_model = registry.get_engine("yourdfpy").load(robot, source)
     chain32 = __import__("pytorch_kinematics").build_chain_from_urdf(urdf.encode()).to(dtype=torch.float32)
     naive = yourdfpy.URDF.load(io.BytesIO(urdf.encode()), load_meshes=False, build_collision_scene_graph=False)
     # The naive yourdfpy way, once per robot, on distinct poses (the same pose repeated
@@ -157,7 +158,7 @@ def bench_scaling(name: str, batches: tuple[int, ...], min_time: float) -> list[
     """fkref alone at large B: time per pose, and peak memory per pose and link."""
     import tracemalloc
 
-    robot = robots.get(name).load()
+    robot = corpus.get(name).load()
     rows = []
     for B in batches:
         q = robot.random_configuration(rng=0, batch_size=B)
@@ -178,17 +179,17 @@ def bench_adapters(name: str, batch: int, min_time: float) -> dict[str, Any]:
     configuration translated, the engine's FK, every link's pose read back), per pose,
     beside fkref's own batched FK, on the same poses. Engines that cost milliseconds per
     pose are timed on `SLOW_POSES` of them."""
-    robot = robots.get(name).load()
-    source = robots.get(name).model_source
+    robot = corpus.get(name).load()
+    source = corpus.get(name).model_source
     q = robot.random_configuration(rng=0, batch_size=batch)
     values, _ = robot.joint_values(q)
     times: dict[str, float | str] = {"fkref": best_time(lambda: robot.fk(q), min_time) * 1e6 / batch}
-    for engine_name, engine in adapters.available_engines().items():
+    for engine_name, engine in registry.available_engines().items():
         if isinstance(engine, str):
             continue
         try:
             model = engine.load(robot, source)
-        except adapters.EngineError as exc:
+        except base.EngineError as exc:
             times[engine_name] = f"{type(exc).__name__}"
             continue
         first = time.perf_counter()
@@ -282,7 +283,7 @@ def main(argv: list[str] | None = None) -> int:
         "machine": {"cpu_count": __import__("os").cpu_count(), "platform": platform.platform(),
                     "python": platform.python_version(), "numpy": np.__version__},
         "fkref": fkref.__version__,
-        "engines": {n: e.version() for n, e in adapters.available_engines().items() if not isinstance(e, str)},
+        "engines": {n: e.version() for n, e in registry.available_engines().items() if not isinstance(e, str)},
         "rows": rows,
     }
     print("Microseconds per pose (ratio: engine / fkref)\n")

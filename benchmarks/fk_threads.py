@@ -2,8 +2,8 @@
 
     python -m benchmarks.fk_threads
 
-`fkref.threads.parallel_worth_it` runs a call on one thread below
-`fkref.threads.PARALLEL_MIN_WORK` (poses x joint steps) and on numba's threads above.
+`fkref.kinematics.threads.parallel_worth_it` runs a call on one thread below
+`fkref.kinematics.threads.PARALLEL_MIN_WORK` (poses x joint steps) and on numba's threads above.
 The goal (issue 15): at every batch size, a busy core never makes a call more than 1.5x
 slower than the single-threaded path. For each robot and B this times ``robot.fk(q,
 out=buffer)`` three ways, with the policy forced to one thread, forced to every thread,
@@ -28,7 +28,8 @@ from typing import Any
 
 import numpy as np
 
-from fkref import robots, threads
+from fkref import corpus
+from fkref.kinematics import threads
 
 ROBOTS = ("panda", "talos_reduced")
 BATCHES = (1, 10, 100, 1_000, 10_000)
@@ -71,7 +72,7 @@ def busy_core() -> Iterator[None]:
 def measure(names: tuple[str, ...], batches: tuple[int, ...], seconds: float) -> list[dict[str, Any]]:
     setups = []
     for name in names:
-        robot = robots.get(name).load()
+        robot = corpus.get(name).load()
         for B in batches:
             q = robot.random_configuration(rng=0, batch_size=B)
             buffer = np.empty((B, len(robot.link_names), 4, 4))

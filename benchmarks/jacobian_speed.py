@@ -30,7 +30,7 @@ from collections.abc import Iterator
 from pathlib import Path
 from typing import Any
 
-from fkref import robots
+from fkref import corpus
 
 from . import readme
 from .fk_speed import best_time
@@ -56,12 +56,12 @@ def one_thread() -> Iterator[None]:
 def bench(name: str, block: int, min_time: float) -> list[dict[str, Any]]:
     import pinocchio as pin
 
-    from fkref import adapters
+    from fkref.engines import registry
 
-    entry = robots.get(name)
+    entry = corpus.get(name)
     robot = entry.load()
     q = robot.random_configuration(rng=0, batch_size=BATCH)
-    loaded = adapters.get_engine("pinocchio").load(robot, entry.model_source)
+    loaded = registry.get_engine("pinocchio").load(robot, entry.model_source)
     model, data = loaded.model, loaded.data
     values, _ = robot.joint_values(robot.random_configuration(rng=1, batch_size=PINOCCHIO_POSES), PINOCCHIO_POSES)
     qs = list(loaded.to_engine(values, PINOCCHIO_POSES))

@@ -26,7 +26,7 @@ import time
 from collections.abc import Iterator
 from pathlib import Path
 
-from fkref import robots
+from fkref import corpus
 
 from . import readme
 
@@ -68,9 +68,9 @@ def engine_server(fkref: list[str]) -> Iterator[dict[str, str]]:
 
 
 def measure(repeats: int) -> list[tuple[str, float]]:
-    import fkref.adapters as adapters
+    from fkref.engines import registry
 
-    panda = str(robots.get("panda").path)
+    panda = str(corpus.get("panda").path)
     fkref = [sys.executable, "-m", "fkref"]
     check = [*fkref, "check", panda, "--poses", "64"]
     rows = [
@@ -80,7 +80,7 @@ def measure(repeats: int) -> list[tuple[str, float]]:
     ]
     with engine_server(fkref) as env:
         rows.append((SERVED, wall(check, repeats, env)))
-    for name, engine in adapters.available_engines().items():
+    for name, engine in registry.available_engines().items():
         if isinstance(engine, str):
             continue
         modules = engine.engine_imports()

@@ -6,9 +6,7 @@
     poses["tool0"]          # (4, 4) float64, in the root link's frame
 """
 
-from .config import CONTINUOUS_RANGE, UNBOUNDED_TRANSLATION, Configuration, Coordinate
-from .constraints import JointResidual
-from .errors import (
+from fkref.errors import (
     ConfigurationError,
     FkrefError,
     LintError,
@@ -22,17 +20,18 @@ from .errors import (
     URDFSyntaxError,
     XacroError,
 )
-from .frames import LinkPoses
-from .lint import LintWarning
-from .metrics import position_error, rotation_error
-from .mjcf import load_mjcf, parse_mjcf
-from .model import Joint, JointType, Limits, Link, Mimic, Origin
-from .robot import DEFAULT_FLOATING_BASE, Robot
-from .sdf import load_sdf, parse_sdf
-from .source import ModelSource, read_source
-from .urdf import load_urdf, parse_urdf
-
-__version__ = "0.1.0"
+from fkref.kinematics.constraints import JointResidual
+from fkref.kinematics.frames import LinkPoses
+from fkref.kinematics.metrics import position_error, rotation_error
+from fkref.model.config import CONTINUOUS_RANGE, UNBOUNDED_TRANSLATION, Configuration, Coordinate
+from fkref.model.elements import Joint, JointType, Limits, Link, Mimic, Origin
+from fkref.readers.lint import LintWarning
+from fkref.readers.mjcf.reader import load_mjcf, parse_mjcf
+from fkref.readers.sdf.reader import load_sdf, parse_sdf
+from fkref.readers.source import ModelSource, read_source
+from fkref.readers.urdf.reader import load_urdf, parse_urdf
+from fkref.robot import DEFAULT_FLOATING_BASE, Robot
+from fkref.version import __version__
 
 __all__ = [
     "CONTINUOUS_RANGE",

@@ -22,15 +22,15 @@ from collections.abc import Sequence
 from pathlib import Path
 from typing import TYPE_CHECKING, Any, NoReturn
 
-from .errors import FkrefError, LintError, format_choices
-from .source import ModelSource
+from fkref.errors import FkrefError, LintError, format_choices
+from fkref.readers.source import ModelSource
 
 if TYPE_CHECKING:
-    from .adapters.tolerances import Tolerance
-    from .harness.isolation import CaseSpec, RunOutcome
-    from .harness.runner import CaseResult
-    from .harness.schema import Report
-    from .robot import Robot
+    from fkref.engines.tolerances import Tolerance
+    from fkref.harness.isolation import CaseSpec, RunOutcome
+    from fkref.harness.runner import CaseResult
+    from fkref.harness.schema import Report
+    from fkref.robot import Robot
 
 EXIT_OK, EXIT_FOUND, EXIT_USAGE = 0, 1, 2
 EXIT_SIGNAL = {"SIGINT": 130, "SIGPIPE": 141, "SIGTERM": 143}  # 128 + the signal's number, as shells report it
@@ -75,19 +75,19 @@ def _float_above(lo: float, what: str) -> Any:
 
 
 def _engine_list(text: str) -> list[str]:
-    import fkref.adapters as adapters
+    from fkref.engines import registry
 
     names = list(dict.fromkeys(n.strip() for n in text.split(",") if n.strip()))
     if not names:
-        raise argparse.ArgumentTypeError(f"{text!r} names no engine ({', '.join(adapters.ENGINES)})")
+        raise argparse.ArgumentTypeError(f"{text!r} names no engine ({', '.join(registry.ENGINES)})")
     for name in names:
-        if name not in adapters.ENGINES:
-            raise argparse.ArgumentTypeError(f"unknown engine {name!r} ({format_choices(name, adapters.ENGINES)})")
+        if name not in registry.ENGINES:
+            raise argparse.ArgumentTypeError(f"unknown engine {name!r} ({format_choices(name, registry.ENGINES)})")
     return names
 
 
 def _quantity_list(text: str) -> tuple[str, ...]:
-    from .harness.quantities import QUANTITIES
+    from fkref.harness.quantities import QUANTITIES
 
     names = tuple(dict.fromkeys(n.strip() for n in text.split(",") if n.strip()))
     if not names:
@@ -117,15 +117,15 @@ def _tolerance_override(text: str) -> tuple[str, float, float]:
 
 
 def default_jobs() -> int:
-    """One worker per core this process may run on (`fkref.threads.usable_cores`)."""
-    from .threads import usable_cores
+    """One worker per core this process may run on (`fkref.kinematics.threads.usable_cores`)."""
+    from fkref.kinematics.threads import usable_cores
 
     return min(usable_cores(), MAX_JOBS)
 
 
 def _add_run_options(p: argparse.ArgumentParser) -> None:
-    from .harness.quantities import QUANTITIES
-    from .harness.runner import MAX_POSES
+    from fkref.harness.quantities import QUANTITIES
+    from fkref.harness.runner import MAX_POSES
 
     p.add_argument("--engines", type=_engine_list, default=None,
                    help="comma-separated engines (default: every installed one)")
@@ -154,15 +154,15 @@ def _select_engines(args: argparse.Namespace) -> dict[str, dict[str, str]]:
     """The engines to run, each with its version (package metadata: no engine is
     imported here); an explicitly named engine that is not installed is a usage error,
     and the default is every installed engine."""
-    import fkref.adapters as adapters
+    from fkref.engines import base, registry
 
     info: dict[str, dict[str, str]] = {}
-    for name in args.engines or list(adapters.ENGINES):
+    for name in args.engines or list(registry.ENGINES):
         try:
-            engine = adapters.get_engine(name)
+            engine = registry.get_engine(name)
             why = engine.why_unavailable()
             info[name] = {"unavailable": why} if why else {"version": engine.version()}
-        except adapters.EngineUnavailable as exc:
+        except base.EngineUnavailable as exc:
             info[name] = {"unavailable": str(exc)}
         if args.engines and "unavailable" in info[name]:
             raise UsageError(f"fkref: --engines: {info[name]['unavailable']}")
@@ -173,7 +173,7 @@ def _select_engines(args: argparse.Namespace) -> dict[str, dict[str, str]]:
 
 
 def _tolerances(args: argparse.Namespace) -> dict[str, Tolerance]:
-    from .adapters.tolerances import Tolerance, tolerance_for
+    from fkref.engines.tolerances import Tolerance, tolerance_for
 
     tols = {e: tolerance_for(e) for e in args.engines}
     for engine, pos, rot in args.tolerance:
@@ -185,7 +185,7 @@ def _tolerances(args: argparse.Namespace) -> dict[str, Tolerance]:
 
 def _targets(args: argparse.Namespace) -> dict[str, Path]:
     """Report files by kind, checked up front (exit 2 before any case runs)."""
-    from .harness.report import ReportWriteError, check_out_dir, check_targets
+    from fkref.reports.document import ReportWriteError, check_out_dir, check_targets
 
     targets = {"json": args.json, "markdown": args.markdown, "html": args.html, "junit": args.junit}
     try:
@@ -204,8 +204,8 @@ def _targets(args: argparse.Namespace) -> dict[str, Path]:
 def _preflight(robot: Robot, n_poses: int, seed: int, extra: dict[str, Any] | None = None) -> None:
     """fkref's part before any engine runs: the poses sample and their reference FK is
     finite (else `NonFiniteError` naming where it overflows)."""
-    from .finite import check_finite
-    from .harness.runner import BATCH, _slice, poses_for
+    from fkref.harness.runner import BATCH, _slice, poses_for
+    from fkref.kinematics.finite import check_finite
 
     q, n = poses_for(robot, n_poses, seed, extra)
     for start in range(0, n, BATCH):
@@ -236,7 +236,7 @@ class _Progress:
 
 
 def _run(specs: list[CaseSpec], args: argparse.Namespace) -> RunOutcome:
-    from .harness.isolation import interrupts_raise, run_isolated
+    from fkref.harness.isolation import interrupts_raise, run_isolated
 
     with interrupts_raise():
         if getattr(args, "dask", None):
@@ -256,7 +256,7 @@ def _run(specs: list[CaseSpec], args: argparse.Namespace) -> RunOutcome:
 def _run_on_dask(specs: list[CaseSpec], args: argparse.Namespace) -> RunOutcome:
     """``corpus --dask``: the cases as tasks on a Dask cluster (`fkref.harness.executors`);
     a cluster that cannot be reached or cannot isolate cases is a usage error (exit 2)."""
-    from .harness.executors import ExecutorError, dask_executor, run_on_executor
+    from fkref.harness.executors import ExecutorError, dask_executor, run_on_executor
 
     address = None if args.dask == "local" else args.dask
     try:
@@ -275,7 +275,7 @@ def _reproducer_command(model_argv: list[str], floating_base: bool, configuratio
     """A command a user can paste: every argument shell-quoted (names are data);
     ``model_argv`` is the model's own arguments (the file, xacro's ``name:=value``...);
     for a Jacobian or the centre of mass, the option that prints the disagreeing entry."""
-    from .harness.quantities import split_jacobian_entry
+    from fkref.harness.quantities import split_jacobian_entry
 
     argv = ["fkref", "fk", *model_argv] + [f"{k}={_value_text(v)}" for k, v in configuration.items()]
     if quantity == "jacobian" and entry:
@@ -290,8 +290,8 @@ def _read_model(args: argparse.Namespace, xacro_items: list[str]) -> tuple[Model
     """The model named on the command line, read once (a xacro file expanded with its
     ``name:=value`` arguments and ``--package-path`` folders), and the arguments that
     name it again in a reproducer."""
-    from .source import read_source
-    from .xacro_source import parse_package_path, split_xacro_args
+    from fkref.readers.source import read_source
+    from fkref.readers.xacro.expand import parse_package_path, split_xacro_args
 
     try:
         package_paths = dict(parse_package_path(text) for text in args.package_path)
@@ -315,7 +315,7 @@ def _report(
     tols: dict[str, Tolerance], warnings: dict[str, list[dict[str, str]]], planned: int, started: float,
     model_args: dict[str, list[str]],
 ) -> Report:
-    from .harness.report import build_report
+    from fkref.reports.document import build_report
 
     for r in results:
         if r.reproducer is not None and r.robot in model_args:
@@ -341,7 +341,7 @@ def _report(
 
 
 def _write(report: Report, targets: dict[str, Path], strict: bool) -> None:
-    from .harness.report import ReportWriteError, write_reports
+    from fkref.reports.document import ReportWriteError, write_reports
 
     try:
         for path in write_reports(report, targets, strict):
@@ -371,7 +371,7 @@ def _strict_lint(robot: Robot) -> None:
 
 
 def _exit_code(report: Report, strict: bool, extra_failure: bool = False) -> int:
-    from .harness.verdict import is_failure
+    from fkref.harness.verdict import is_failure
 
     if not report["complete"]:
         return EXIT_SIGNAL.get(report.get("interrupted") or "", 130)
@@ -382,7 +382,7 @@ def _exit_code(report: Report, strict: bool, extra_failure: bool = False) -> int
 # -- commands --------------------------------------------------------------------------
 def cmd_serve(args: argparse.Namespace) -> int:
     """``fkref serve``: the engine server in the foreground (`fkref.harness.server`)."""
-    from .harness.server import IDLE_TIMEOUT_S, ServerError, serve
+    from fkref.harness.server import IDLE_TIMEOUT_S, ServerError, serve
 
     minutes = args.idle_timeout
     idle_s = IDLE_TIMEOUT_S if minutes is None else (minutes * 60 or None)
@@ -394,9 +394,9 @@ def cmd_serve(args: argparse.Namespace) -> int:
 
 
 def cmd_engines(args: argparse.Namespace) -> int:
-    import fkref.adapters as adapters
+    from fkref.engines import registry
 
-    for name, engine in adapters.available_engines().items():
+    for name, engine in registry.available_engines().items():
         print(f"{name:<20} {engine if isinstance(engine, str) else engine.version()}")
     return EXIT_OK
 
@@ -424,9 +424,9 @@ def _parse_value(robot: Robot, item: str, seen: set[str]) -> tuple[str, Any]:
 
 
 def cmd_fk(args: argparse.Namespace) -> int:
-    from .finite import check_finite
-    from .spatial import matrix_to_quat_wxyz
-    from .xacro_source import split_xacro_args
+    from fkref.kinematics.finite import check_finite
+    from fkref.readers.xacro.expand import split_xacro_args
+    from fkref.spatial import matrix_to_quat_wxyz
 
     xacro_args, args.values = split_xacro_args(args.values)
     robot = _read_model(args, [f"{k}:={v}" for k, v in xacro_args.items()])[0].load()
@@ -441,7 +441,7 @@ def cmd_fk(args: argparse.Namespace) -> int:
     # A massless model: exit 2 before any output.
     com, com_jacobian = robot.center_of_mass_and_jacobian(q) if args.com else (None, None)
     links = args.link or list(robot.named_links)
-    from .formats import get_format
+    from fkref.readers.formats import get_format
 
     print(f"# {robot.source} ({get_format(robot.format).title}): link poses in the {poses.frame!r} frame: "
           "x y z [m], qw qx qy qz")
@@ -477,7 +477,7 @@ def cmd_fk(args: argparse.Namespace) -> int:
 
 def _fk_trajectory(robot: Robot, args: argparse.Namespace) -> int:
     """``fk --trajectory CLIP [--out FILE]``: every link's pose at every pose of the clip."""
-    from .trajectory import read_trajectory, write_link_poses
+    from fkref.readers.trajectory import read_trajectory, write_link_poses
 
     if args.trajectory is None:
         raise UsageError("fkref fk: --out writes a trajectory's link poses: give --trajectory CLIP")
@@ -505,9 +505,9 @@ def _fk_trajectory(robot: Robot, args: argparse.Namespace) -> int:
 
 def _print_check(report: Report, robot: Robot, source: ModelSource, args: argparse.Namespace,
                  n_trajectory: int = 0) -> None:
-    from .formats import get_format
-    from .harness.notes import engine_notes
-    from .harness.quantities import TITLES
+    from fkref.harness.notes import engine_notes
+    from fkref.harness.quantities import TITLES
+    from fkref.readers.formats import get_format
 
     clip = f" + {n_trajectory} from {args.trajectory}" if n_trajectory else ""
     print(f"fkref check {source.name} ({get_format(source.format).title}): robot {robot.name!r}, "
@@ -559,8 +559,8 @@ def _print_check(report: Report, robot: Robot, source: ModelSource, args: argpar
 
 def _verdict(report: Report, args: argparse.Namespace) -> str:
     """One sentence: what fails (engine and quantity), and what was not compared."""
-    from .harness.quantities import TITLES
-    from .harness.verdict import is_failure
+    from fkref.harness.quantities import TITLES
+    from fkref.harness.verdict import is_failure
 
     results = report["results"]
     if not report["complete"]:
@@ -606,7 +606,7 @@ def _verdict(report: Report, args: argparse.Namespace) -> str:
 
 
 def cmd_check(args: argparse.Namespace) -> int:
-    from .xacro_source import split_xacro_args
+    from fkref.readers.xacro.expand import split_xacro_args
 
     xacro_args, more = split_xacro_args(args.xacro_args)
     models = [args.urdf, *more]
@@ -618,7 +618,7 @@ def cmd_check(args: argparse.Namespace) -> int:
 
 
 def _check_one(args: argparse.Namespace) -> int:
-    from .harness.isolation import CaseSpec
+    from fkref.harness.isolation import CaseSpec
 
     source, model_argv = _read_model(args, args.xacro_args)  # bad input stops here, exit 2
     robot = source.load()
@@ -628,7 +628,7 @@ def _check_one(args: argparse.Namespace) -> int:
         _strict_lint(robot)
     extra = None
     if args.trajectory is not None:
-        from .trajectory import read_trajectory
+        from fkref.readers.trajectory import read_trajectory
 
         extra = read_trajectory(args.trajectory, robot).q  # a bad clip: one line, exit 2
     engines = _select_engines(args)
@@ -649,7 +649,7 @@ def _check_one(args: argparse.Namespace) -> int:
 
 def _model_paths(models: list[str]) -> list[str]:
     """The files named, each folder replaced by the model files in it."""
-    from .model_files import MODEL_SUFFIXES, model_files
+    from fkref.readers.folder import MODEL_SUFFIXES, model_files
 
     paths: list[str] = []
     for model in models:
@@ -672,8 +672,8 @@ def _check_many(args: argparse.Namespace, models: list[str], xacro_items: list[s
     are still checked; the exit status is then 2."""
     import copy
 
-    from .formats import get_format
-    from .harness.isolation import CaseSpec
+    from fkref.harness.isolation import CaseSpec
+    from fkref.readers.formats import get_format
 
     paths = _model_paths(models)
     engines = _select_engines(args)
@@ -735,13 +735,12 @@ def corpus_cases(args: argparse.Namespace, models: Sequence[Any], tols: dict[str
     (after `_select_engines`): the specs for the workers, fkref's own results (models it
     rejects, or whose reference overflows), the lint warnings and each case's model
     arguments for its reproducers."""
-    import fkref.adapters as adapters
-    import fkref.robots as robots
-
-    from .adapters.findings import finding_for
-    from .harness.isolation import CaseSpec
-    from .harness.runner import CaseResult, apply_finding, invalid_result
-    from .harness.verdict import Status
+    import fkref.corpus as corpus
+    from fkref.engines import registry
+    from fkref.engines.findings import finding_for
+    from fkref.engines.status import Status
+    from fkref.harness.isolation import CaseSpec
+    from fkref.harness.runner import CaseResult, apply_finding, invalid_result
 
     fkref_results: list[CaseResult] = []
     specs: list[CaseSpec] = []
@@ -762,7 +761,7 @@ def corpus_cases(args: argparse.Namespace, models: Sequence[Any], tols: dict[str
         if fixed_base.warnings:
             warnings[m.name] = _warnings_json(fixed_base)
         for fb in (False, True) if (m.floating_base_variant and not args.no_floating_base) else (False,):
-            name = robots.Case(m, "", fb).name
+            name = corpus.Case(m, "", fb).name
             robot = fixed_base.with_floating_base() if fb else fixed_base
             try:
                 _preflight(robot, args.poses, args.seed)
@@ -775,16 +774,15 @@ def corpus_cases(args: argparse.Namespace, models: Sequence[Any], tols: dict[str
                 continue
             model_args[name] = [str(m.path)]
             specs += [CaseSpec(source, name, e, fb, args.poses, args.seed, tols[e], quantities=args.quantities)
-                      for e in args.engines if m.format in adapters.get_engine(e).formats]  # engines reading it
+                      for e in args.engines if m.format in registry.get_engine(e).formats]  # engines reading it
     return specs, fkref_results, warnings, model_args
 
 
 def cmd_corpus(args: argparse.Namespace) -> int:
-    import fkref.robots as robots
-
-    from .harness import baseline as _baseline
-    from .harness.report import ReportError, load_report
-    from .harness.verdict import is_failure
+    import fkref.corpus as corpus
+    from fkref.harness.verdict import is_failure
+    from fkref.reports import baseline as _baseline
+    from fkref.reports.document import ReportError, load_report
 
     old = None
     if args.baseline is not None:
@@ -792,10 +790,10 @@ def cmd_corpus(args: argparse.Namespace) -> int:
             old = load_report(args.baseline)
         except ReportError as exc:
             raise UsageError(f"fkref corpus: {exc}") from None
-    models = robots.select(args.filter)
+    models = corpus.select(args.filter)
     if not models:
         raise UsageError(f"fkref corpus: no robot matches {args.filter!r} "
-                         f"({format_choices(args.filter or '', [m.name for m in robots.registry()])})")
+                         f"({format_choices(args.filter or '', [m.name for m in corpus.registry()])})")
     engines = _select_engines(args)
     tols = _tolerances(args)
     targets = _targets(args)
@@ -846,7 +844,7 @@ def cmd_corpus(args: argparse.Namespace) -> int:
 
 
 def _add_model_options(p: argparse.ArgumentParser) -> None:
-    from .formats import FORMATS
+    from fkref.readers.formats import FORMATS
 
     p.add_argument("--package-path", action="append", default=[], metavar="NAME=DIR",
                    help="where xacro's $(find NAME) is (repeatable; also ROS_PACKAGE_PATH)")
@@ -855,7 +853,7 @@ def _add_model_options(p: argparse.ArgumentParser) -> None:
 
 
 def build_parser() -> argparse.ArgumentParser:
-    from .harness.baseline import DEFAULT_FACTOR
+    from fkref.reports.baseline import DEFAULT_FACTOR
 
     parser = _Parser(prog="fkref", description="Cross-check robot forward kinematics against a reference.")
     sub = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
@@ -905,7 +903,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--out", type=Path, help="with --trajectory: write the link poses here (.csv or .npz)")
     p.set_defaults(func=cmd_fk)
 
-    from .diff import add_parser as _add_diff
+    from fkref.diff import add_parser as _add_diff
 
     _add_diff(sub)
 
@@ -921,7 +919,7 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def main(argv: Sequence[str] | None = None) -> int:
-    from .harness.isolation import Interrupted
+    from fkref.harness.isolation import Interrupted
 
     argv = list(sys.argv[1:] if argv is None else argv)
     for stream in (sys.stdout, sys.stderr):  # names are data: never an encoding error on output

@@ -39,15 +39,15 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
-from .cli import EXIT_FOUND, EXIT_OK, EXIT_USAGE, MAX_SEED, UsageError, _int_in, position_rotation
-from .cli import _value_text as joint_value_text
-from .errors import FkrefError, format_choices
+from fkref.cli import EXIT_FOUND, EXIT_OK, EXIT_USAGE, MAX_SEED, UsageError, _int_in, position_rotation
+from fkref.cli import _value_text as joint_value_text
+from fkref.errors import FkrefError, format_choices
 
 if TYPE_CHECKING:  # numpy and the model load when the command runs, not when the parser is built
     import numpy as np
 
-    from .model import Joint
-    from .robot import Robot
+    from fkref.model.elements import Joint
+    from fkref.robot import Robot
 
 __all__ = ["add_parser", "run", "diff", "DiffResult", "render_text", "render_json", "render_markdown",
            "render_html", "SCHEMA_NAME", "DEFAULT_TOLERANCE"]
@@ -189,7 +189,7 @@ def _mimic_json(j: Joint) -> dict[str, Any] | None:
 
 
 def _transform_distance(a: np.ndarray, b: np.ndarray) -> tuple[float, float]:
-    from .metrics import position_error, rotation_error
+    from fkref.kinematics.metrics import position_error, rotation_error
 
     return float(position_error(a, b)), float(rotation_error(a, b))
 
@@ -247,8 +247,8 @@ def _poses(result: DiffResult, rng: np.random.Generator) -> None:
     """The poses, for the joints independent in both models: edge cases, then random."""
     import numpy as np
 
-    from .config import scalar_range
-    from .joints import LARGE_ANGLES
+    from fkref.model.config import scalar_range
+    from fkref.model.joints import LARGE_ANGLES
 
     old, new = result.old, result.new
     new_coords = {c.name: c for c in new.coordinates}
@@ -285,10 +285,10 @@ def _poses(result: DiffResult, rng: np.random.Generator) -> None:
 def _effects(result: DiffResult) -> None:
     import numpy as np
 
-    from .finite import check_finite
-    from .harness.runner import BATCH
-    from .metrics import position_error, rotation_error
-    from .spatial import invert_transform
+    from fkref.harness.runner import BATCH
+    from fkref.kinematics.finite import check_finite
+    from fkref.kinematics.metrics import position_error, rotation_error
+    from fkref.spatial import invert_transform
 
     old, new = result.old, result.new
     new_links = set(new.named_links)
@@ -422,7 +422,7 @@ def verdict_text(result: DiffResult) -> str:
 
 
 def render_text(result: DiffResult) -> str:
-    from .harness.markdown import one_line as ol
+    from fkref.reports.markdown import one_line as ol
 
     r = result
     lines = [f"fkref diff {ol(r.old_name)} {ol(r.new_name)}: robot {ol(r.old.name)!r} ({len(r.old.links)} links, "
@@ -493,13 +493,13 @@ def to_json(result: DiffResult) -> dict[str, Any]:
 
 
 def render_json(result: DiffResult) -> str:
-    from .harness.report import sanitize
+    from fkref.reports.document import sanitize
 
     return json.dumps(sanitize(to_json(result), rounded=False), indent=1, ensure_ascii=False, allow_nan=False) + "\n"
 
 
 def render_markdown(result: DiffResult) -> str:
-    from .harness.markdown import escape as e
+    from fkref.reports.markdown import escape as e
 
     r = result
     out = [f"# fkref diff: {e(r.old_name)} vs {e(r.new_name)}", "",
@@ -527,7 +527,7 @@ def render_markdown(result: DiffResult) -> str:
 def _tree(result: DiffResult) -> str:
     """The NEW model's kinematic tree, coloured by what changed: red, a link that moves;
     orange, a link whose joint changed but that does not move; grey, a link only in NEW."""
-    from .harness.figures import CHANGED_COLOUR, ENGINE_COLOUR, MISSING_COLOUR, tree_svg
+    from fkref.reports.figures import CHANGED_COLOUR, ENGINE_COLOUR, MISSING_COLOUR, tree_svg
 
     r = result
     child = {j.name: j.child for j in r.new.joints}
@@ -540,7 +540,7 @@ def _tree(result: DiffResult) -> str:
 
 
 def render_html(result: DiffResult) -> str:
-    from .harness.html import esc
+    from fkref.reports.html import esc
 
     r = result
     ok = r.equivalent
@@ -582,7 +582,7 @@ def _map_item(text: str) -> tuple[str, str]:
 
 def add_parser(subparsers: Any) -> argparse.ArgumentParser:
     """Register ``diff`` on ``subparsers`` (of `fkref.cli.build_parser`)."""
-    from .harness.runner import MAX_POSES
+    from fkref.harness.runner import MAX_POSES
 
     p = subparsers.add_parser("diff", help="two revisions of one robot, compared by their kinematics")
     p.add_argument("old", help="the old URDF file, or - for standard input")
@@ -613,8 +613,8 @@ def run(args: argparse.Namespace) -> int:
 
 
 def _run(args: argparse.Namespace) -> int:
-    from .harness.report import ReportWriteError, _write_text, check_targets
-    from .source import read_source
+    from fkref.readers.source import read_source
+    from fkref.reports.document import ReportWriteError, _write_text, check_targets
 
     if args.old == "-" and args.new == "-":
         raise UsageError("fkref diff: OLD and NEW cannot both be standard input")

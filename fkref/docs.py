@@ -5,8 +5,8 @@
   `Engine.tolerance`, `Engine.extra`);
 - ``quantities``: what each engine computes besides link poses (`Engine.jacobians`,
   `Engine.centre_of_mass`);
-- ``findings``: every recorded finding (`fkref.adapters.findings.all_findings`);
-- ``lint``: the lint codes (`fkref.lint.CODES`).
+- ``findings``: every recorded finding (`fkref.engines.findings.all_findings`);
+- ``lint``: the lint codes (`fkref.readers.lint.CODES`).
 Each table sits between ``<!-- generated: NAME -->`` and ``<!-- end generated -->``.
 """
 
@@ -30,13 +30,12 @@ def _cell(text: str) -> str:
 
 
 def engines_table() -> str:
-    import fkref.adapters as adapters
-
-    from .formats import get_format
+    from fkref.engines import registry
+    from fkref.readers.formats import get_format
 
     lines = ["| engine | install | reads | how it is driven | adaptations | tolerance |", "|---|---|---|---|---|---|"]
-    for name in adapters.ENGINES:
-        engine = adapters.get_engine(name)
+    for name in registry.ENGINES:
+        engine = registry.get_engine(name)
         tol = engine.tolerance
         relative = f" + {tol.position_relative:g} m/m" if tol.position_relative else ""
         tolerance = f"{tol.position:g} m{relative}, {tol.rotation:g} rad: {tol.reason}"
@@ -47,18 +46,18 @@ def engines_table() -> str:
 
 
 def quantities_table() -> str:
-    import fkref.adapters as adapters
+    from fkref.engines import registry
 
     lines = ["| engine | Jacobians: frames, API, velocity coordinates mapped | centre of mass |", "|---|---|---|"]
-    for name in adapters.ENGINES:
-        engine = adapters.get_engine(name)
+    for name in registry.ENGINES:
+        engine = registry.get_engine(name)
         lines.append(f"| {name} | {_cell(engine.jacobians) or 'none'} | {_cell(engine.centre_of_mass) or 'none'} |")
     return "\n".join(lines)
 
 
 def findings_table() -> str:
-    from .adapters.findings import FLOATING_BASE, all_findings
-    from .harness.quantities import NOUNS
+    from fkref.engines.findings import FLOATING_BASE, all_findings
+    from fkref.harness.quantities import NOUNS
 
     grouped: dict[tuple[str, str, str, str, str], list[str]] = {}
     for f in all_findings(outside_corpus=True):
@@ -82,7 +81,7 @@ def findings_table() -> str:
 
 
 def lint_table() -> str:
-    from .lint import CODES
+    from fkref.readers.lint import CODES
 
     return "\n".join(["| code | what it flags, and what fkref does |", "|---|---|"]
                      + [f"| `{code}` | {_cell(text)} |" for code, text in CODES.items()])

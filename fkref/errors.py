@@ -69,7 +69,7 @@ class NonFiniteError(FkrefError):
 
 
 class LintError(URDFError):
-    """A specification violation that leaves FK defined (see `fkref.lint`), raised under ``--strict``."""
+    """A specification violation that leaves FK defined (see `fkref.readers.lint`), raised under ``--strict``."""
 
 
 class UnknownNameError(FkrefError, KeyError):

@@ -9,23 +9,23 @@ from typing import TYPE_CHECKING
 import numpy as np
 from numpy.typing import ArrayLike
 
-from . import compiled
-from . import config as _config
-from . import jacobian as _jacobian
-from . import mass as _mass
-from .compiled import CompiledFK
-from .config import Configuration, Coordinate
-from .errors import ConfigurationError, UnknownNameError, URDFStructureError, format_choices
-from .fk import FREE_BASE, forward_kinematics, joint_motion
-from .fk_numpy import NumpyFK
-from .frames import LinkPoses
-from .model import Joint, JointType, Limits, Link
-from .spatial import make_transform
-from .tree import MimicSource, apply_mimics, build_tree, resolve_mimics
+from fkref.errors import ConfigurationError, UnknownNameError, URDFStructureError, format_choices
+from fkref.kinematics import compiled
+from fkref.kinematics import jacobian as _jacobian
+from fkref.kinematics import mass as _mass
+from fkref.kinematics.compiled import CompiledFK
+from fkref.kinematics.fk import FREE_BASE, forward_kinematics, joint_motion
+from fkref.kinematics.fk_numpy import NumpyFK
+from fkref.kinematics.frames import LinkPoses
+from fkref.model import config as _config
+from fkref.model.config import Configuration, Coordinate
+from fkref.model.elements import Joint, JointType, Limits, Link
+from fkref.model.tree import MimicSource, apply_mimics, build_tree, resolve_mimics
+from fkref.spatial import make_transform
 
 if TYPE_CHECKING:
-    from .constraints import JointResidual
-    from .lint import LintWarning
+    from fkref.kinematics.constraints import JointResidual
+    from fkref.readers.lint import LintWarning
 
 __all__ = ["Robot", "DEFAULT_FLOATING_BASE"]
 
@@ -40,7 +40,7 @@ class Robot:
     Attributes:
         name: the ``<robot name>``.
         source: where it came from (a file path, or ``"<string>"``), for messages.
-        format: the file's format, "urdf", "mjcf" or "sdf" (`fkref.formats`).
+        format: the file's format, "urdf", "mjcf" or "sdf" (`fkref.readers.formats`).
         links, joints: as parsed, in document order.
         root_link: the link whose frame FK poses are expressed in (without floating base).
         floating_base: the name of the free joint attaching the root to the world, or None.
@@ -63,8 +63,8 @@ class Robot:
     ) -> None:
         self.name = name
         self.source = source
-        self.format = format  # the model file's (`fkref.formats`): engines read each differently
-        # Specification violations that leave FK defined (see `fkref.lint`), in file order.
+        self.format = format  # the model file's (`fkref.readers.formats`): engines read each differently
+        # Specification violations that leave FK defined (see `fkref.readers.lint`), in file order.
         self.warnings: tuple[LintWarning, ...] = tuple(warnings)
         self.links = tuple(links)
         self.joints = tuple(joints)
@@ -195,13 +195,13 @@ class Robot:
     def random_configuration(
         self, rng: np.random.Generator | int | None = None, batch_size: int | None = None
     ) -> dict[str, np.ndarray]:
-        """Uniform within limits; see `fkref.config.random` for unlimited joints."""
+        """Uniform within limits; see `fkref.model.config.random` for unlimited joints."""
         return _config.random(self._coords, rng, batch_size, self.source)
 
     def edge_configurations(self) -> dict[str, np.ndarray]:
         """A batch of 5 edge-case poses: neutral, all at lower limits, all at upper
         limits, continuous joints at 10 pi + 0.3 and at -1000 rad. Huge or inverted
-        limits: the ends of the sampling window instead (`fkref.config.edge_cases`)."""
+        limits: the ends of the sampling window instead (`fkref.model.config.edge_cases`)."""
         return _config.edge_cases(self._coords)
 
     def configuration_to_vector(self, q: Configuration) -> np.ndarray:
@@ -228,9 +228,9 @@ class Robot:
         batch size B (or ``batch_size=B``, which broadcasts unbatched values) give
         ``(B, 4, 4)``; ``poses.array`` stacks all links. Three equal implementations
         (the tests hold them equal): ``method="compiled"`` (default; ``"fast"`` is an
-        alias) the maths in machine code (`fkref.compiled`, numba), or without numba
-        the NumPy one; ``"numpy"`` reorganized for NumPy (`fkref.fk_numpy`); ``"plain"``
-        the plain formulation, the oracle (`fkref.fk`).
+        alias) the maths in machine code (`fkref.kinematics.compiled`, numba), or without numba
+        the NumPy one; ``"numpy"`` reorganized for NumPy (`fkref.kinematics.fk_numpy`); ``"plain"``
+        the plain formulation, the oracle (`fkref.kinematics.fk`).
 
         ``links``: only these links, in this order (the compiled path walks only the
         joints on their paths from the root). ``out``: a float64 C-contiguous array of
@@ -239,7 +239,7 @@ class Robot:
         instead of paying for fresh pages each call.
 
         Values must be finite; FK of a model of finite numbers may still overflow to
-        inf or NaN (`fkref.finite.check_finite` says where).
+        inf or NaN (`fkref.kinematics.finite.check_finite` says where).
         """
         path = _METHODS.get(method) if isinstance(method, str) else None
         if path is None:
@@ -247,7 +247,7 @@ class Robot:
         if path == "compiled" and not compiled.AVAILABLE:  # pragma: no cover - numba is a dependency
             path = "numpy"
         # A model of finite numbers can still overflow (huge origins, mimic multipliers):
-        # that shows as inf or NaN in the poses, which `fkref.finite.check_finite` names
+        # that shows as inf or NaN in the poses, which `fkref.kinematics.finite.check_finite` names
         # by joint; NumPy's warnings would only name a line of fkref.
         with np.errstate(over="ignore", invalid="ignore"):
             values, batch_shape = self.joint_values({} if q is None else q, batch_size)
@@ -318,7 +318,7 @@ class Robot:
         link's axes) or ``"world"`` (the spatial twist at the world origin, which
         ``point`` does not change). ``point``: ``(3,)`` in the link's frame. Mimic joints
         add to their master's column times the multiplier. ``batch_size`` as in `fk`.
-        See `fkref.jacobian`.
+        See `fkref.kinematics.jacobian`.
         """
         return _jacobian.jacobian(self, q, link, frame, point, batch_size)
 
@@ -330,7 +330,7 @@ class Robot:
         batch_size: int | None = None,
     ) -> dict[str, np.ndarray]:
         """`jacobian` of every link (or of ``links``) at its origin from one FK pass:
-        ``{link: (6, nv)}`` or ``(B, 6, nv)`` for a batch (`fkref.jacobian.link_jacobians`)."""
+        ``{link: (6, nv)}`` or ``(B, 6, nv)`` for a batch (`fkref.kinematics.jacobian.link_jacobians`)."""
         return _jacobian.link_jacobians(self, q, frame, links, batch_size)
 
     def center_of_mass(self, q: Configuration | None = None, batch_size: int | None = None) -> np.ndarray:
@@ -347,7 +347,7 @@ class Robot:
     def center_of_mass_and_jacobian(
         self, q: Configuration | None = None, batch_size: int | None = None
     ) -> tuple[np.ndarray, np.ndarray]:
-        """`center_of_mass` and `center_of_mass_jacobian` from one pass (`fkref.mass`)."""
+        """`center_of_mass` and `center_of_mass_jacobian` from one pass (`fkref.kinematics.mass`)."""
         return _mass.center_of_mass_and_jacobian(self, q, batch_size)
 
     @cached_property
@@ -367,14 +367,14 @@ class Robot:
         return NumpyFK(self._tree)
 
     def generalized_coordinates(self, poses: Mapping[str, ArrayLike]) -> dict[str, np.ndarray]:
-        """Recover the configuration from every link's pose (see `fkref.constraints`)."""
-        from .constraints import generalized_from_maximal
+        """Recover the configuration from every link's pose (see `fkref.kinematics.constraints`)."""
+        from fkref.kinematics.constraints import generalized_from_maximal
 
         return generalized_from_maximal(self, poses)
 
     def constraint_residuals(self, poses: Mapping[str, ArrayLike]) -> dict[str, JointResidual]:
         """How far each joint's constraint is violated by a set of link poses."""
-        from .constraints import constraint_residuals
+        from fkref.kinematics.constraints import constraint_residuals
 
         return constraint_residuals(self, poses)
 

@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .errors import ConfigurationError
+from fkref.errors import ConfigurationError
 
 __all__ = [
     "rpy_to_matrix",

@@ -1,16 +1,39 @@
-"""Hypothesis profiles. Default "ci": deterministic and quick enough for CI on 2 cores.
+"""The test tiers, and Hypothesis's profiles.
 
-Choose another with ``pytest --hypothesis-profile=thorough`` or ``FKREF_PROFILE=thorough``.
-A failure prints the shrunk example and a ``@reproduce_failure`` line; with the ci
-profile (derandomized) simply re-running the same test reproduces it.
+Two tiers, as Drake sizes its tests ("small" unless a test says otherwise):
+
+- the **fast tier**, ``python -m pytest`` (the README's test command, what CI runs):
+  every module's unit and property tests, the readers' tests without engines, and a
+  sample of the engine matrix; a test whose call takes longer than `FAST_LIMIT_S`
+  fails unless it is marked ``slow`` (it stays in the fast tier, and says so);
+- the **full tier**, ``python -m pytest --full`` (or ``FKREF_TIER=full``;
+  ``.ci/full`` runs it): the fast tier plus every test marked ``full`` (every robot x
+  engine of the conformance suite, the engine server, the slowest process tests), with
+  Hypothesis's ``thorough`` profile.
+
+Choose a Hypothesis profile with ``FKREF_PROFILE=ci|thorough|dev``. A failure prints the
+shrunk example and a ``@reproduce_failure`` line; with the ci profile (derandomized)
+re-running the same test reproduces it.
+
+Every test runs in a temporary working folder (engines such as MuJoCo write logs into
+the working folder: nothing but caches is written into the repository), and Ctrl-C
+stops the suite even when a test runs fkref's command line in-process (whose own
+SIGINT handler would otherwise turn it into exit status 130 and let the suite go on).
 """
 
 from __future__ import annotations
 
 import os
+import signal
 
 import pytest
 from hypothesis import HealthCheck, settings
+
+# A fast-tier test's call phase (not its fixtures) above this fails unless marked
+# ``slow``: a few seconds is what one unit of a 5-minute suite on 2 cores can take, with
+# room for a busy machine. Engine imports happen in fixtures or the first call (torch:
+# about 3 s), which this leaves room for.
+FAST_LIMIT_S = 5.0
 
 settings.register_profile(
     "ci",
@@ -29,7 +52,104 @@ settings.register_profile(
     suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large],
 )
 settings.register_profile("dev", max_examples=10, deadline=None, print_blob=True)
-settings.load_profile(os.environ.get("FKREF_PROFILE", "ci"))
+
+
+def pytest_addoption(parser: pytest.Parser) -> None:
+    parser.addoption("--full", action="store_true", default=os.environ.get("FKREF_TIER") == "full",
+                     help="run the full tier: every robot x engine, the engine server, the slowest process tests, "
+                          "Hypothesis's thorough profile (also FKREF_TIER=full)")
+
+
+def full_tier(config: pytest.Config) -> bool:
+    return bool(config.getoption("--full"))
+
+
+def pytest_configure(config: pytest.Config) -> None:
+    config.addinivalue_line("markers", "full: in the full tier only (pytest --full): slow, or a sweep the corpus run "
+                                       "already makes")
+    config.addinivalue_line("markers", f"slow(reason): in the fast tier, allowed a call over {FAST_LIMIT_S:g} s")
+    default = "thorough" if full_tier(config) else "ci"
+    settings.load_profile(os.environ.get("FKREF_PROFILE", default))
+
+
+def pytest_collection_modifyitems(config: pytest.Config, items: list[pytest.Item]) -> None:
+    if full_tier(config):
+        return
+    fast, full = [], []
+    for item in items:
+        (full if item.get_closest_marker("full") else fast).append(item)
+    if full:
+        config.hook.pytest_deselected(items=full)
+        items[:] = fast
+
+
+@pytest.hookimpl(wrapper=True)
+def pytest_runtest_makereport(item: pytest.Item, call: pytest.CallInfo):
+    report = yield
+    if (report.when == "call" and report.passed and not full_tier(item.config)
+            and report.duration > FAST_LIMIT_S and item.get_closest_marker("slow") is None
+            and item.get_closest_marker("full") is None):
+        report.outcome = "failed"
+        report.longrepr = (f"{item.nodeid} took {report.duration:.1f} s, over the fast tier's {FAST_LIMIT_S:g} s: "
+                           "make it faster, or mark it pytest.mark.slow(reason=...) or pytest.mark.full "
+                           "(tests/conftest.py)")
+    return report
+
+
+_interrupted = False
+
+
+@pytest.fixture(autouse=True, scope="session")
+def _stop_on_ctrl_c():
+    """Any SIGINT handler a test installs (fkref's command line in-process) also marks
+    the run interrupted, so the suite stops after that test instead of going on."""
+    real_signal = signal.signal
+
+    def watching(signum, handler):
+        if signum == signal.SIGINT and callable(handler):
+            inner = handler
+
+            def handler(signum, frame):  # noqa: F811 - the wrapped handler
+                global _interrupted
+                _interrupted = True
+                return inner(signum, frame)
+        return real_signal(signum, handler)
+
+    signal.signal = watching
+    yield
+    signal.signal = real_signal
+
+
+def pytest_runtest_logreport(report: pytest.TestReport) -> None:
+    if _interrupted:
+        raise KeyboardInterrupt
+
+
+@pytest.fixture(autouse=True, scope="session")
+def _compiled_kernels():
+    """numba compiles fkref's kernels on their first use in an install (seconds each,
+    then its disk cache): here, before the first test's call, not inside it, where the
+    fast tier's time limit would count it."""
+    from fkref.harness import warm
+    from fkref.kinematics import threads
+
+    warm.warm_up()
+    before = threads.PARALLEL_MIN_WORK
+    threads.PARALLEL_MIN_WORK = 0  # the parallel kernels too
+    try:
+        warm.warm_up()
+    finally:
+        threads.PARALLEL_MIN_WORK = before
+
+
+@pytest.fixture(autouse=True, scope="session")
+def _working_folder(tmp_path_factory: pytest.TempPathFactory):
+    """Every test runs in a temporary working folder: what engines write there (MuJoCo's
+    MUJOCO_LOG.TXT) never lands in the repository."""
+    before = os.getcwd()
+    os.chdir(tmp_path_factory.mktemp("cwd"))
+    yield
+    os.chdir(before)
 
 
 def run_cli(capsys, *argv: str) -> tuple[int, str, str]:
@@ -44,8 +164,8 @@ def run_cli(capsys, *argv: str) -> tuple[int, str, str]:
 @pytest.fixture
 def test_engines(monkeypatch):
     """The misbehaving engines of tests/crashing_engine.py, registered for one test."""
-    from fkref import adapters
+    from fkref.engines import registry
     from tests.crashing_engine import TEST_ENGINES
 
     for name, entry in TEST_ENGINES.items():
-        monkeypatch.setitem(adapters.ENGINES, name, entry)
+        monkeypatch.setitem(registry.ENGINES, name, entry)

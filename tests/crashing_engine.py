@@ -1,6 +1,6 @@
 """Engines that misbehave on purpose, to test that the harness survives them.
 
-Used only by the harness tests, which register them in adapters.ENGINES (`TEST_ENGINES`).
+Used only by the harness tests, which register them in registry.ENGINES (`TEST_ENGINES`).
 """
 
 from __future__ import annotations
@@ -11,7 +11,7 @@ import time
 
 import numpy as np
 
-from fkref.adapters.base import Engine, EngineModel, LoadFailed, Unsupported
+from fkref.engines.base import Engine, EngineModel, LoadFailed, Unsupported
 
 
 class _TestEngine(Engine):
@@ -32,12 +32,21 @@ class SelfKillingEngine(_TestEngine):
         os.kill(os.getpid(), signal.SIGKILL)
 
 
+def _write_pid() -> None:
+    pidfile = os.environ.get("FKREF_TEST_PIDFILE")
+    if pidfile:
+        with open(pidfile, "w") as f:
+            f.write(str(os.getpid()))
+
+
 class HangingEngine(_TestEngine):
-    """Never returns from load, as a deadlocked engine would."""
+    """Never returns from load (writing its pid to $FKREF_TEST_PIDFILE first), as a
+    deadlocked engine would."""
 
     name = "hanging"
 
     def load(self, robot, source):
+        _write_pid()
         time.sleep(3600)
 
 
@@ -48,10 +57,7 @@ class SpinningEngine(_TestEngine):
     name = "spinning"
 
     def load(self, robot, source):
-        pidfile = os.environ.get("FKREF_TEST_PIDFILE")
-        if pidfile:
-            with open(pidfile, "w") as f:
-                f.write(str(os.getpid()))
+        _write_pid()
         while True:
             pass
 
@@ -146,7 +152,7 @@ class EnvironmentEngine(_TestEngine):
         raise LoadFailed(f"echo={os.environ.get('TEST_ECHO_VALUE')} folder={os.path.basename(os.getcwd())[:14]}")
 
 
-# Name -> (module, class), for tests that register them in adapters.ENGINES.
+# Name -> (module, class), for tests that register them in registry.ENGINES.
 TEST_ENGINES = {
     "self-killing": (__name__, "SelfKillingEngine"),
     "hanging": (__name__, "HangingEngine"),

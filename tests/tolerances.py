@@ -2,7 +2,7 @@
 
 # A handful of float64 operations on values of order 1: a few ulp (2.2e-16) each.
 CLOSED_FORM = 1e-12
-# sin and cos of the compiled kernel (fkref.compiled._sincos) against the C library's: each
+# sin and cos of the compiled kernel (fkref.kinematics.compiled._sincos) against the C library's: each
 # is within an ulp of the exact value, which is at most 1 in magnitude (an ulp below 1 is
 # 2**-53), so the two differ by at most 2 * 2**-53.
 SINCOS = 2.0**-52

@@ -29,9 +29,9 @@ from collections.abc import Callable, Iterator, Sequence
 from dataclasses import replace
 from typing import Any
 
-from ..errors import FkrefError
-from .isolation import CaseSpec, Interrupted, RunOutcome, _crashed, run_isolated
-from .runner import CaseResult, _one_line
+from fkref.errors import FkrefError
+from fkref.harness.isolation import CaseSpec, Interrupted, RunOutcome, _crashed, run_isolated
+from fkref.harness.runner import CaseResult, _one_line
 
 __all__ = ["ExecutorError", "run_on_executor", "dask_executor"]
 
@@ -103,7 +103,7 @@ def run_on_executor(
     number of results so far and the number planned. Cases go to the executor in tasks
     of up to ``chunk`` cases of one engine. Raises `ExecutorError` before any case runs
     if the executor's workers cannot start processes."""
-    import fkref.adapters as adapters
+    from fkref.engines import registry
 
     planned = sum(len(spec.quantities) for spec in specs)
     results: dict[int, list[CaseResult]] = {}
@@ -115,7 +115,7 @@ def run_on_executor(
             raise ExecutorError(_daemonic_message(type(executor).__module__.startswith("distributed")))
         # The caller's registry travels with each case: a node may not have registered
         # the caller's own engines (tests/crashing_engine.py).
-        sent = [replace(spec, engine_entry=spec.engine_entry or adapters.ENGINES.get(spec.engine)) for spec in specs]
+        sent = [replace(spec, engine_entry=spec.engine_entry or registry.ENGINES.get(spec.engine)) for spec in specs]
         for task in _tasks(sent, max(1, chunk)):
             futures[executor.submit(_isolated_cases, [sent[i] for i in task], timeout)] = task
         for future in cf.as_completed(futures):

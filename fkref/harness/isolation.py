@@ -41,16 +41,16 @@ from dataclasses import dataclass, replace
 from multiprocessing.connection import Connection, wait
 from typing import TYPE_CHECKING, Any
 
-from ..source import ModelSource
-from ..threads import usable_cores
-from .quantities import QUANTITIES
-from .runner import CaseResult, _one_line, run_case
-from .verdict import Status
+from fkref.engines.status import Status
+from fkref.harness.quantities import QUANTITIES
+from fkref.harness.runner import CaseResult, _one_line, run_case
+from fkref.kinematics.threads import usable_cores
+from fkref.readers.source import ModelSource
 
 if TYPE_CHECKING:
     import numpy as np
 
-    from ..adapters.tolerances import Tolerance
+    from fkref.engines.tolerances import Tolerance
 
 __all__ = ["CaseSpec", "RunOutcome", "Interrupted", "interrupts_raise", "run_isolated", "threads_per_worker"]
 
@@ -70,7 +70,7 @@ class CaseSpec:
     tolerance: Tolerance | None = None
     use_findings: bool = True  # the registry's recorded findings apply (corpus), or none (check)
     quantities: tuple[str, ...] = QUANTITIES  # one result each
-    engine_entry: tuple[str, str] | None = None  # (module, class) from adapters.ENGINES, set by run_isolated
+    engine_entry: tuple[str, str] | None = None  # (module, class) from registry.ENGINES, set by run_isolated
     # The user's own poses (check --trajectory), compared after the edge and random ones.
     extra_poses: dict[str, np.ndarray] | None = None
 
@@ -124,12 +124,11 @@ def _fkref_error(spec: CaseSpec, reason: str, seconds: float = 0.0) -> list[Case
 
 
 def _run_one(spec: CaseSpec) -> tuple[str, Any]:
-    import fkref.adapters as adapters
-
-    from ..adapters.findings import finding_for
+    from fkref.engines import registry
+    from fkref.engines.findings import finding_for
 
     if spec.engine_entry is not None:  # the caller's registry, which may name extra engines
-        adapters.ENGINES[spec.engine] = spec.engine_entry
+        registry.ENGINES[spec.engine] = spec.engine_entry
     try:
         robot = spec.source.load()
         if spec.floating_base:
@@ -223,10 +222,10 @@ def _context(engines: Sequence[str]) -> Any:
     imports (seconds each: torch, Robotics Toolbox) happen in parallel instead of one
     after another before any case starts. The server starts with the first run of a
     process; later runs share it."""
-    import fkref.adapters as adapters
+    from fkref.engines import registry
 
     preload = [__name__, "fkref.harness.warm"]
-    preload += [adapters.ENGINES.get(name, ("", ""))[0] for name in dict.fromkeys(engines)]
+    preload += [registry.ENGINES.get(name, ("", ""))[0] for name in dict.fromkeys(engines)]
     ctx = mp.get_context("forkserver")
     ctx.set_forkserver_preload([m for m in preload if m])
     return ctx
@@ -275,14 +274,13 @@ def run_isolated(
     from a running engine server that matches this process (`server.find_server`),
     else (or when it cannot be reached) from this run's own forkserver.
     """
-    import fkref.adapters as adapters
-
-    from . import server as engine_server
+    from fkref.engines import registry
+    from fkref.harness import server as engine_server
 
     ctx = _context([spec.engine for spec in specs])
     served = engine_server.find_server() if use_server and specs else None
     served_pid: int | None = None
-    pending = [(i, replace(spec, engine_entry=spec.engine_entry or adapters.ENGINES.get(spec.engine)))
+    pending = [(i, replace(spec, engine_entry=spec.engine_entry or registry.ENGINES.get(spec.engine)))
                for i, spec in enumerate(specs)]
     results: dict[int, list[CaseResult]] = {}
     planned = sum(len(spec.quantities) for spec in specs)

@@ -27,13 +27,13 @@ from typing import TYPE_CHECKING, ClassVar
 
 import numpy as np
 
-from ..finite import check_finite
-from ..jacobian import FRAMES
+from fkref.kinematics.finite import check_finite
+from fkref.kinematics.jacobian import FRAMES
 
 if TYPE_CHECKING:
-    from ..adapters.base import EngineModel
-    from ..adapters.compare import LinkError
-    from ..robot import Robot
+    from fkref.engines.base import EngineModel
+    from fkref.engines.compare import LinkError
+    from fkref.robot import Robot
 
 __all__ = ["QUANTITIES", "TITLES", "SHORT_TITLES", "NOUNS", "UNITS", "FK_BATCH", "Quantity", "get_quantity", "jacobian_entry", "split_jacobian_entry"]
 
@@ -109,7 +109,7 @@ class FK(Quantity):
         return _checked(model.fk(q, batch_size=B), entries, dict.fromkeys(entries, (B, 4, 4)))
 
     def compare(self, reference: Values, distance: Values, got: Values) -> dict[str, LinkError]:
-        from ..adapters.compare import compare_poses
+        from fkref.engines.compare import compare_poses
 
         return compare_poses(reference, got)
 
@@ -152,7 +152,7 @@ class Jacobian(Quantity):
         return out
 
     def compare(self, reference: Values, distance: Values, got: Values) -> dict[str, LinkError]:
-        from ..adapters.compare import compare_jacobians
+        from fkref.engines.compare import compare_jacobians
 
         return compare_jacobians(reference, got, distance)
 
@@ -181,7 +181,7 @@ class CenterOfMass(Quantity):
         return _checked(model.center_of_mass(values, B), entries, {"com": (B, 3), "com_jacobian": (B, 3, robot.nv)})
 
     def compare(self, reference: Values, distance: Values, got: Values) -> dict[str, LinkError]:
-        from ..adapters.compare import compare_com
+        from fkref.engines.compare import compare_com
 
         return compare_com(reference, got)
 

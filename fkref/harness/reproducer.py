@@ -17,12 +17,12 @@ from hypothesis import HealthCheck, find, settings
 from hypothesis import strategies as st
 from hypothesis.errors import NoSuchExample
 
-from ..robot import Robot
+from fkref.robot import Robot
 
 if TYPE_CHECKING:
-    from ..adapters.compare import LinkError
-    from ..adapters.tolerances import Tolerance
-from ..strategies import joint_values
+    from fkref.engines.compare import LinkError
+    from fkref.engines.tolerances import Tolerance
+from fkref.testing.strategies import joint_values
 
 _SETTINGS = settings(
     max_examples=300, database=None, derandomize=True, deadline=None,

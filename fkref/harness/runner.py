@@ -4,7 +4,7 @@ reference and the engine's values, compare, summarise, match the recorded findin
 reproduce. A case gives one result per quantity; a model that does not load gives the
 same status for every quantity.
 
-A result's status is a `fkref.harness.verdict.Status`:
+A result's status is a `fkref.engines.status.Status`:
 - ``agree``: every link of the robot compared on every pose, all within tolerance;
 - ``disagree``: some link (entry) outside it, NaN, or not provided by the engine at all;
 - ``load_failed``: the engine could not load the model (its message, one line);
@@ -26,18 +26,18 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
-from ..config import N_EDGE_CASES
-from ..errors import FkrefError, NonFiniteError
-from ..robot import Robot
-from ..robots.registry import FLOATING_BASE_SUFFIX
-from .quantities import FK_BATCH, QUANTITIES, Quantity, get_quantity
-from .verdict import Status
+from fkref.corpus.registry import FLOATING_BASE_SUFFIX
+from fkref.engines.status import Status
+from fkref.errors import FkrefError, NonFiniteError
+from fkref.harness.quantities import FK_BATCH, QUANTITIES, Quantity, get_quantity
+from fkref.model.config import N_EDGE_CASES
+from fkref.robot import Robot
 
 if TYPE_CHECKING:
-    from ..adapters.base import Engine, EngineModel
-    from ..adapters.findings import Finding
-    from ..adapters.tolerances import Tolerance
-    from ..source import ModelSource
+    from fkref.engines.base import Engine, EngineModel
+    from fkref.engines.findings import Finding
+    from fkref.engines.tolerances import Tolerance
+    from fkref.readers.source import ModelSource
 
 __all__ = ["BATCH", "MAX_POSES", "FLOATING_BASE_SUFFIX", "CaseResult", "LinkStats", "poses_for", "run_case",
            "invalid_result", "apply_finding"]
@@ -67,7 +67,7 @@ class CaseResult:
     status: str
     reason: str = ""
     quantity: str = "fk"  # what was compared (`fkref.harness.quantities`): "fk", "jacobian", "com"
-    format: str = "urdf"  # the model file's format (`fkref.formats`): "urdf", "mjcf", "sdf"
+    format: str = "urdf"  # the model file's format (`fkref.readers.formats`): "urdf", "mjcf", "sdf"
     engine_version: str = ""
     floating_base: bool = False
     known_finding: str | None = None  # the finding's summary, when it explains the result
@@ -113,7 +113,7 @@ def _config_row(q: dict[str, np.ndarray], b: int) -> dict[str, Any]:
 def poses_for(robot: Robot, n_random: int, seed: int, extra: Mapping[str, np.ndarray] | None = None
               ) -> tuple[dict[str, np.ndarray], int]:
     """The edge-case poses (neutral, limits, large angles), then ``n_random`` uniform ones,
-    then ``extra`` (every joint's values, as `fkref.trajectory.Trajectory.q` holds them)."""
+    then ``extra`` (every joint's values, as `fkref.readers.trajectory.Trajectory.q` holds them)."""
     edge = robot.edge_configurations()
     rand = robot.random_configuration(rng=seed, batch_size=n_random)
     parts = (edge, rand) if extra is None else (edge, rand, extra)
@@ -136,7 +136,7 @@ class _Stop(Exception):
 
 def _load(engine: Engine, robot: Robot, source: ModelSource, result: CaseResult) -> EngineModel:
     """The engine's part: load the model. Sets the status unless it loads."""
-    import fkref.adapters as adapters
+    from fkref.engines.base import LoadFailed, Unsupported
 
     if source.format not in engine.formats:
         result.status = Status.UNSUPPORTED
@@ -145,9 +145,9 @@ def _load(engine: Engine, robot: Robot, source: ModelSource, result: CaseResult)
     t0 = time.perf_counter()
     try:
         return engine.load(robot, source)
-    except adapters.Unsupported as exc:
+    except Unsupported as exc:
         result.status, result.reason = Status.UNSUPPORTED, str(exc)
-    except adapters.LoadFailed as exc:
+    except LoadFailed as exc:
         result.status, result.reason = Status.LOAD_FAILED, str(exc)
     except Exception as exc:  # noqa: BLE001 - an engine (or adapter) raising is the engine's crash
         result.status, result.reason = Status.CRASHED, f"raised during load: {_one_line(exc)}"
@@ -246,10 +246,10 @@ def _summarise(q: dict[str, np.ndarray], pos: dict[str, list[np.ndarray]],
 
 
 def apply_finding(result: CaseResult, finding: Finding | None) -> None:
-    """Record how the result relates to its finding (`adapters.findings.match_finding`)."""
+    """Record how the result relates to its finding (`engines.findings.match_finding`)."""
     if finding is None:
         return
-    from ..adapters.findings import match_finding
+    from fkref.engines.findings import match_finding
 
     match, detail = match_finding(finding, str(result.status), result.disagreeing_links, result.reason,
                                   result.engine_version)
@@ -260,7 +260,7 @@ def apply_finding(result: CaseResult, finding: Finding | None) -> None:
 
 def _reproduce(quantity: Quantity, robot: Robot, model: EngineModel, tol: Tolerance, result: CaseResult) -> None:
     """A minimal configuration that still disagrees (a bonus: its failure is said, not fatal)."""
-    from .reproducer import minimal_reproducer
+    from fkref.harness.reproducer import minimal_reproducer
 
     entries = quantity.entries(robot, model)
 
@@ -323,7 +323,7 @@ def run_case(
     ``quantities`` (`fkref.harness.quantities`) compare every entry on every pose,
     aggregate, and match the quantity's recorded finding (``findings``, by quantity);
     one result per quantity. ``tolerance`` defaults to the engine's own."""
-    import fkref.adapters as adapters
+    from fkref.engines import registry
 
     started = time.perf_counter()
     findings = findings or {}
@@ -342,7 +342,7 @@ def run_case(
             case.status, case.reason = Status.FKREF_ERROR, f"fkref failed sampling poses: {_one_line(exc)}"
             raise _Stop from None
         try:
-            engine = adapters.get_engine(engine_name)
+            engine = registry.get_engine(engine_name)
             case.engine_version = engine.version()
         except Exception as exc:  # noqa: BLE001 - an engine that fails to import or report
             case.status, case.reason = Status.CRASHED, f"engine unavailable in the worker: {_one_line(exc)}"

@@ -25,7 +25,7 @@ class LinkStatsJSON(TypedDict):
 class FindingMatchJSON(TypedDict):
     summary: str
     seen_with: str
-    match: str  # a `fkref.harness.verdict.Match` value
+    match: str  # a `fkref.engines.status.Match` value
     detail: str
 
 
@@ -52,9 +52,9 @@ class ResultJSON(TypedDict, total=False):
 
     robot: str
     engine: str
-    status: str  # a `fkref.harness.verdict.Status` value
+    status: str  # a `fkref.engines.status.Status` value
     quantity: str  # "fk", "jacobian" or "com" (`fkref.harness.quantities`)
-    format: str  # the model file's: "urdf", "mjcf" or "sdf" (`fkref.formats`)
+    format: str  # the model file's: "urdf", "mjcf" or "sdf" (`fkref.readers.formats`)
     reason: str
     engine_version: str
     floating_base: bool

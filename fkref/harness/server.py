@@ -85,12 +85,8 @@ def runtime_dir(create: bool = True) -> Path:
 
 
 def _source_files() -> list[Path]:
-    import fkref
-    import fkref.adapters
-    import fkref.robots
-
-    roots = {Path(module.__file__).parent for module in (fkref, fkref.adapters, fkref.robots) if module.__file__}
-    return sorted(file for root in roots for file in root.rglob("*.py"))
+    package = Path(__file__).resolve().parents[1]  # fkref/, its engines and corpus included
+    return sorted(package.rglob("*.py"))
 
 
 def _installed() -> list[tuple[str, int]]:
@@ -268,21 +264,20 @@ def _preload(log: Callable[[str], None]) -> None:
     harness, every installed engine's adapter and engine. Nothing is run: a process
     forked from one whose engines ran threads (OpenMP) can hang."""
     start = time.perf_counter()
-    import fkref.adapters as adapters
-
-    from . import isolation, warm  # noqa: F401 - imported for the workers
+    from fkref.engines import base, registry
+    from fkref.harness import isolation, warm  # noqa: F401 - imported for the workers
 
     imported, failed = [], []
-    for name in adapters.ENGINES:
+    for name in registry.ENGINES:
         try:
-            engine = adapters.get_engine(name)
+            engine = registry.get_engine(name)
             if engine.why_unavailable():
                 continue
             for module in engine.engine_imports():
                 importlib.import_module(module)
             imported.append(name)
         except Exception as exc:  # noqa: BLE001 - the worker imports it again and records what fails
-            failed.append(f"{name} ({adapters.one_line(exc)})")
+            failed.append(f"{name} ({base.one_line(exc)})")
     log(f"imported {len(imported)} engines in {time.perf_counter() - start:.1f} s: {', '.join(imported) or 'none'}"
         + (f"; failed: {'; '.join(failed)}" if failed else ""))
 
@@ -296,7 +291,7 @@ def _child(fds: list[int], request: dict[str, Any], close: list[socket.socket]) 
             signal.signal(signum, signal.SIG_DFL)
         for sock in close:
             sock.close()
-        from .isolation import _serve
+        from fkref.harness.isolation import _serve
 
         _serve(Connection(fds[0]), Connection(fds[1], writable=False), int(request["threads"]),
                str(request["workdir"]), int(request["alarm_s"]), dict(request["environ"]))

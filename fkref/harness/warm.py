@@ -7,8 +7,8 @@ OpenMP's threads in the server, and a process forked after that can hang.
 
 from __future__ import annotations
 
-from .. import threads
-from ..urdf import parse_urdf
+from fkref.kinematics import threads
+from fkref.readers.urdf.reader import parse_urdf
 
 _TWO_LINKS = """<robot name="warm-up">
   <link name="base"><inertial><mass value="1"/><inertia ixx="1" iyy="1" izz="1" ixy="0" ixz="0" iyz="0"/></inertial></link>

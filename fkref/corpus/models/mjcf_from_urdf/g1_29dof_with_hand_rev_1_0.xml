@@ -1,0 +1,201 @@
+<!-- g1_29dof_with_hand_rev_1_0: MuJoCo 4.0.1's conversion of example-robot-data 6.0.0 g1_description/g1_29dof_with_hand_rev_1_0.urdf (python -m fkref.corpus.mjcf_conversion) -->
+<mujoco model="g1_29dof_with_hand_rev_1_0">
+  <compiler angle="radian"/>
+
+  <worldbody>
+    <body name="pelvis">
+      <inertial pos="0 0 -0.07605" quat="1 0 -0.000399148 0" mass="3.813" diaginertia="0.010549 0.0093089 0.0079184"/>
+      <body name="pelvis_contour_link">
+        <inertial pos="0 0 0" mass="0.001" diaginertia="1e-07 1e-07 1e-07"/>
+      </body>
+      <body name="left_hip_pitch_link" pos="0 0.064452 -0.1027">
+        <inertial pos="0.002741 0.047791 -0.02606" quat="0.954862 0.293964 0.0302556 0.0301222" mass="1.35" diaginertia="0.00181517 0.00153422 0.00116212"/>
+        <joint name="left_hip_pitch_joint" range="-2.5307 2.8798" actuatorfrcrange="-88 88" axis="0 1 0"/>
+        <body name="left_hip_roll_link" pos="0 0.052 -0.030465" quat="0.996179 0 -0.0873386 0">
+          <inertial pos="0.029812 -0.001045 -0.087934" quat="0.977808 -1.97102e-05 0.205576 -0.0403793" mass="1.52" diaginertia="0.00254986 0.00241169 0.00148755"/>
+          <joint name="left_hip_roll_joint" range="-0.5236 2.9671" actuatorfrcrange="-139 139" axis="1 0 0"/>
+          <body name="left_hip_yaw_link" pos="0.025001 0 -0.12412">
+            <inertial pos="-0.057709 -0.010981 -0.15078" quat="0.600598 0.15832 0.223482 0.751181" mass="1.702" diaginertia="0.00776166 0.00717575 0.00160139"/>
+            <joint name="left_hip_yaw_joint" range="-2.7576 2.7576" actuatorfrcrange="-88 88"/>
+            <body name="left_knee_link" pos="-0.078273 0.0021489 -0.17734" quat="0.996179 0 0.0873386 0">
+              <inertial pos="0.005457 0.003964 -0.12074" quat="0.923418 -0.0327699 0.0158246 0.382067" mass="1.932" diaginertia="0.0113804 0.0112778 0.00146458"/>
+              <joint name="left_knee_joint" range="-0.087267 2.8798" actuatorfrcrange="-139 139" axis="0 1 0"/>
+              <body name="left_ankle_pitch_link" pos="0 -9.4445e-05 -0.30001">
+                <inertial pos="-0.007269 0 0.011137" quat="0.603053 0.369225 0.369225 0.603053" mass="0.074" diaginertia="1.89e-05 1.40805e-05 6.9195e-06"/>
+                <joint name="left_ankle_pitch_joint" range="-0.87267 0.5236" actuatorfrcrange="-35 35" axis="0 1 0"/>
+                <body name="left_ankle_roll_link" pos="0 0 -0.017558">
+                  <inertial pos="0.026505 0 -0.016425" quat="-0.000481092 0.728482 -0.000618967 0.685065" mass="0.608" diaginertia="0.00167218 0.0016161 0.000217621"/>
+                  <joint name="left_ankle_roll_joint" range="-0.2618 0.2618" actuatorfrcrange="-35 35" axis="1 0 0"/>
+                </body>
+              </body>
+            </body>
+          </body>
+        </body>
+      </body>
+      <body name="right_hip_pitch_link" pos="0 -0.064452 -0.1027">
+        <inertial pos="0.002741 -0.047791 -0.02606" quat="0.954862 -0.293964 0.0302556 -0.0301222" mass="1.35" diaginertia="0.00181517 0.00153422 0.00116212"/>
+        <joint name="right_hip_pitch_joint" range="-2.5307 2.8798" actuatorfrcrange="-88 88" axis="0 1 0"/>
+        <body name="right_hip_roll_link" pos="0 -0.052 -0.030465" quat="0.996179 0 -0.0873386 0">
+          <inertial pos="0.029812 0.001045 -0.087934" quat="0.977808 1.97102e-05 0.205576 0.0403793" mass="1.52" diaginertia="0.00254986 0.00241169 0.00148755"/>
+          <joint name="right_hip_roll_joint" range="-2.9671 0.5236" actuatorfrcrange="-139 139" axis="1 0 0"/>
+          <body name="right_hip_yaw_link" pos="0.025001 0 -0.12412">
+            <inertial pos="-0.057709 0.010981 -0.15078" quat="0.751181 0.223482 0.15832 0.600598" mass="1.702" diaginertia="0.00776166 0.00717575 0.00160139"/>
+            <joint name="right_hip_yaw_joint" range="-2.7576 2.7576" actuatorfrcrange="-88 88"/>
+            <body name="right_knee_link" pos="-0.078273 -0.0021489 -0.17734" quat="0.996179 0 0.0873386 0">
+              <inertial pos="0.005457 -0.003964 -0.12074" quat="0.923439 0.0345276 0.0116333 -0.382012" mass="1.932" diaginertia="0.011374 0.0112843 0.00146452"/>
+              <joint name="right_knee_joint" range="-0.087267 2.8798" actuatorfrcrange="-139 139" axis="0 1 0"/>
+              <body name="right_ankle_pitch_link" pos="0 9.4445e-05 -0.30001">
+                <inertial pos="-0.007269 0 0.011137" quat="0.603053 0.369225 0.369225 0.603053" mass="0.074" diaginertia="1.89e-05 1.40805e-05 6.9195e-06"/>
+                <joint name="right_ankle_pitch_joint" range="-0.87267 0.5236" actuatorfrcrange="-35 35" axis="0 1 0"/>
+                <body name="right_ankle_roll_link" pos="0 0 -0.017558">
+                  <inertial pos="0.026505 0 -0.016425" quat="0.000481092 0.728482 0.000618967 0.685065" mass="0.608" diaginertia="0.00167218 0.0016161 0.000217621"/>
+                  <joint name="right_ankle_roll_joint" range="-0.2618 0.2618" actuatorfrcrange="-35 35" axis="1 0 0"/>
+                </body>
+              </body>
+            </body>
+          </body>
+        </body>
+      </body>
+      <body name="waist_yaw_link">
+        <inertial pos="0.003494 0.000233 0.018034" quat="0.289697 0.591001 -0.337795 0.672821" mass="0.214" diaginertia="0.000163531 0.000107714 0.000102205"/>
+        <joint name="waist_yaw_joint" range="-2.618 2.618" actuatorfrcrange="-88 88"/>
+        <body name="waist_roll_link" pos="-0.0039635 0 0.044">
+          <inertial pos="0 2.3e-05 0" quat="0.5 0.5 -0.5 0.5" mass="0.086" diaginertia="8.245e-06 7.079e-06 6.339e-06"/>
+          <joint name="waist_roll_joint" range="-0.52 0.52" actuatorfrcrange="-35 35" axis="1 0 0"/>
+          <body name="torso_link">
+            <inertial pos="0.000931 0.000346 0.15082" quat="0.99965 -0.000442591 0.0264193 0.00143178" mass="6.78" diaginertia="0.0591438 0.0470139 0.0255583"/>
+            <joint name="waist_pitch_joint" range="-0.52 0.52" actuatorfrcrange="-35 35" axis="0 1 0"/>
+            <body name="logo_link" pos="0.0039635 0 -0.044">
+              <inertial pos="0 0 0" mass="0.001" diaginertia="1e-07 1e-07 1e-07"/>
+            </body>
+            <body name="head_link" pos="0.0039635 0 -0.044">
+              <inertial pos="0.005267 0.000299 0.449869" quat="0.698214 0.0103452 0.0112082 0.715727" mass="1.036" diaginertia="0.00418528 0.00408711 0.00180579"/>
+            </body>
+            <body name="imu_in_torso" pos="-0.03959 -0.00224 0.14792"/>
+            <body name="d435_link" pos="0.0576235 0.01753 0.42987" quat="0.91496 0 0.403545 0"/>
+            <body name="mid360_link" pos="0.0002835 3e-05 0.41618" quat="0.999799 0 0.0200699 0"/>
+            <body name="left_shoulder_pitch_link" pos="0.0039563 0.10022 0.24778" quat="0.990264 0.139201 1.38722e-05 -9.86868e-05">
+              <inertial pos="0 0.035892 -0.011628" quat="0.654152 0.0130458 -0.326267 0.68225" mass="0.718" diaginertia="0.000465864 0.000432842 0.000406394"/>
+              <joint name="left_shoulder_pitch_joint" range="-3.0892 2.6704" actuatorfrcrange="-25 25" axis="0 1 0"/>
+              <body name="left_shoulder_roll_link" pos="0 0.038 -0.013831" quat="0.990268 -0.139172 0 0">
+                <inertial pos="-0.000227 0.00727 -0.063243" quat="0.701256 -0.0196219 -0.00710356 0.712604" mass="0.643" diaginertia="0.000691311 0.000618011 0.000388977"/>
+                <joint name="left_shoulder_roll_joint" range="-1.5882 2.2515" actuatorfrcrange="-25 25" axis="1 0 0"/>
+                <body name="left_shoulder_yaw_link" pos="0 0.00624 -0.1032">
+                  <inertial pos="0.010773 -0.002949 -0.072009" quat="0.716879 -0.0964829 -0.0679942 0.687134" mass="0.734" diaginertia="0.00106187 0.00103217 0.000400661"/>
+                  <joint name="left_shoulder_yaw_joint" range="-2.618 2.618" actuatorfrcrange="-25 25"/>
+                  <body name="left_elbow_link" pos="0.015783 0 -0.080518">
+                    <inertial pos="0.064956 0.004454 -0.010062" quat="0.541765 0.636132 0.388821 0.388129" mass="0.6" diaginertia="0.000443035 0.000421612 0.000259353"/>
+                    <joint name="left_elbow_joint" range="-1.0472 2.0944" actuatorfrcrange="-25 25" axis="0 1 0"/>
+                    <body name="left_wrist_roll_link" pos="0.1 0.00188791 -0.01">
+                      <inertial pos="0.0171394 0.000537591 4.8864e-07" quat="0.575338 0.411667 -0.574906 0.411094" mass="0.085445" diaginertia="5.48211e-05 4.96646e-05 3.57798e-05"/>
+                      <joint name="left_wrist_roll_joint" range="-1.97222 1.97222" actuatorfrcrange="-25 25" axis="1 0 0"/>
+                      <body name="left_wrist_pitch_link" pos="0.038 0 0">
+                        <inertial pos="0.0229999 -0.00111685 -0.00111658" quat="0.249997 0.661363 0.293035 0.643608" mass="0.48405" diaginertia="0.000430353 0.000429873 0.000164648"/>
+                        <joint name="left_wrist_pitch_joint" range="-1.61443 1.61443" actuatorfrcrange="-5 5" axis="0 1 0"/>
+                        <body name="left_wrist_yaw_link" pos="0.046 0 0">
+                          <inertial pos="0.0220038 0.000494851 0.000538611" quat="0.682761 -0.121337 -0.135119 0.707713" mass="0.0845765" diaginertia="5.97564e-05 5.09807e-05 3.75684e-05"/>
+                          <joint name="left_wrist_yaw_joint" range="-1.61443 1.61443" actuatorfrcrange="-5 5"/>
+                          <body name="left_hand_palm_link" pos="0.0415 0.003 0">
+                            <inertial pos="0.0621463 -0.000508697 -0.000581711" quat="0.490075 0.479375 0.51008 0.519466" mass="0.372839" diaginertia="0.000540479 0.000396282 0.000274343"/>
+                            <body name="left_hand_thumb_0_link" pos="0.0255 0 0">
+                              <inertial pos="-0.000884246 -0.00863407 0.000944293" quat="0.462991 0.643965 -0.460173 0.398986" mass="0.0862366" diaginertia="1.6546e-05 1.60058e-05 1.43741e-05"/>
+                              <joint name="left_hand_thumb_0_joint" range="-1.0472 1.0472" actuatorfrcrange="-2.45 2.45" axis="0 1 0"/>
+                              <body name="left_hand_thumb_1_link" pos="-0.0025 -0.0193 0">
+                                <inertial pos="-0.000827888 -0.0354744 -0.0003809" quat="0.685598 0.705471 -0.15207 0.0956069" mass="0.0588507" diaginertia="1.28514e-05 1.22902e-05 5.9666e-06"/>
+                                <joint name="left_hand_thumb_1_joint" range="-0.610865 1.0472" actuatorfrcrange="-1.4 1.4"/>
+                                <body name="left_hand_thumb_2_link" pos="0 -0.0458 0">
+                                  <inertial pos="-0.00171735 -0.0262819 0.000107789" quat="0.703174 0.710977 -0.000175642 -0.00766553" mass="0.0203063" diaginertia="4.61314e-06 3.86645e-06 1.53495e-06"/>
+                                  <joint name="left_hand_thumb_2_joint" range="0 1.74533" actuatorfrcrange="-1.4 1.4"/>
+                                </body>
+                              </body>
+                            </body>
+                            <body name="left_hand_middle_0_link" pos="0.0777 0.0016 -0.0285">
+                              <inertial pos="0.0354744 0.000827888 0.0003809" quat="0.391313 0.552395 0.417187 0.606373" mass="0.0588507" diaginertia="1.28514e-05 1.22902e-05 5.9666e-06"/>
+                              <joint name="left_hand_middle_0_joint" range="-1.5708 0" actuatorfrcrange="-1.4 1.4"/>
+                              <body name="left_hand_middle_1_link" pos="0.0458 0 0">
+                                <inertial pos="0.0262819 0.00171735 -0.000107789" quat="0.502612 0.491799 0.502639 0.502861" mass="0.0203063" diaginertia="4.61314e-06 3.86645e-06 1.53495e-06"/>
+                                <joint name="left_hand_middle_1_joint" range="-1.74533 0" actuatorfrcrange="-1.4 1.4"/>
+                              </body>
+                            </body>
+                            <body name="left_hand_index_0_link" pos="0.0777 0.0016 0.0285">
+                              <inertial pos="0.0354744 0.000827888 0.0003809" quat="0.391313 0.552395 0.417187 0.606373" mass="0.0588507" diaginertia="1.28514e-05 1.22902e-05 5.9666e-06"/>
+                              <joint name="left_hand_index_0_joint" range="-1.5708 0" actuatorfrcrange="-1.4 1.4"/>
+                              <body name="left_hand_index_1_link" pos="0.0458 0 0">
+                                <inertial pos="0.0262819 0.00171735 -0.000107789" quat="0.502612 0.491799 0.502639 0.502861" mass="0.0203063" diaginertia="4.61314e-06 3.86645e-06 1.53495e-06"/>
+                                <joint name="left_hand_index_1_joint" range="-1.74533 0" actuatorfrcrange="-1.4 1.4"/>
+                              </body>
+                            </body>
+                          </body>
+                        </body>
+                      </body>
+                    </body>
+                  </body>
+                </body>
+              </body>
+            </body>
+            <body name="right_shoulder_pitch_link" pos="0.0039563 -0.10021 0.24778" quat="0.990264 -0.139201 1.38722e-05 9.86868e-05">
+              <inertial pos="0 -0.035892 -0.011628" quat="0.68225 -0.326267 0.0130458 0.654152" mass="0.718" diaginertia="0.000465864 0.000432842 0.000406394"/>
+              <joint name="right_shoulder_pitch_joint" range="-3.0892 2.6704" actuatorfrcrange="-25 25" axis="0 1 0"/>
+              <body name="right_shoulder_roll_link" pos="0 -0.038 -0.013831" quat="0.990268 0.139172 0 0">
+                <inertial pos="-0.000227 -0.00727 -0.063243" quat="0.712604 -0.00710356 -0.0196219 0.701256" mass="0.643" diaginertia="0.000691311 0.000618011 0.000388977"/>
+                <joint name="right_shoulder_roll_joint" range="-2.2515 1.5882" actuatorfrcrange="-25 25" axis="1 0 0"/>
+                <body name="right_shoulder_yaw_link" pos="0 -0.00624 -0.1032">
+                  <inertial pos="0.010773 0.002949 -0.072009" quat="0.687134 -0.0679942 -0.0964829 0.716879" mass="0.734" diaginertia="0.00106187 0.00103217 0.000400661"/>
+                  <joint name="right_shoulder_yaw_joint" range="-2.618 2.618" actuatorfrcrange="-25 25"/>
+                  <body name="right_elbow_link" pos="0.015783 0 -0.080518">
+                    <inertial pos="0.064956 -0.004454 -0.010062" quat="0.388129 0.388821 0.636132 0.541765" mass="0.6" diaginertia="0.000443035 0.000421612 0.000259353"/>
+                    <joint name="right_elbow_joint" range="-1.0472 2.0944" actuatorfrcrange="-25 25" axis="0 1 0"/>
+                    <body name="right_wrist_roll_link" pos="0.1 -0.00188791 -0.01">
+                      <inertial pos="0.0171394 -0.000537591 4.8864e-07" quat="0.411667 0.575338 -0.411094 0.574906" mass="0.085445" diaginertia="5.48211e-05 4.96646e-05 3.57798e-05"/>
+                      <joint name="right_wrist_roll_joint" range="-1.97222 1.97222" actuatorfrcrange="-25 25" axis="1 0 0"/>
+                      <body name="right_wrist_pitch_link" pos="0.038 0 0">
+                        <inertial pos="0.0229999 0.00111685 -0.00111658" quat="0.643608 0.293035 0.661363 0.249997" mass="0.48405" diaginertia="0.000430353 0.000429873 0.000164648"/>
+                        <joint name="right_wrist_pitch_joint" range="-1.61443 1.61443" actuatorfrcrange="-5 5" axis="0 1 0"/>
+                        <body name="right_wrist_yaw_link" pos="0.046 0 0">
+                          <inertial pos="0.0220038 -0.000494851 0.000538611" quat="0.707713 -0.135119 -0.121337 0.682761" mass="0.0845765" diaginertia="5.97564e-05 5.09807e-05 3.75684e-05"/>
+                          <joint name="right_wrist_yaw_joint" range="-1.61443 1.61443" actuatorfrcrange="-5 5"/>
+                          <body name="right_hand_palm_link" pos="0.0415 -0.003 0">
+                            <inertial pos="0.0621463 0.000508697 -0.000581711" quat="0.519466 0.51008 0.479375 0.490075" mass="0.372839" diaginertia="0.000540479 0.000396282 0.000274343"/>
+                            <body name="right_hand_thumb_0_link" pos="0.0255 0 0">
+                              <inertial pos="-0.000884246 0.00863407 0.000944293" quat="0.643965 0.462991 -0.398986 0.460173" mass="0.0862366" diaginertia="1.6546e-05 1.60058e-05 1.43741e-05"/>
+                              <joint name="right_hand_thumb_0_joint" range="-1.0472 1.0472" actuatorfrcrange="-2.45 2.45" axis="0 1 0"/>
+                              <body name="right_hand_thumb_1_link" pos="-0.0025 0.0193 0">
+                                <inertial pos="-0.000827888 0.0354744 -0.0003809" quat="0.705471 0.685598 -0.0956069 0.15207" mass="0.0588507" diaginertia="1.28514e-05 1.22902e-05 5.9666e-06"/>
+                                <joint name="right_hand_thumb_1_joint" range="-1.0472 0.610865" actuatorfrcrange="-1.4 1.4"/>
+                                <body name="right_hand_thumb_2_link" pos="0 0.0458 0">
+                                  <inertial pos="-0.00171735 0.0262819 0.000107789" quat="0.710977 0.703174 0.00766553 0.000175642" mass="0.0203063" diaginertia="4.61314e-06 3.86645e-06 1.53495e-06"/>
+                                  <joint name="right_hand_thumb_2_joint" range="-1.74533 0" actuatorfrcrange="-1.4 1.4"/>
+                                </body>
+                              </body>
+                            </body>
+                            <body name="right_hand_middle_0_link" pos="0.0777 -0.0016 -0.0285">
+                              <inertial pos="0.0354744 -0.000827888 0.0003809" quat="0.606373 0.417187 0.552395 0.391313" mass="0.0588507" diaginertia="1.28514e-05 1.22902e-05 5.9666e-06"/>
+                              <joint name="right_hand_middle_0_joint" range="0 1.5708" actuatorfrcrange="-1.4 1.4"/>
+                              <body name="right_hand_middle_1_link" pos="0.0458 0 0">
+                                <inertial pos="0.0262819 -0.00171735 -0.000107789" quat="0.502861 0.502639 0.491799 0.502612" mass="0.0203063" diaginertia="4.61314e-06 3.86645e-06 1.53495e-06"/>
+                                <joint name="right_hand_middle_1_joint" range="0 1.74533" actuatorfrcrange="-1.4 1.4"/>
+                              </body>
+                            </body>
+                            <body name="right_hand_index_0_link" pos="0.0777 -0.0016 0.0285">
+                              <inertial pos="0.0354744 -0.000827888 0.0003809" quat="0.606373 0.417187 0.552395 0.391313" mass="0.0588507" diaginertia="1.28514e-05 1.22902e-05 5.9666e-06"/>
+                              <joint name="right_hand_index_0_joint" range="0 1.5708" actuatorfrcrange="-1.4 1.4"/>
+                              <body name="right_hand_index_1_link" pos="0.0458 0 0">
+                                <inertial pos="0.0262819 -0.00171735 -0.000107789" quat="0.502861 0.502639 0.491799 0.502612" mass="0.0203063" diaginertia="4.61314e-06 3.86645e-06 1.53495e-06"/>
+                                <joint name="right_hand_index_1_joint" range="0 1.74533" actuatorfrcrange="-1.4 1.4"/>
+                              </body>
+                            </body>
+                          </body>
+                        </body>
+                      </body>
+                    </body>
+                  </body>
+                </body>
+              </body>
+            </body>
+          </body>
+        </body>
+      </body>
+      <body name="imu_in_pelvis" pos="0.04525 0 -0.08339"/>
+    </body>
+  </worldbody>
+</mujoco>

@@ -1,0 +1,302 @@
+"""xacro files expanded by the real xacro processor (the ``xacro`` package from PyPI).
+
+- `expand_xacro` runs xacro on a file (or its bytes) and returns a `ModelSource` of the
+  expanded URDF, named after the xacro file: messages and lint warnings say
+  ``robot.urdf.xacro: ...``. Line numbers in them are the expansion's, not the file's.
+- ``$(find pkg)`` (and ``find('pkg')`` in expressions) resolves through explicit
+  ``NAME=DIR`` mappings first, then ``ROS_PACKAGE_PATH``: in each of its directories, in
+  order, a folder holding a ``package.xml`` whose ``<name>`` is pkg, else a folder named
+  pkg. No ROS install (rospkg, ament index) is needed.
+- Every failure is one `XacroError` line naming the file: xacro's message condensed, and
+  where it happened (macro, included file). What xacro prints (warnings, locations) is
+  captured, never shown.
+- `is_xacro` says whether `fkref.readers.source.read_source` expands a file; `split_xacro_args`
+  and `parse_package_path` turn command-line items into `expand_xacro`'s arguments.
+
+xacro keeps its state in module globals: expansions are serialized by a lock.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import io
+import os
+import re
+import threading
+import xml.etree.ElementTree as ET
+from collections.abc import Iterator, Mapping
+from typing import Any
+
+from fkref.errors import URDFError, XacroError
+from fkref.readers.lint import XACRO_NAMESPACES, xacro_marker
+from fkref.readers.source import ModelSource, decode_xml, printable_name
+
+__all__ = ["expand_xacro", "is_xacro", "split_xacro_args", "parse_package_path", "find_package"]
+
+_LOCK = threading.Lock()
+_COMMENT = re.compile(r"<!--.*?(?:-->|\Z)", re.S)
+_ROOT_START = re.compile(r"<([A-Za-z_][\w.:-]*)([^>]*)>")  # the first element's start tag
+_NS_DECLARATION = re.compile(r"""xmlns:([A-Za-z_][\w.-]*)[ \t\r\n]*=[ \t\r\n]*["']([^"']*)["']""")
+_XACRO_ELEMENT = re.compile(r"</?xacro:[\w.-]+")
+_ROS_ARG = re.compile(r"([A-Za-z_][\w.-]*):=(.*)", re.S)
+_IGNORE_MARKERS = ("CATKIN_IGNORE", "COLCON_IGNORE", "AMENT_IGNORE")
+_MAX_DEPTH = 8  # below each ROS_PACKAGE_PATH entry
+
+
+# --- detection ----------------------------------------------------------------------
+
+
+def is_xacro(path: str | bytes | os.PathLike | None, data: bytes | str) -> bool:
+    """Whether a model file is xacro, to be expanded before it is read as URDF.
+
+    True for a name ending in ``.xacro`` (``robot.urdf.xacro`` too), for ``<xacro:...>``
+    elements, and for a xacro namespace declared on the root element when the text has
+    something to expand (``${...}``, ``$(...)``, elements of that prefix). The namespace
+    alone does not count: xacro's own output keeps ``xmlns:xacro`` on ``<robot>``, and
+    ``fkref check <(xacro robot.xacro)`` must read that URDF as written.
+    """
+    if path is not None and path != "-":
+        raw = os.fspath(path)
+        name = os.fsdecode(raw) if isinstance(raw, bytes) else raw
+        if name.lower().endswith(".xacro"):
+            return True
+    try:
+        text = decode_xml(data, "<sniff>").text
+    except URDFError:
+        text = data.decode("utf-8", errors="replace") if isinstance(data, bytes) else data
+    body = _COMMENT.sub("", text)
+    if _XACRO_ELEMENT.search(body):
+        return True
+    root = _ROOT_START.search(re.sub(r"<[?!][^>]*>", "", body))
+    if root is None:
+        return False
+    declared = any(uri in XACRO_NAMESPACES for _, uri in _NS_DECLARATION.findall(root.group(2)))
+    return declared and xacro_marker(text) is not None
+
+
+# --- command-line helpers -----------------------------------------------------------
+
+
+def split_xacro_args(items: list[str]) -> tuple[dict[str, str], list[str]]:
+    """Separate ROS-style ``name:=value`` items (xacro arguments) from the others, kept
+    in order: ``["arm:=left", "joint1=0.3"]`` -> ``({"arm": "left"}, ["joint1=0.3"])``.
+
+    The last value of a name repeated wins, as with xacro's own command line.
+    """
+    args: dict[str, str] = {}
+    rest: list[str] = []
+    for item in items:
+        match = _ROS_ARG.fullmatch(item)
+        if match is None:
+            rest.append(item)
+        else:
+            args[match.group(1)] = match.group(2)
+    return args, rest
+
+
+def parse_package_path(text: str) -> tuple[str, str]:
+    """``NAME=DIR`` of a ``--package-path`` option -> ``(NAME, DIR)``.
+
+    Raises ValueError (a message to show as is) when there is no ``=``, the name is not
+    a package name, or DIR is not a directory.
+    """
+    name, sep, directory = text.partition("=")
+    name = name.strip()
+    if not sep or not name or not directory:
+        raise ValueError(f"--package-path {text!r}: expected NAME=DIR (e.g. my_robot_description=./src/desc)")
+    if not re.fullmatch(r"[A-Za-z0-9_][\w.-]*", name):
+        raise ValueError(f"--package-path {text!r}: {name!r} is not a package name")
+    if not os.path.isdir(directory):
+        raise ValueError(f"--package-path {text!r}: {printable_name(directory)!r} is not a directory")
+    return name, directory
+
+
+# --- $(find pkg) --------------------------------------------------------------------
+
+
+class _UnknownPackage(Exception):
+    """Raised inside xacro by the package resolver; turned into XacroError outside."""
+
+
+def _package_xml_name(directory: str) -> str | None:
+    try:
+        element = ET.parse(os.path.join(directory, "package.xml")).getroot().find("name")
+    except (OSError, ET.ParseError):
+        return None
+    text = (element.text or "").strip() if element is not None else ""
+    return text or None
+
+
+def _walk_packages(root: str) -> Iterator[tuple[str, str, bool]]:
+    """``(name, dir, has_package_xml)`` below ``root`` (itself included), breadth first;
+    packages are not descended into, nor hidden or ``*_IGNORE``-marked folders."""
+    level = [root]
+    for _ in range(_MAX_DEPTH + 1):
+        below: list[str] = []
+        for directory in level:
+            try:
+                entries = sorted(os.scandir(directory), key=lambda e: e.name)
+            except OSError:
+                continue
+            names = {e.name for e in entries}
+            if any(marker in names for marker in _IGNORE_MARKERS):
+                continue
+            base = os.path.basename(os.path.normpath(directory))
+            if "package.xml" in names:
+                yield _package_xml_name(directory) or base, directory, True
+                continue
+            if directory != root:
+                yield base, directory, False
+            below += [e.path for e in entries if not e.name.startswith(".") and e.is_dir()]
+        if not below:
+            return
+        level = below
+
+
+def find_package(
+    pkg: str, package_paths: Mapping[str, str | os.PathLike] | None = None, ros_package_path: str | None = None
+) -> str:
+    """The directory of package ``pkg``: an explicit mapping, else the first
+    ``ROS_PACKAGE_PATH`` entry (``ros_package_path``, default the environment's) that
+    holds it. Raises `_UnknownPackage` naming it and the packages found."""
+    mapping = dict(package_paths or {})
+    if pkg in mapping:
+        directory = os.fsdecode(os.fspath(mapping[pkg]))
+        if not os.path.isdir(directory):
+            raise _UnknownPackage(f"package {pkg!r} is mapped to {printable_name(directory)!r}, not a directory")
+        return os.path.abspath(directory)
+    if ros_package_path is None:
+        ros_package_path = os.environ.get("ROS_PACKAGE_PATH", "")
+    roots = [p for p in ros_package_path.split(os.pathsep) if p]
+    found: dict[str, None] = dict.fromkeys(mapping)
+    for root in roots:
+        by_folder = None
+        for name, directory, has_xml in _walk_packages(root):
+            if name == pkg and has_xml:
+                return os.path.abspath(directory)
+            if name == pkg and by_folder is None:
+                by_folder = directory
+            if has_xml or os.path.dirname(os.path.normpath(directory)) == os.path.normpath(root):
+                found[name] = None  # the packages, and the folders right below the entry
+        if by_folder is not None:
+            return os.path.abspath(by_folder)
+    names = sorted(found)
+    shown = ", ".join(repr(n) for n in names[:8]) + (f" (and {len(names) - 8} more)" if len(names) > 8 else "")
+    searched = f"ROS_PACKAGE_PATH={ros_package_path!r}" if roots else "ROS_PACKAGE_PATH is not set"
+    raise _UnknownPackage(
+        f"$(find {pkg}): unknown package {pkg!r} ({searched}; packages found: {shown or 'none'}; "
+        f"map it with --package-path {pkg}=DIR)"
+    )
+
+
+# --- expansion ----------------------------------------------------------------------
+
+
+def _one_line(text: str) -> str:
+    return re.sub(r"[ \t]*(?:\r\n|\r|\n)[ \t]*", " ", text).strip()
+
+
+def _cause(exc: BaseException) -> _UnknownPackage | None:
+    """The package resolver's error that xacro wrapped, if any."""
+    seen: set[int] = set()
+    todo: list[BaseException | None] = [exc]
+    while todo:
+        item = todo.pop()
+        if item is None or id(item) in seen:
+            continue
+        seen.add(id(item))
+        if isinstance(item, _UnknownPackage):
+            return item
+        inner = getattr(item, "exc", None)
+        todo += [inner if isinstance(inner, BaseException) else None, item.__cause__, item.__context__]
+    return None
+
+
+def _where(xacro: Any, filename: str | None) -> str:
+    """Where xacro was when it failed: the macros being expanded, an included file."""
+    parts = []
+    macros = [m.body.getAttribute("name") for m in (xacro.macrostack or [])]
+    if macros:
+        parts.append("in macro " + " < ".join(repr(m) for m in reversed(macros)))
+    files = [f for f in (xacro.filestack or [])[1:] if f]
+    if files and files[-1] != filename:
+        parts.append(f"in included file {printable_name(files[-1])}")
+    return f" ({'; '.join(parts)})" if parts else ""
+
+
+def expand_xacro(
+    path_or_bytes: str | bytes | os.PathLike,
+    name: str | None = None,
+    args: Mapping[str, str] | None = None,
+    package_paths: Mapping[str, str | os.PathLike] | None = None,
+    *,
+    filename: str | bytes | os.PathLike | None = None,
+) -> ModelSource:
+    """Expand a xacro file with the xacro processor into a URDF `ModelSource`.
+
+    ``path_or_bytes``: a path (read here), or the file's bytes; then ``filename`` (its
+    path, if any) is where relative includes resolve from (else the working directory).
+    ``name`` names it in messages (default: the path, or ``<string>``). ``args`` are the
+    ``name:=value`` xacro arguments; ``package_paths`` maps package names to folders for
+    ``$(find ...)``, ahead of ``ROS_PACKAGE_PATH``.
+
+    Raises `XacroError` (one line, naming the file) on anything xacro rejects.
+    """
+    if isinstance(path_or_bytes, bytes):
+        data = path_or_bytes
+        base = os.fsdecode(os.fspath(filename)) if filename is not None else None
+        name = name or (printable_name(base) if base else "<string>")
+    else:
+        base = os.fsdecode(os.fspath(path_or_bytes))
+        name = name or printable_name(base)
+        try:
+            with open(base, "rb") as f:
+                data = f.read()
+        except OSError as exc:
+            raise URDFError(f"{name}: cannot read: {exc.strerror or exc}") from None
+    text = decode_xml(data, name).text  # fkref's decoding rules; XML errors name the file
+    try:
+        import xacro
+        import xacro.substitution_args as substitution_args
+    except ImportError as exc:
+        raise XacroError(f"{name}: cannot expand xacro: the xacro package is not installed ({exc})") from None
+    import xml.dom.minidom
+    import xml.parsers.expat
+
+    def find(pkg: str) -> str:
+        return find_package(str(pkg), package_paths)
+
+    mappings = {str(k): str(v) for k, v in (args or {}).items()}
+    captured = io.StringIO()
+    with _LOCK, contextlib.redirect_stderr(captured), contextlib.redirect_stdout(captured):
+        saved = (substitution_args._eval_find, substitution_args._eval_dict.get("find"), xacro.verbosity)
+        substitution_args._eval_find = find
+        substitution_args._eval_dict["find"] = find
+        try:
+            xacro.init_stacks(base)
+            xacro.all_includes = []
+            try:
+                doc = xml.dom.minidom.parseString(text)
+            except xml.parsers.expat.ExpatError as exc:
+                hint = ""
+                if "unbound prefix" in str(exc):
+                    hint = ' (declare xmlns:xacro="http://www.ros.org/wiki/xacro" on the root element)'
+                raise XacroError(f"{name}: not well-formed XML: {exc}{hint}") from None
+            try:
+                xacro.process_doc(doc, mappings=mappings, verbosity=0)
+                output = doc.toprettyxml(indent="  ", encoding="utf-8")
+            except Exception as exc:  # xacro raises XacroException, and whatever its evals raise
+                unknown = _cause(exc)
+                if unknown is not None:
+                    raise XacroError(f"{name}: {_one_line(str(unknown))}{_where(xacro, base)}") from None
+                message = _one_line(str(exc)) or type(exc).__name__
+                if isinstance(exc, xml.parsers.expat.ExpatError):  # an included file
+                    message = f"not well-formed XML: {message}"
+                raise XacroError(f"{name}: xacro: {message}{_where(xacro, base)}") from None
+        finally:
+            substitution_args._eval_find, find_before, xacro.verbosity = saved
+            if find_before is not None:
+                substitution_args._eval_dict["find"] = find_before
+            xacro.substitution_args_context["arg"] = {}
+            xacro.init_stacks(None)
+    return ModelSource(output, name, "urdf")

@@ -1,0 +1,87 @@
+"""pytest plugin: one test per robot model, for a robot-description repository.
+
+Registered on install (entry point ``pytest11``); it does nothing unless the ini file
+names models::
+
+    [pytest]                       # or [tool.pytest.ini_options] in pyproject.toml
+    fkref_models = urdf/*.urdf mjcf/*.xml
+    fkref_engines = pinocchio mujoco   # default: every installed engine
+    fkref_poses = 256
+
+Every file pytest visits whose path (relative to the rootdir) matches one of the
+``fkref_models`` patterns becomes a test item ``PATH::fkref``, which runs
+`fkref.testing.assert_engines_agree` on it: it fails with the check's verdict.
+"""
+
+from __future__ import annotations
+
+from fnmatch import fnmatch
+from pathlib import Path
+from typing import Any
+
+import pytest
+
+
+def pytest_addoption(parser: pytest.Parser) -> None:
+    parser.addini("fkref_models", "robot model files to check with fkref (glob patterns, relative to the rootdir)",
+                  type="args", default=[])
+    parser.addini("fkref_engines", "engines fkref checks the models against (default: every installed one)",
+                  type="args", default=[])
+    parser.addini("fkref_poses", "random poses per engine, on top of 5 edge cases", default="256")
+
+
+def pytest_configure(config: pytest.Config) -> None:
+    """Refuse a bad ``fkref_poses`` once, as a usage error, rather than in every test."""
+    if config.getini("fkref_models"):
+        _poses(config)
+
+
+def _poses(config: pytest.Config) -> int:
+    raw = config.getini("fkref_poses")
+    try:
+        poses = int(raw)
+    except ValueError:
+        poses = -1
+    if poses < 0:
+        where = config.inipath or "pytest's options"  # the ini file, or -o fkref_poses=... without one
+        raise pytest.UsageError(f"{where}: fkref_poses = {raw!r}: expected a whole number of random poses "
+                                "per engine (0 or more; default 256)")
+    return poses
+
+
+def pytest_collect_file(file_path: Path, parent: pytest.Collector) -> pytest.Collector | None:
+    patterns = parent.config.getini("fkref_models")
+    if not patterns:
+        return None
+    relative = file_path.relative_to(parent.config.rootpath).as_posix() if file_path.is_relative_to(
+        parent.config.rootpath) else file_path.as_posix()
+    if any(fnmatch(relative, pattern) for pattern in patterns):
+        return ModelFile.from_parent(parent, path=file_path)
+    return None
+
+
+class ModelFile(pytest.File):
+    """A robot model file: one test, ``fkref``."""
+
+    def collect(self) -> list[pytest.Item]:
+        return [ModelCheck.from_parent(self, name="fkref")]
+
+
+class ModelCheck(pytest.Item):
+    """Every engine agrees with fkref's reference on this model."""
+
+    def runtest(self) -> None:
+        from fkref.testing.engines import assert_engines_agree
+
+        config = self.config
+        engines = config.getini("fkref_engines") or None
+        poses = _poses(config)
+        assert_engines_agree(self.path, engines=engines, poses=poses)
+
+    def repr_failure(self, excinfo: pytest.ExceptionInfo[BaseException], style: Any = None) -> str:
+        if isinstance(excinfo.value, AssertionError):
+            return str(excinfo.value)  # the verdict, not a traceback into fkref
+        return str(super().repr_failure(excinfo))
+
+    def reportinfo(self) -> tuple[Path, int | None, str]:
+        return self.path, None, f"fkref check {self.path.name}"

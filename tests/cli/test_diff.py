@@ -1,0 +1,364 @@
+"""`fkref diff OLD NEW`: two models compared by their kinematics (fkref/diff.py)."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import re
+
+import pytest
+
+from fkref import diff as fdiff
+from fkref.cli import EXIT_FOUND, EXIT_OK, EXIT_USAGE, UsageError, _Parser
+
+
+def _joint(name, type_, parent, child, xyz="0 0 0", rpy="0 0 0", axis="0 0 1", limit=None, mimic=""):
+    limit = limit if limit is not None else ('<limit lower="-1.5" upper="1.5" effort="10" velocity="2"/>'
+                                             if type_ in ("revolute", "prismatic") else "")
+    ax = f'<axis xyz="{axis}"/>' if type_ != "fixed" else ""
+    return (f'<joint name="{name}" type="{type_}"><parent link="{parent}"/><child link="{child}"/>'
+            f'<origin xyz="{xyz}" rpy="{rpy}"/>{ax}{limit}{mimic}</joint>')
+
+
+def _urdf(joints, links=None, name="arm"):
+    names = links if links is not None else ["base", "l1", "l2", "tool", "tip", "side"]
+    return (f'<?xml version="1.0"?>\n<robot name="{name}">\n'
+            + "\n".join(f'<link name="{n}"/>' for n in names) + "\n" + "\n".join(joints) + "\n</robot>\n")
+
+
+def _arm(**over):
+    """base -j1(rev z)- l1 -j2(rev y)- l2 -tool_joint(fixed)- tool -tip_joint(fixed)- tip; base -side_joint- side."""
+    spec = {
+        "j1": ("revolute", "base", "l1", {"xyz": "0 0 0.1"}),
+        "j2": ("revolute", "l1", "l2", {"xyz": "0 0 0.3", "axis": "0 1 0"}),
+        "tool_joint": ("fixed", "l2", "tool", {"xyz": "0.2 0 0", "rpy": "0.3 0.2 0.1"}),
+        "tip_joint": ("fixed", "tool", "tip", {"xyz": "0 0 0.05"}),
+        "side_joint": ("fixed", "base", "side", {"xyz": "0 0.1 0"}),
+    }
+    for key, value in over.items():
+        if value is None:
+            spec.pop(key)
+        else:
+            t, p, c, kw = spec[key]
+            spec[key] = (value.pop("type", t), value.pop("parent", p), value.pop("child", c), {**kw, **value})
+    return [_joint(n, t, p, c, **kw) for n, (t, p, c, kw) in spec.items()]
+
+
+def _parser():
+    parser = _Parser(prog="fkref")
+    sub = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
+    fdiff.add_parser(sub)
+    return parser
+
+
+def run(capsys, tmp_path, old_text, new_text, *extra):
+    """Write both files, run `fkref diff` through a parser built here: (status, stdout, stderr)."""
+    old, new = tmp_path / "old.urdf", tmp_path / "new.urdf"
+    old.write_text(old_text)
+    new.write_text(new_text)
+    return run_args(capsys, str(old), str(new), *extra)
+
+
+def run_args(capsys, *argv):
+    try:
+        args = _parser().parse_args(["diff", *argv])
+        code = fdiff.run(args)
+    except UsageError as exc:  # what fkref.cli.main does with it
+        print(str(exc), file=__import__("sys").stderr)
+        code = EXIT_USAGE
+    out, err = capsys.readouterr()
+    return code, out, err
+
+
+def run_json(capsys, tmp_path, old_text, new_text, *extra):
+    path = tmp_path / "d.json"
+    code, out, err = run(capsys, tmp_path, old_text, new_text, "--json", str(path), *extra)
+    data = json.loads(path.read_text(), parse_constant=lambda c: pytest.fail(f"{c} in the JSON"))
+    assert data["verdict"]["exit_status"] == code
+    return code, out, data
+
+
+def _links(data, differs=True):
+    return {x["link"] for x in data["links"] if x["differs"] == differs}
+
+
+def test_identical_files_are_equivalent(capsys, tmp_path):
+    text = _urdf(_arm())
+    code, out, data = run_json(capsys, tmp_path, text, text)
+    assert code == EXIT_OK
+    assert data["changes"] == [] and not _links(data)
+    assert len(data["links"]) == 6
+    assert "Verdict: equivalent" in out
+
+
+def test_moved_tool_frame(capsys, tmp_path):
+    old = _urdf(_arm())
+    new = _urdf(_arm(tool_joint={"xyz": "0.24 0 0"}))
+    code, out, data = run_json(capsys, tmp_path, old, new)
+    assert code == EXIT_FOUND
+    [change] = data["changes"]
+    assert change["joint"] == "tool_joint" and change["field"] == "origin"
+    assert change["before"]["xyz"] == [0.2, 0.0, 0.0] and change["after"]["xyz"] == [0.24, 0.0, 0.0]
+    assert change["affects_fk"] == "placement"
+    assert _links(data) == {"tool", "tip"}  # the tool and its descendants only
+    for x in data["links"]:
+        if x["link"] in ("tool", "tip"):
+            assert x["max_position_error"] == pytest.approx(0.04, abs=1e-12)
+            assert set(x["worst_pose"]["configuration"]) == {"j1", "j2"}
+        else:
+            assert x["max_position_error"] == 0.0 and x["max_rotation_error"] == 0.0
+    assert "tool_joint: origin: xyz (0.2, 0, 0)" in out and "-> xyz (0.24, 0, 0)" in out
+    assert "the models differ" in out
+
+
+def test_axis_sign_flip(capsys, tmp_path):
+    code, out, data = run_json(capsys, tmp_path, _urdf(_arm()), _urdf(_arm(j2={"axis": "0 -1 0"})))
+    assert code == EXIT_FOUND
+    [change] = data["changes"]
+    assert change["field"] == "axis" and change["after"] == [0.0, -1.0, 0.0] and change["affects_fk"] == "motion"
+    assert "sign is flipped" in change["note"]
+    assert _links(data) == {"l2", "tool", "tip"}
+
+
+def test_axis_written_differently_is_the_same(capsys, tmp_path):
+    code, _, data = run_json(capsys, tmp_path, _urdf(_arm()), _urdf(_arm(j2={"axis": "0 2.5 0"})))
+    assert code == EXIT_OK and data["changes"] == []
+
+
+def test_type_change(capsys, tmp_path):
+    code, out, data = run_json(capsys, tmp_path, _urdf(_arm()), _urdf(_arm(j1={"type": "prismatic"})))
+    assert code == EXIT_FOUND
+    assert [(c["field"], c["before"], c["after"]) for c in data["changes"]] == [("type", "revolute", "prismatic")]
+    assert "j1" in data["poses"]["sampled_joints"]
+
+
+def test_revolute_to_continuous_has_no_effect_on_fk(capsys, tmp_path):
+    new = _urdf(_arm(j1={"type": "continuous", "limit": ""}))
+    code, _, data = run_json(capsys, tmp_path, _urdf(_arm()), new)
+    assert code == EXIT_OK
+    assert {c["field"]: c["affects_fk"] for c in data["changes"]} == {"type": "none", "limits": "none"}
+    assert run(capsys, tmp_path, _urdf(_arm()), new, "--strict")[0] == EXIT_FOUND
+
+
+def test_renamed_joint_without_and_with_map(capsys, tmp_path):
+    old = _urdf(_arm())
+    new = _urdf(_arm()).replace('"j2"', '"elbow"')
+    code, out, data = run_json(capsys, tmp_path, old, new)
+    assert code == EXIT_FOUND  # a moving joint in only one model: the poses cannot see it
+    assert data["only_in_old"]["joints"] == ["j2"] and data["only_in_new"]["joints"] == ["elbow"]
+    assert "--map j2=elbow" in out
+    code, out, data = run_json(capsys, tmp_path, old, new, "--map", "j2=elbow")
+    assert code == EXIT_OK, out
+    assert data["changes"] == [] and data["joint_map"]["j2"] == "elbow"
+    assert "j2" in data["poses"]["sampled_joints"]
+
+
+def test_limits_only_change(capsys, tmp_path):
+    limit = '<limit lower="-1.0" upper="1.2" effort="99" velocity="2"/>'
+    old, new = _urdf(_arm()), _urdf(_arm(j1={"limit": limit}))
+    code, out, data = run_json(capsys, tmp_path, old, new)
+    assert code == EXIT_OK
+    [change] = data["changes"]
+    assert change["field"] == "limits" and change["affects_fk"] == "none"
+    assert change["before"]["effort"] == 10.0 and change["after"]["effort"] == 99.0
+    assert "limits" in out and "Verdict: equivalent" in out
+    # drawn within both models' limits: the intersection [-1.0, 1.2]
+    values = [x["worst_pose"]["configuration"]["j1"] for x in data["links"]]
+    assert all(-1.0 <= v <= 1.2 for v in values)
+    assert run(capsys, tmp_path, old, new, "--strict")[0] == EXIT_FOUND
+
+
+def test_poses_are_drawn_within_both_models_limits(tmp_path):
+    from fkref import parse_urdf
+
+    old = parse_urdf(_urdf(_arm()))
+    new = parse_urdf(_urdf(_arm(j1={"limit": '<limit lower="-0.2" upper="2" effort="1" velocity="1"/>'})))
+    result = fdiff.diff(old, new, poses=300, seed=3)
+    q = result.poses["j1"]
+    assert q.shape == (305,) and q.min() == -0.2 and q.max() == 1.5  # edge cases at the intersection's ends
+    assert result.pose_kind(1) == "lower limits" and q[1] == -0.2 and q[2] == 1.5
+
+
+def test_element_order_whitespace_and_rpy_alias(capsys, tmp_path):
+    old = _urdf(_arm())
+    r, p, y = 0.3, 0.2, 0.1
+    alias = f"{r + math.pi!r}   {math.pi - p!r}\n {y + math.pi!r}"  # the same rotation
+    joints = _arm(tool_joint={"rpy": alias})
+    text = _urdf(list(reversed(joints)), links=["side", "tip", "tool", "l2", "l1", "base"])
+    text = text.replace("<parent", "\n   <parent").replace('"/><', '"/>\n\t<')
+    code, out, data = run_json(capsys, tmp_path, old, text)
+    assert code == EXIT_OK, out
+    assert data["changes"] == [] and not _links(data)
+
+
+def test_fixed_joint_split_in_two(capsys, tmp_path):
+    old = _urdf(_arm())
+    joints = _arm(tool_joint={"xyz": "0.1 0 0", "rpy": "0 0 0", "child": "mid"})
+    joints.append(_joint("mid_joint", "fixed", "mid", "tool", xyz="0.1 0 0", rpy="0.3 0.2 0.1"))
+    new = _urdf(joints, links=["base", "l1", "l2", "mid", "tool", "tip", "side"])
+    code, out, data = run_json(capsys, tmp_path, old, new)
+    assert code == EXIT_OK, out
+    assert data["only_in_new"] == {"links": ["mid"], "joints": ["mid_joint"]}
+    assert {c["field"] for c in data["changes"]} == {"origin", "child"}
+    assert "mid" not in {x["link"] for x in data["links"]}
+    assert "links only in NEW (not compared): mid" in out
+    assert run(capsys, tmp_path, old, new, "--strict")[0] == EXIT_FOUND
+
+
+def test_link_only_in_one_model(capsys, tmp_path):
+    old = _urdf(_arm(side_joint=None), links=["base", "l1", "l2", "tool", "tip"])
+    code, out, data = run_json(capsys, tmp_path, old, _urdf(_arm()))
+    assert code == EXIT_OK
+    assert data["only_in_new"] == {"links": ["side"], "joints": ["side_joint"]}
+    assert data["only_in_old"] == {"links": [], "joints": []}
+    assert "links only in NEW (not compared): side" in out
+
+
+def test_moving_joint_only_in_one_model(capsys, tmp_path):
+    joints = _arm(side_joint={"type": "revolute"})
+    code, out, _ = run(capsys, tmp_path, _urdf(_arm(side_joint=None), links=["base", "l1", "l2", "tool", "tip"]),
+                       _urdf(joints))
+    assert code == EXIT_FOUND and "moving joint(s) only in NEW: side_joint" in out
+
+
+def test_different_roots_compare_relative_to_the_common_root_most_link(capsys, tmp_path):
+    joints = _arm() + [_joint("world_joint", "fixed", "world", "base", xyz="1 2 3", rpy="0 0 1")]
+    new = _urdf(joints, links=["world", "base", "l1", "l2", "tool", "tip", "side"])
+    code, out, data = run_json(capsys, tmp_path, _urdf(_arm()), new)
+    assert code == EXIT_OK, out
+    assert data["relative_to"] == "base"
+    assert "relative to the common link 'base' (the roots differ" in out
+
+
+def test_mimic_change(capsys, tmp_path):
+    old = _urdf(_arm(j2={"mimic": '<mimic joint="j1" multiplier="2"/>'}))
+    new = _urdf(_arm(j2={"mimic": '<mimic joint="j1" multiplier="-2"/>'}))
+    code, _, data = run_json(capsys, tmp_path, old, new)
+    assert code == EXIT_FOUND
+    assert [c["field"] for c in data["changes"]] == ["mimic"]
+
+
+@pytest.mark.parametrize(
+    ("case", "message"),
+    [
+        ("missing", "cannot read"),
+        ("invalid", "old.urdf"),
+        ("map_syntax", "--map"),
+        ("map_unknown", "no joint 'nope'"),
+        ("map_twice", "mapped twice"),
+        ("tolerance", "--tolerance"),
+        ("tolerance_negative", "--tolerance"),
+        ("poses", "--poses"),
+    ],
+)
+def test_bad_input_is_one_line_exit_2(capsys, tmp_path, case, message):
+    good = tmp_path / "good.urdf"
+    good.write_text(_urdf(_arm()))
+    bad = tmp_path / "old.urdf"
+    bad.write_text("<robot name='x'><link name='a'/><joint name='j' type='revolute'></robot>")
+    argv = {
+        "missing": [str(tmp_path / "nope.urdf"), str(good)],
+        "invalid": [str(bad), str(good)],
+        "map_syntax": [str(good), str(good), "--map", "j1"],
+        "map_unknown": [str(good), str(good), "--map", "nope=j1"],
+        "map_twice": [str(good), str(good), "--map", "j1=j1", "--map", "j1=j2"],
+        "tolerance": [str(good), str(good), "--tolerance", "1e-9"],
+        "tolerance_negative": [str(good), str(good), "--tolerance", "1e-9,-1"],
+        "poses": [str(good), str(good), "--poses", "0"],
+    }[case]
+    code, out, err = run_args(capsys, *argv)
+    assert code == EXIT_USAGE
+    assert out == ""
+    assert len(err.strip().splitlines()) == 1 and message in err and "Traceback" not in err
+
+
+def test_unwritable_report_is_exit_2_before_anything(capsys, tmp_path):
+    text = _urdf(_arm())
+    code, out, err = run(capsys, tmp_path, text, text, "--json", str(tmp_path))
+    assert code == EXIT_USAGE and out == "" and "cannot write" in err
+
+
+def test_json_markdown_html_escape_names(capsys, tmp_path):
+    old = _urdf(_arm()).replace('"j2"', '"a|b"')
+    new = _urdf(_arm(j2={"axis": "0 -1 0"})).replace('"j2"', '"a|b"').replace('"tip"', '"&lt;tip&gt;&amp;"')
+    md, html, js = tmp_path / "d.md", tmp_path / "d.html", tmp_path / "d.json"
+    code, out, err = run(capsys, tmp_path, old, new, "--markdown", str(md), "--html", str(html), "--json", str(js))
+    assert code == EXIT_FOUND
+    text = md.read_text()
+    assert "a\\|b" in text
+    for line in text.splitlines():
+        if line.startswith("|"):
+            assert "a|b" not in line
+    page = html.read_text()
+    assert page.startswith("<!DOCTYPE html>") and "&lt;tip&gt;&amp;" in page and "<tip>" not in page
+    assert "<script" not in page and "http" not in page
+    data = json.loads(js.read_text(), parse_constant=lambda c: pytest.fail(c))
+    assert "NaN" not in js.read_text() and "Infinity" not in js.read_text()
+    assert data["schema"] == "fkref-diff" and data["only_in_new"]["links"] == ["<tip>&"]
+    assert {"wrote"} <= set(err.split())
+
+
+def test_main_end_to_end(capsys, tmp_path):
+    from fkref.cli import build_parser, main
+
+    try:
+        build_parser().parse_args(["diff", "a", "b"])
+    except UsageError:
+        pytest.skip("diff is not registered in fkref.cli.build_parser yet")
+    text = _urdf(_arm())
+    old = tmp_path / "old.urdf"
+    old.write_text(text)
+    assert main(["diff", str(old), str(old)]) == EXIT_OK
+    assert main(["diff", str(old), str(tmp_path / "missing.urdf")]) == EXIT_USAGE
+    assert len(capsys.readouterr().err.strip().splitlines()) == 1
+
+
+def test_parser_registers_the_command():
+    parser = argparse.ArgumentParser()
+    sub = parser.add_subparsers(dest="command")
+    fdiff.add_parser(sub)
+    args = parser.parse_args(["diff", "a", "b", "--map", "x=y", "--tolerance", "1e-6,2e-6", "--poses", "3"])
+    assert args.func is fdiff.run and args.map == [("x", "y")] and args.tolerance == (1e-6, 2e-6)
+    assert args.poses == 3 and args.seed == 0 and not args.strict
+
+
+def test_html_draws_the_tree_coloured_by_what_changed(capsys, tmp_path):
+    from fkref.reports.figures import CHANGED_COLOUR, ENGINE_COLOUR, MISSING_COLOUR, REFERENCE_COLOUR
+
+    # tool_joint moved (tool and tip move); j1's limits changed (l1 does not move); a new link.
+    limit = '<limit lower="-1.0" upper="1.2" effort="99" velocity="2"/>'
+    old = _urdf(_arm())
+    new = _urdf(_arm(tool_joint={"xyz": "0.24 0 0"}, j1={"limit": limit})
+                + [_joint("extra_joint", "fixed", "base", "extra")], links=["base", "l1", "l2", "tool", "tip", "side",
+                                                                            "extra"])
+    page = tmp_path / "d.html"
+    assert run(capsys, tmp_path, old, new, "--html", str(page))[0] == EXIT_FOUND
+    (tree,) = re.findall(r"<svg[^>]*><title>[^<]*the kinematic tree</title>.*?</svg>", page.read_text(), re.S)
+    colour_of = {link: c for c, link in re.findall(r'<circle [^>]*fill="(#\w+)"><title>([^<]+)</title>', tree)}
+    assert colour_of == {"base": REFERENCE_COLOUR, "l1": CHANGED_COLOUR, "l2": REFERENCE_COLOUR,
+                         "tool": ENGINE_COLOUR, "tip": ENGINE_COLOUR, "side": REFERENCE_COLOUR,
+                         "extra": MISSING_COLOUR}
+
+
+def _mjcf_free_body(pos: str) -> str:
+    return (f'<mujoco model="m"><worldbody><body name="box" pos="{pos}"><freejoint name="float"/>'
+            '<geom type="box" size="0.1 0.1 0.1"/><body name="lid" pos="0 0 0.2"><joint name="hinge" type="hinge" '
+            'axis="0 1 0"/><geom type="sphere" size="0.05"/></body></body></worldbody></mujoco>')
+
+
+def test_a_free_bodys_starting_pose_is_a_default_change(capsys, tmp_path):
+    """MJCF places a free body by its qpos0 (the joint's default), not by an origin: a
+    moved body changes no FK of a given configuration, but the change is listed."""
+    old, new = tmp_path / "old.xml", tmp_path / "new.xml"
+    old.write_text(_mjcf_free_body("0 0 1"))
+    new.write_text(_mjcf_free_body("0.5 0 1"))
+    path = tmp_path / "d.json"
+    code, out, _ = run_args(capsys, str(old), str(new), "--json", str(path))
+    data = json.loads(path.read_text())
+    assert code == EXIT_OK, out
+    [change] = data["changes"]
+    assert change["field"] == "default" and change["affects_fk"] == "none"
+    assert change["before"][:3] == [0.0, 0.0, 1.0] and change["after"][:3] == [0.5, 0.0, 1.0]
+    assert "default" in out
+    assert run_args(capsys, str(old), str(new), "--strict")[0] == EXIT_FOUND
