@@ -1,11 +1,11 @@
 """Corpus throughput: the same cases run three ways in one run, in cases per second.
 
-    python -m benchmarks.corpus_throughput               # the README's table
+    python -m benchmarks.corpus_throughput               # the table of docs/performance.md
     python -m benchmarks.corpus_throughput --json out.json
-    python -m benchmarks.corpus_throughput --readme README.md
+    python -m benchmarks.corpus_throughput --doc docs/performance.md
 
 The cases are a fixed slice of the built-in corpus, built by ``fkref corpus``'s own
-`fkref.cli.corpus_cases` (its option defaults, engine selection, tolerances): the first
+`fkref.cli.corpus.corpus_cases` (its option defaults, engine selection, tolerances): the first
 ``--robots`` robots of the registry (12; their floating-base variants too) x every
 installed engine that reads their format, 256 poses, FK + Jacobians + centre of mass.
 They run:
@@ -33,9 +33,12 @@ from typing import Any
 
 import fkref
 from fkref import corpus
-from fkref.cli import _select_engines, _tolerances, build_parser, corpus_cases
+from fkref.cli.corpus import corpus_cases
+from fkref.cli.main import build_parser
+from fkref.cli.run import check_options
 from fkref.harness.executors import dask_executor, run_on_executor
-from fkref.harness.isolation import CaseSpec, RunOutcome, run_isolated
+from fkref.harness.pool import RunOutcome, run_isolated
+from fkref.harness.worker import CaseSpec
 
 from . import readme
 
@@ -45,10 +48,10 @@ WARM_UP_ROBOT = "edge/joint_types"  # small, read by every URDF engine
 
 def corpus_specs(n_robots: int, poses: int = 256) -> list[CaseSpec]:
     """The cases ``fkref corpus`` would run on the first ``n_robots`` robots (its own
-    `fkref.cli.corpus_cases`; those fkref itself rejects run no engine)."""
+    `fkref.cli.corpus.corpus_cases`; those fkref itself rejects run no engine)."""
     args = build_parser().parse_args(["corpus", "--poses", str(poses)])
-    _select_engines(args)  # every installed engine, as the corpus's default
-    return corpus_cases(args, corpus.registry()[:n_robots], _tolerances(args))[0]
+    options = check_options(args)  # every installed engine, as the corpus's default
+    return corpus_cases(options, corpus.registry()[:n_robots])[0]
 
 
 def warm_up_specs(specs: list[CaseSpec]) -> list[CaseSpec]:
@@ -80,7 +83,7 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--robots", type=int, default=ROBOTS, help=f"the first N robots of the registry ({ROBOTS})")
     parser.add_argument("--poses", type=int, default=256, help="random poses per case (default 256)")
     parser.add_argument("--json", type=Path, help="write the figures here")
-    parser.add_argument("--readme", type=Path, help="write the table into this README's benchmark block")
+    readme.add_doc_option(parser)
     args = parser.parse_args(argv)
     specs = corpus_specs(args.robots, args.poses)
     warm = warm_up_specs(specs)
@@ -115,7 +118,7 @@ def main(argv: list[str] | None = None) -> int:
             f"{startup['forkserver_s']:.1f} s (once per process, shared by both run_isolated rows); "
             f"the Dask cluster {startup['dask_cluster_start_s']:.1f} s, then its workers' first cases "
             f"{startup['dask_workers_first_cases_s']:.1f} s.")
-    readme.publish("corpus_throughput", text, args.readme)
+    readme.publish("corpus_throughput", text, args.doc)
     baseline_way, (baseline, _) = next(iter(outcomes.items()))
     for way, (outcome, _) in outcomes.items():
         if not outcome.complete:

@@ -2,7 +2,7 @@
 DIR``): cases, wall time, time inside engine calls against the harness's, per engine.
 
     python -m benchmarks.corpus_time reports/timings.json
-    python -m benchmarks.corpus_time reports/timings.json --readme README.md
+    python -m benchmarks.corpus_time reports/timings.json --doc docs/performance.md
 
 ``python -m benchmarks.fk_speed --corpus`` runs a corpus and prints the same summary.
 """
@@ -36,7 +36,7 @@ def summarize(timings: dict[str, Any], jobs: int, wall_s: float | None = None) -
 
 
 def line(c: dict[str, Any]) -> str:
-    """The summary as the README prints it."""
+    """The summary as docs/performance.md prints it."""
     return (f"fkref corpus --jobs {c['jobs']}: {c['cases']} cases ({c['results']} results: FK, Jacobians, "
             f"centre of mass) in {c['wall_s']:.1f} s wall; "
             f"inside engine calls {c['engine_time_s']:.1f} s of {c['case_time_s']:.1f} s case time "
@@ -53,11 +53,11 @@ def _jobs(command: str) -> int:  # timings.json before it recorded its jobs
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("timings", type=Path, help="a corpus run's timings.json")
-    parser.add_argument("--readme", type=Path, help="write the summary into this README's benchmark block")
+    readme.add_doc_option(parser, "the summary")
     args = parser.parse_args(argv)
     timings = json.loads(args.timings.read_text())
     text = line(summarize(timings, timings.get("jobs") or _jobs(timings.get("command", ""))))
-    readme.publish("corpus_time", text, args.readme)
+    readme.publish("corpus_time", text, args.doc)
     return 0
 
 

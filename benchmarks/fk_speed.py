@@ -1,11 +1,11 @@
 """FK speed: fkref against every engine, on the same poses, in one run.
 
-    python -m benchmarks.fk_speed                 # the README's table
+    python -m benchmarks.fk_speed                 # the tables of docs/performance.md
     python -m benchmarks.fk_speed --json out.json
     python -m benchmarks.fk_speed --corpus        # also time a whole `fkref corpus` run
     python -m benchmarks.fk_speed --scaling       # also fkref at B = 1 000 000 (memory, time)
     python -m benchmarks.fk_speed --threads       # also the threads policy, with a busy core
-    python -m benchmarks.fk_speed --adapters --threads --corpus --json benchmarks/results.json --readme README.md
+    python -m benchmarks.fk_speed --adapters --threads --corpus --json benchmarks/results.json --doc docs/performance.md
 
 Microseconds per pose, every link frame, for panda, talos_reduced, tiago_dual and a
 generated 241-link chain (fkref/corpus/models/deep_chain.urdf), at B = 1, 100 and 10 000:
@@ -39,13 +39,17 @@ import tempfile
 import time
 from collections.abc import Callable
 from pathlib import Path
-from typing import Any
+from typing import Any, cast
 
 import numpy as np
 
 import fkref
 from fkref import corpus
 from fkref.engines import base, registry
+from fkref.engines.mujoco import MujocoModel
+from fkref.engines.pinocchio import PinocchioModel
+from fkref.engines.pytorch_kinematics import PytorchKinematicsModel
+from fkref.engines.yourdfpy import YourdfpyModel
 
 from . import corpus_time, fk_threads, readme
 
@@ -81,10 +85,11 @@ def bench_robot(name: str, batches: tuple[int, ...], min_time: float) -> list[di
     robot = model_entry.load()
     urdf = model_entry.urdf
     source = model_entry.model_source
-    pin_model = registry.get_engine("pinocchio").load(robot, source)
-    mj_model = registry.get_engine("mujoco").load(robot, source)
-    pk_model = registry.get_engine("pytorch-kinematics").load(robot, source)
-    yd_model = registry.get_engine("yourdfpy").load(robot, source)
+    # Each engine's own model, driven directly (the adapter's classes: their fields).
+    pin_model = cast(PinocchioModel, registry.get_engine("pinocchio").load(robot, source))
+    mj_model = cast(MujocoModel, registry.get_engine("mujoco").load(robot, source))
+    pk_model = cast(PytorchKinematicsModel, registry.get_engine("pytorch-kinematics").load(robot, source))
+    yd_model = cast(YourdfpyModel, registry.get_engine("yourdfpy").load(robot, source))
     chain32 = __import__("pytorch_kinematics").build_chain_from_urdf(urdf.encode()).to(dtype=torch.float32)
     naive = yourdfpy.URDF.load(io.BytesIO(urdf.encode()), load_meshes=False, build_collision_scene_graph=False)
     # The naive yourdfpy way, once per robot, on distinct poses (the same pose repeated
@@ -273,7 +278,7 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--threads", action="store_true",
                         help="also the threads policy, quiet and with a busy core (benchmarks/fk_threads.py)")
     parser.add_argument("--json", type=Path, help="write the figures here")
-    parser.add_argument("--readme", type=Path, help="write the tables into this README's benchmark blocks")
+    readme.add_doc_option(parser, "the tables")
     args = parser.parse_args(argv)
     blocks: dict[str, str] = {}
     rows = []
@@ -310,9 +315,9 @@ def main(argv: list[str] | None = None) -> int:
         print("\n" + blocks["corpus_time"])
     if args.json:
         args.json.write_text(json.dumps(result, indent=1) + "\n")
-    if args.readme:
+    if args.doc:
         for name, text in blocks.items():
-            readme.write_block(args.readme, name, text)
+            readme.write_block(args.doc, name, text)
     return 0
 
 

@@ -77,7 +77,8 @@ def measure(names: tuple[str, ...], batches: tuple[int, ...], seconds: float) ->
             q = robot.random_configuration(rng=0, batch_size=B)
             buffer = np.empty((B, len(robot.link_names), 4, 4))
             setups.append((name, len(robot.link_names), B, robot, q, buffer))
-    rows = {(name, B): {"robot": name, "links": links, "batch": B} for name, links, B, *_ in setups}
+    rows: dict[tuple[str, int], dict[str, Any]] = {(name, B): {"robot": name, "links": links, "batch": B}
+                                                   for name, links, B, *_ in setups}
     saved = threads.PARALLEL_MIN_WORK
     try:
         for condition, context in (("quiet", _nothing), ("busy", busy_core)):

@@ -1,8 +1,8 @@
 """Jacobian and centre-of-mass speed: fkref against Pinocchio, on the same poses, in one run.
 
-    python -m benchmarks.jacobian_speed                  # the README's table
+    python -m benchmarks.jacobian_speed                  # the table of docs/performance.md
     python -m benchmarks.jacobian_speed --json out.json
-    python -m benchmarks.jacobian_speed --json benchmarks/jacobian_results.json --readme README.md
+    python -m benchmarks.jacobian_speed --json benchmarks/jacobian_results.json --doc docs/performance.md
 
 Microseconds per pose for panda and talos_reduced:
 - every link's Jacobian at its origin, in world_aligned axes (Pinocchio's
@@ -28,9 +28,10 @@ import platform
 import sys
 from collections.abc import Iterator
 from pathlib import Path
-from typing import Any
+from typing import Any, cast
 
 from fkref import corpus
+from fkref.engines.pinocchio import PinocchioModel
 
 from . import readme
 from .fk_speed import best_time
@@ -61,7 +62,7 @@ def bench(name: str, block: int, min_time: float) -> list[dict[str, Any]]:
     entry = corpus.get(name)
     robot = entry.load()
     q = robot.random_configuration(rng=0, batch_size=BATCH)
-    loaded = registry.get_engine("pinocchio").load(robot, entry.model_source)
+    loaded = cast(PinocchioModel, registry.get_engine("pinocchio").load(robot, entry.model_source))
     model, data = loaded.model, loaded.data
     values, _ = robot.joint_values(robot.random_configuration(rng=1, batch_size=PINOCCHIO_POSES), PINOCCHIO_POSES)
     qs = list(loaded.to_engine(values, PINOCCHIO_POSES))
@@ -127,11 +128,11 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--block", type=int, default=256, help="poses per robot.jacobians call (default 256)")
     parser.add_argument("--min-time", type=float, default=0.5)
     parser.add_argument("--json", type=Path)
-    parser.add_argument("--readme", type=Path, help="write the table into this README's benchmark block")
+    readme.add_doc_option(parser)
     args = parser.parse_args(argv)
     rows = [row for name in args.robots for row in bench(name, args.block, args.min_time)]
     text = table(rows, args.block) + "\n\n" + goals(rows)
-    readme.publish("jacobian_speed", text, args.readme)
+    readme.publish("jacobian_speed", text, args.doc)
     if args.json:
         args.json.write_text(json.dumps({"machine": platform.platform(), "python": sys.version.split()[0],
                                          "block": args.block, "rows": rows}, indent=1) + "\n")

@@ -1,7 +1,7 @@
 """How long the commands a user waits on take, wall clock, each run as a fresh process.
 
     python -m benchmarks.latency
-    python -m benchmarks.latency --readme README.md
+    python -m benchmarks.latency --doc docs/performance.md
 
 - ``fkref engines`` (versions from package metadata: no engine is imported);
 - ``fkref check panda.urdf --poses 64`` with the default engines (every installed one),
@@ -24,7 +24,6 @@ import sys
 import tempfile
 import time
 from collections.abc import Iterator
-from pathlib import Path
 
 from fkref import corpus
 
@@ -106,10 +105,10 @@ def table(rows: list[tuple[str, float]]) -> str:
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--repeats", type=int, default=3, help="runs per figure, the median shown (default 3)")
-    parser.add_argument("--readme", type=Path, help="write the table into this README's benchmark block")
+    readme.add_doc_option(parser)
     args = parser.parse_args(argv)
     text = table(measure(args.repeats))
-    readme.publish("latency", text, args.readme)
+    readme.publish("latency", text, args.doc)
     return 0
 
 

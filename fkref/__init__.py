@@ -26,10 +26,10 @@ from fkref.kinematics.metrics import position_error, rotation_error
 from fkref.model.config import CONTINUOUS_RANGE, UNBOUNDED_TRANSLATION, Configuration, Coordinate
 from fkref.model.elements import Joint, JointType, Limits, Link, Mimic, Origin
 from fkref.readers.lint import LintWarning
-from fkref.readers.mjcf.reader import load_mjcf, parse_mjcf
-from fkref.readers.sdf.reader import load_sdf, parse_sdf
-from fkref.readers.source import ModelSource, read_source
-from fkref.readers.urdf.reader import load_urdf, parse_urdf
+from fkref.readers.mjcf.reader import parse_mjcf
+from fkref.readers.sdf.reader import parse_sdf
+from fkref.readers.source import ModelSource, load_mjcf, load_sdf, load_urdf, read_source
+from fkref.readers.urdf.reader import parse_urdf
 from fkref.robot import DEFAULT_FLOATING_BASE, Robot
 from fkref.version import __version__
 

@@ -2,6 +2,6 @@
 
 import sys
 
-from fkref.cli import main
+from fkref.cli.main import main
 
 sys.exit(main())

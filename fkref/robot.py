@@ -351,12 +351,12 @@ class Robot:
         return _mass.center_of_mass_and_jacobian(self, q, batch_size)
 
     @cached_property
-    def _jacobian_plan(self) -> _jacobian._Plan:
-        return _jacobian._Plan(self)
+    def _jacobian_plan(self) -> _jacobian.JacobianPlan:
+        return _jacobian.JacobianPlan(self)
 
     @cached_property
-    def _folded_mass(self) -> _mass._Folded:
-        return _mass._fold(self)
+    def _folded_mass(self) -> _mass.FoldedMass:
+        return _mass.fold_fixed_links(self)
 
     @cached_property
     def _compiled_fk(self) -> CompiledFK:

@@ -9,9 +9,9 @@ Two tiers, as Drake sizes its tests ("small" unless a test says otherwise):
 - the **full tier**, ``python -m pytest --full`` (or ``FKREF_TIER=full``;
   ``.ci/full`` runs it): the fast tier plus every test marked ``full`` (every robot x
   engine of the conformance suite, the engine server, the slowest process tests), with
-  Hypothesis's ``thorough`` profile.
+  Hypothesis's ``full`` profile.
 
-Choose a Hypothesis profile with ``FKREF_PROFILE=ci|thorough|dev``. A failure prints the
+Choose a Hypothesis profile with ``FKREF_PROFILE=ci|full|thorough|dev``. A failure prints the
 shrunk example and a ``@reproduce_failure`` line; with the ci profile (derandomized)
 re-running the same test reproduces it.
 
@@ -51,13 +51,23 @@ settings.register_profile(
     print_blob=True,
     suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large],
 )
+# The full tier's: five times the ci profile's examples, randomized, over every robot x
+# engine case (thorough's 1 000 would make that sweep take days on 2 cores).
+settings.register_profile(
+    "full",
+    max_examples=200,
+    derandomize=False,
+    deadline=None,
+    print_blob=True,
+    suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large],
+)
 settings.register_profile("dev", max_examples=10, deadline=None, print_blob=True)
 
 
 def pytest_addoption(parser: pytest.Parser) -> None:
     parser.addoption("--full", action="store_true", default=os.environ.get("FKREF_TIER") == "full",
                      help="run the full tier: every robot x engine, the engine server, the slowest process tests, "
-                          "Hypothesis's thorough profile (also FKREF_TIER=full)")
+                          "Hypothesis's full profile (also FKREF_TIER=full)")
 
 
 def full_tier(config: pytest.Config) -> bool:
@@ -68,14 +78,15 @@ def pytest_configure(config: pytest.Config) -> None:
     config.addinivalue_line("markers", "full: in the full tier only (pytest --full): slow, or a sweep the corpus run "
                                        "already makes")
     config.addinivalue_line("markers", f"slow(reason): in the fast tier, allowed a call over {FAST_LIMIT_S:g} s")
-    default = "thorough" if full_tier(config) else "ci"
+    default = "full" if full_tier(config) else "ci"
     settings.load_profile(os.environ.get("FKREF_PROFILE", default))
 
 
 def pytest_collection_modifyitems(config: pytest.Config, items: list[pytest.Item]) -> None:
     if full_tier(config):
         return
-    fast, full = [], []
+    fast: list[pytest.Item] = []
+    full: list[pytest.Item] = []
     for item in items:
         (full if item.get_closest_marker("full") else fast).append(item)
     if full:
@@ -109,7 +120,7 @@ def _stop_on_ctrl_c():
         if signum == signal.SIGINT and callable(handler):
             inner = handler
 
-            def handler(signum, frame):  # noqa: F811 - the wrapped handler
+            def handler(signum, frame):  # the wrapped handler
                 global _interrupted
                 _interrupted = True
                 return inner(signum, frame)
@@ -154,7 +165,7 @@ def _working_folder(tmp_path_factory: pytest.TempPathFactory):
 
 def run_cli(capsys, *argv: str) -> tuple[int, str, str]:
     """Run the ``fkref`` command line in-process: (exit status, stdout, stderr)."""
-    from fkref.cli import main
+    from fkref.cli.main import main
 
     code = main(list(argv))
     out, err = capsys.readouterr()

@@ -6,11 +6,10 @@ from fkref.corpus.registry import (
     FLOATING_BASE_VARIANTS,
     Case,
     RobotModel,
-    cases,
     get,
     registry,
     select,
 )
 
-__all__ = ["EDGE_CASES_DIR", "FLOATING_BASE_SUFFIX", "FLOATING_BASE_VARIANTS", "Case", "RobotModel", "cases", "get",
+__all__ = ["EDGE_CASES_DIR", "FLOATING_BASE_SUFFIX", "FLOATING_BASE_VARIANTS", "Case", "RobotModel", "get",
            "registry", "select"]

@@ -26,7 +26,7 @@ from fkref.model.elements import JointType
 from fkref.readers.source import ModelSource, read_source
 from fkref.robot import Robot
 
-__all__ = ["RobotModel", "Case", "registry", "get", "select", "cases", "EDGE_CASES_DIR", "FLOATING_BASE_VARIANTS",
+__all__ = ["RobotModel", "Case", "registry", "get", "select", "EDGE_CASES_DIR", "FLOATING_BASE_VARIANTS",
            "FLOATING_BASE_SUFFIX"]
 
 EDGE_CASES_DIR = Path(__file__).parent / "models"
@@ -153,20 +153,20 @@ def _example_robot_data() -> list[RobotModel]:
     sdf_files = sorted(str(f) for f in dist.files or () if str(f).endswith(".sdf"))
     stems = [Path(f).stem for f in files]
     source = f"{_ERD} {dist.version}"
-    license = dist.metadata.get("License") or "BSD-3-Clause"
+    license = (dist.metadata["License"] if "License" in dist.metadata else None) or "BSD-3-Clause"
     entries = []
     for file, stem in zip(files, stems):
         parts = Path(file).parts
         package = next((p for p in parts if p.endswith(("_description", "_data"))), parts[-3])
         name = stem if stems.count(stem) == 1 else f"{stem}-{package.removesuffix('_description')}"
-        path = Path(dist.locate_file(file))
+        path = Path(str(dist.locate_file(file)))
         label = f"{_ERD}:{file.split('share/example-robot-data/', 1)[-1]}"
         entries.append(_entry(name, path, source, f"{license} (package; upstream models vary)", f"{package}/{Path(file).name}", label))
     for file in sdf_files:
         parts = Path(file).parts
         package = next((p for p in parts if p.endswith(("_description", "_data"))), parts[-3])
         label = f"{_ERD}:{file.split('share/example-robot-data/', 1)[-1]}"
-        entries.append(_entry(f"sdf/{Path(file).stem}", Path(dist.locate_file(file)), source,
+        entries.append(_entry(f"sdf/{Path(file).stem}", Path(str(dist.locate_file(file))), source,
                               f"{license} (package; upstream models vary)", f"{package}/{Path(file).name}", label))
     return entries
 
@@ -188,7 +188,7 @@ def _dm_control() -> list[RobotModel]:
     except importlib.metadata.PackageNotFoundError:
         return []
     files = sorted(str(f) for f in dist.files or () if re.fullmatch(r"dm_control/suite/[^/]+\.xml", str(f)))
-    return [_entry(f"dm_control/{Path(f).stem}", Path(dist.locate_file(f)), f"dm_control {dist.version}", "Apache-2.0",
+    return [_entry(f"dm_control/{Path(f).stem}", Path(str(dist.locate_file(f))), f"dm_control {dist.version}", "Apache-2.0",
                    f"dm_control suite: {Path(f).name}", f"dm-control:{f}") for f in files]
 
 
@@ -217,7 +217,7 @@ def get(name: str) -> RobotModel:
 @dataclass(frozen=True)
 class Case:
     """One robot x engine x floating-base variant: what the corpus runs and the test
-    suite parametrizes over (one test id each)."""
+    suite parametrizes over (one test id each; the list: `fkref.harness.cases`)."""
 
     model: RobotModel
     engine: str
@@ -231,22 +231,6 @@ class Case:
     @property
     def id(self) -> str:
         return f"{self.name}-{self.engine}"
-
-
-def cases(engines: list[str] | tuple[str, ...], pattern: str | None = None, floating_base: bool = True) -> list[Case]:
-    """Every case of the valid registered robots (those whose name contains ``pattern``)
-    x the ``engines`` that read its format, with the floating-base variants unless
-    ``floating_base`` is False."""
-    from fkref.engines import registry  # the adapters build on this module
-
-    formats = {engine: registry.get_engine(engine).formats for engine in engines}
-    return [
-        Case(m, engine, fb)
-        for m in select(pattern, valid_only=True)
-        for fb in ((False, True) if m.floating_base_variant and floating_base else (False,))
-        for engine in engines
-        if m.format in formats[engine]
-    ]
 
 
 def select(pattern: str | None = None, *, valid_only: bool = False) -> tuple[RobotModel, ...]:

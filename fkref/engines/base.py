@@ -298,7 +298,7 @@ class Engine(abc.ABC):
         jacobians: which link Jacobians it computes (frames, API) and how its velocity
             coordinates are mapped, one line for the README's quantities table; empty
             when it computes none (its models' `EngineModel.jacobian_frames` say which).
-        centre_of_mass: the same for the centre of mass (`EngineModel.com_entries`).
+        center_of_mass: the same for the centre of mass (`EngineModel.com_entries`).
     """
 
     name: ClassVar[str]
@@ -314,7 +314,7 @@ class Engine(abc.ABC):
     driven: ClassVar[str] = ""
     adapts: ClassVar[str] = ""
     jacobians: ClassVar[str] = ""
-    centre_of_mass: ClassVar[str] = ""
+    center_of_mass: ClassVar[str] = ""
 
     def engine_imports(self) -> tuple[str, ...]:
         """The modules that starting this engine imports (`imports`, else `module`)."""

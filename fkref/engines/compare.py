@@ -8,7 +8,6 @@ from dataclasses import dataclass
 import numpy as np
 
 from fkref.engines.tolerances import Tolerance
-from fkref.kinematics.frames import LinkPoses
 from fkref.kinematics.metrics import position_error, rotation_error
 
 __all__ = ["LinkError", "compare_poses", "compare_jacobians", "compare_com", "disagreeing_links", "describe"]
@@ -37,7 +36,7 @@ class LinkError:
         return self.ratio(tol) > 1.0
 
 
-def compare_poses(reference: LinkPoses, engine: Mapping[str, np.ndarray]) -> dict[str, LinkError]:
+def compare_poses(reference: Mapping[str, np.ndarray], engine: Mapping[str, np.ndarray]) -> dict[str, LinkError]:
     """Errors of every link the engine provides, against the reference ``(B, 4, 4)`` poses."""
     return {
         link: LinkError(

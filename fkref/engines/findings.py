@@ -6,20 +6,38 @@ alike, for one quantity (``"fk"``, ``"jacobian"``, ``"com"``; a load failure, an
 unsupported feature or an invalid model is every quantity's): a finding that disappears fails the run (so we learn an engine was fixed) just
 as a new disagreement does. ``links`` lists exactly the links that disagree; every
 other link must still agree. ``seen_with`` is the engine version where it was observed.
-An engine's findings live in its adapter (`Engine.findings`); the corpus's own (files
-fkref rejects) are `CORPUS_FINDINGS` here.
+
+Findings are data: each engine's live in a TOML file beside its adapter
+(``fkref/engines/<engine>.findings.toml``, or ``findings.toml`` in an engine's package),
+read by `load_findings` (`Engine.findings`); the corpus's own (files fkref rejects) are
+`CORPUS_FINDINGS` (``fkref/corpus/findings.toml``). A file's entries, in order:
+
+    [[finding]]
+    name = "NO_DOF_JACOBIAN"        # optional: the adapter or a test refers to it
+    group = "MJCF_SDF"              # optional: several entries referred to together
+    robots = ["edge/planar_tilted", "edge/planar_tilted+floating_base"]  # one finding each
+    status = "disagree"             # or load_failed, unsupported, invalid
+    quantity = "fk"                 # default; or "jacobian" (links "LINK [FRAME]"), "com"
+    summary = "what the engine does differently"
+    seen_with = "pin 4.1.0"         # default: the file's top-level seen_with
+    links = ["slider", "arm"]       # a disagreement: exactly the links that disagree
+    message = "..."                 # otherwise: a fragment of the engine's message
+    outside_corpus = true           # a test reproduces it, not a corpus case
 """
 
 from __future__ import annotations
 
-from collections.abc import Iterable
-from dataclasses import dataclass
+import sys
+from collections.abc import Iterable, Mapping
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
 
-from fkref.corpus.registry import FLOATING_BASE_SUFFIX
+from fkref.corpus.registry import EDGE_CASES_DIR, FLOATING_BASE_SUFFIX
 from fkref.engines.status import Match, Status
 
-__all__ = ["Finding", "CORPUS_FINDINGS", "all_findings", "finding_for", "match_finding", "with_floating_base",
-           "each", "disagreements", "FLOATING_BASE"]
+__all__ = ["Finding", "Findings", "FindingsError", "load_findings", "CORPUS_FINDINGS", "match_finding",
+           "FLOATING_BASE"]
 
 FLOATING_BASE = FLOATING_BASE_SUFFIX  # suffix of a case whose robot has a floating base
 
@@ -72,82 +90,83 @@ def match_finding(
     return Match.UNEXPLAINED, f"now {status}, recorded as {finding.status} with {finding.seen_with}"
 
 
-def with_floating_base(finding: Finding) -> list[Finding]:
-    """The finding on the robot and on its floating-base variant."""
-    return [finding, Finding(**{**finding.__dict__, "robot": finding.robot + FLOATING_BASE})]
+class FindingsError(ValueError):
+    """A findings file that does not read as one (a bug of fkref's own data: one line)."""
 
 
-# (robot, links whose pose disagrees, links whose world_aligned Jacobian does)
-DisagreementCase = tuple[str, tuple[str, ...], tuple[str, ...]]
+@dataclass(frozen=True)
+class Findings:
+    """An engine's recorded findings, as its data file lists them."""
+
+    corpus: tuple[Finding, ...]  # what the corpus's cases are matched against
+    outside_corpus: tuple[Finding, ...] = ()  # each reproduced by a test instead
+    named: Mapping[str, tuple[Finding, ...]] = field(default_factory=dict)
+    seen_with: str | None = None  # the file's default: the engine version its findings were seen with
+
+    def __getitem__(self, name: str) -> Finding:
+        """The finding called ``name`` (its first, when it names one per robot)."""
+        try:
+            return self.named[name][0]
+        except KeyError:
+            raise KeyError(f"no finding named {name!r} (named: {', '.join(self.named) or 'none'})") from None
+
+    def group(self, name: str) -> tuple[Finding, ...]:
+        """Every finding of the entry called ``name`` (one per robot)."""
+        self[name]  # the error that lists the names
+        return self.named[name]
 
 
-def each(engine: str, seen_with: str, status: str, summary: str, message: str,
-         robots: tuple[str, ...]) -> tuple[Finding, ...]:
-    """One finding per robot: a load failure or an unsupported feature, by its message."""
-    return tuple(Finding(engine, robot, status, summary, seen_with, message=message) for robot in robots)
+_FIELDS = {"name", "group", "robots", "status", "quantity", "summary", "seen_with", "links", "message", "outside_corpus"}
 
 
-def disagreements(engine: str, seen_with: str, summary: str, jacobian: str,
-                  cases: tuple[DisagreementCase, ...]) -> tuple[Finding, ...]:
-    """Per case: the FK finding, and the Jacobian's that follows from it (if any link's)."""
-    found: list[Finding] = []
-    for robot, fk_links, jacobian_links in cases:
-        found.append(Finding(engine, robot, "disagree", summary, seen_with, links=fk_links))
-        if jacobian_links:
-            found.append(Finding(engine, robot, "disagree", jacobian, seen_with, quantity="jacobian",
-                                 links=tuple(f"{link} [world_aligned]" for link in jacobian_links)))
-    return tuple(found)
+def _toml(path: Path) -> dict[str, Any]:
+    if sys.version_info >= (3, 11):
+        import tomllib
+    else:  # pragma: no cover - Python 3.10
+        import tomli as tomllib
+    try:
+        return tomllib.loads(path.read_text(encoding="utf-8"))
+    except (OSError, ValueError) as exc:
+        raise FindingsError(f"{path}: {exc}") from None
+
+
+def load_findings(path: str | Path, engine: str, seen_with: str | None = None) -> Findings:
+    """The findings of ``engine`` in the TOML file at ``path`` (the format: this module's
+    docstring), in the file's order. ``seen_with``: the version an entry was seen with
+    when neither it nor the file says (a file two engines share)."""
+    path = Path(path)
+    data = _toml(path)
+    default_seen_with = data.get("seen_with", seen_with)
+    corpus: list[Finding] = []
+    outside: list[Finding] = []
+    named: dict[str, tuple[Finding, ...]] = {}
+    groups: dict[str, str] = {}
+    for i, entry in enumerate(data.get("finding", [])):
+        where = f"{path}: finding {i + 1}" + (f" ({entry['name']})" if "name" in entry else "")
+        unknown = set(entry) - _FIELDS
+        if unknown:
+            raise FindingsError(f"{where}: unknown fields {sorted(unknown)} (known: {', '.join(sorted(_FIELDS))})")
+        seen_with = entry.get("seen_with", default_seen_with)
+        if not entry.get("robots") or not entry.get("status") or not entry.get("summary") or not seen_with:
+            raise FindingsError(f"{where}: robots, status, summary and seen_with are required")
+        made = tuple(
+            Finding(engine, robot, entry["status"], entry["summary"], seen_with, links=tuple(entry.get("links", ())),
+                    message=entry.get("message", ""), quantity=entry.get("quantity", "fk"))
+            for robot in entry["robots"]
+        )
+        (outside if entry.get("outside_corpus") else corpus).extend(made)
+        if "name" in entry:
+            if entry["name"] in named:
+                raise FindingsError(f"{where}: a second finding named {entry['name']!r}")
+            named[entry["name"]] = made
+        if "group" in entry:
+            if entry["group"] in named and "group" not in groups.get(entry["group"], ""):
+                raise FindingsError(f"{where}: group {entry['group']!r} is also a finding's name")
+            groups[entry["group"]] = "group"
+            named[entry["group"]] = named.get(entry["group"], ()) + made
+    return Findings(tuple(corpus), tuple(outside), named, default_seen_with)
 
 
 # fkref itself rejects these files of the corpus (engine "fkref"): broken upstream.
-_ERD = "example-robot-data 6.0.0"
-CORPUS_FINDINGS: tuple[Finding, ...] = (
-    Finding("fkref", "ur3", "invalid", "an empty <robot/> without a name", _ERD, message="<robot>: missing attribute 'name'"),
-    Finding(
-        "fkref", "alex_psyonic_hands", "invalid", "its mimics name a joint, index_q1, that does not exist", _ERD,
-        message="<mimic joint='index_q1'>: no such joint",
-    ),
-    # Every gearbox joint of cassie.sdf closes a four-bar loop; fkref's SDFormat reader
-    # implements revolute, continuous, prismatic, fixed and ball joints only.
-    Finding(
-        "fkref", "sdf/cassie", "invalid", "fkref's SDFormat reader does not implement gearbox joints", _ERD,
-        message="joint type 'gearbox' is not supported",
-    ),
-)
-
-
-def all_findings(outside_corpus: bool = False) -> list[Finding]:
-    """The corpus's findings and every registered engine's (`Engine.findings`), and with
-    ``outside_corpus`` those a test reproduces instead (`Engine.findings_outside_corpus`)."""
-    from fkref.engines.registry import ENGINES, get_engine
-
-    found = list(CORPUS_FINDINGS)
-    for name in ENGINES:
-        try:
-            engine = get_engine(name)
-        except Exception:  # noqa: BLE001 - an adapter that cannot even be imported has no findings to offer
-            continue
-        found += engine.findings
-        if outside_corpus:
-            found += engine.findings_outside_corpus
-    return found
-
-
-# Statuses of the whole case, whichever quantity: the model does not load at all.
-_CASE_STATUSES = frozenset({Status.LOAD_FAILED, Status.UNSUPPORTED, Status.INVALID})
-
-
-def finding_for(engine: str, robot: str, quantity: str = "fk") -> Finding | None:
-    """The recorded finding of one case and quantity (engine ``"fkref"``: the corpus's
-    own); a finding of a model that does not load holds for every quantity."""
-    if engine == "fkref":
-        candidates: Iterable[Finding] = CORPUS_FINDINGS
-    else:
-        from fkref.engines.registry import get_engine
-
-        candidates = get_engine(engine).findings
-    return next(
-        (f for f in candidates
-         if f.engine == engine and f.robot == robot and (f.quantity == quantity or f.status in _CASE_STATUSES)),
-        None,
-    )
+CORPUS_FINDINGS: tuple[Finding, ...] = load_findings(
+    EDGE_CASES_DIR.parent / "findings.toml", "fkref").corpus

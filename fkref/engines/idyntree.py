@@ -43,6 +43,7 @@ import sys
 import tempfile
 from collections.abc import Iterator, Mapping
 from dataclasses import dataclass, field
+from pathlib import Path
 from typing import Any
 
 import numpy as np
@@ -62,7 +63,7 @@ from fkref.engines.base import (
     names,
     one_line,
 )
-from fkref.engines.findings import Finding, with_floating_base
+from fkref.engines.findings import load_findings
 from fkref.kinematics.jacobian import FRAMES
 from fkref.model.elements import JointType
 from fkref.readers.source import ModelSource
@@ -72,7 +73,8 @@ from fkref.spatial import normalize_quaternion, quat_wxyz_to_matrix
 __all__ = ["IdyntreeEngine"]
 
 _UNSUPPORTED = PLANAR_AND_FLOATING
-_NOT_SUPPORTED = "not currently supported by iDynTree"  # its parser's message for a joint type it lacks
+FINDINGS = load_findings(Path(__file__).with_suffix(".findings.toml"), "idyntree")
+_NOT_SUPPORTED = FINDINGS["NOT_SUPPORTED"].message  # its parser's message for a joint type it lacks
 # fkref's Jacobian frames as iDynTree's frame velocity representations.
 _REPRESENTATIONS = {
     "world_aligned": "MIXED_REPRESENTATION",
@@ -95,21 +97,6 @@ def _skew(p: np.ndarray) -> np.ndarray:
     S[..., 0, 1], S[..., 0, 2], S[..., 1, 2] = -p[..., 2], p[..., 1], -p[..., 0]
     S[..., 1, 0], S[..., 2, 0], S[..., 2, 1] = p[..., 2], -p[..., 1], p[..., 0]
     return S
-
-
-_IDT = "idyntree 15.1.0"
-FINDINGS = (
-    Finding("idyntree", "edge/floating_then_mimic", "unsupported", "floating joints are not supported", _IDT,
-            message=_NOT_SUPPORTED),
-    *with_floating_base(
-        Finding("idyntree", "edge/floating_inside", "unsupported", "floating joints are not supported", _IDT,
-                message=_NOT_SUPPORTED)
-    ),
-    *with_floating_base(
-        Finding("idyntree", "edge/planar_tilted", "unsupported", "planar joints are not supported", _IDT,
-                message=_NOT_SUPPORTED)
-    ),
-)
 
 
 @contextlib.contextmanager
@@ -243,7 +230,8 @@ class IdyntreeEngine(Engine):
     module = "idyntree"
     imports = ("idyntree.bindings",)
     extra = "idyntree"
-    findings = FINDINGS
+    findings = FINDINGS.corpus
+    findings_outside_corpus = FINDINGS.outside_corpus
     # Double precision throughout (FLOAT64, the default tolerance).
     # Its random models leave out planar and floating joints (its parser rejects them).
     random_models = dict(
@@ -256,7 +244,7 @@ class IdyntreeEngine(Engine):
               "axes (floating), mimic columns folded")
     jacobians = ("world_aligned, local, world: `getFrameFreeFloatingJacobian` in MIXED, BODY_FIXED, "
                  "INERTIAL_FIXED; base columns dropped (fixed base) or mapped per representation, mimic columns folded")
-    centre_of_mass = "`getCenterOfMassPosition`, `getCenterOfMassJacobian` (MIXED)"
+    center_of_mass = "`getCenterOfMassPosition`, `getCenterOfMassJacobian` (MIXED)"
 
     def notes(self, robot: Robot) -> list[str]:
         lacking = [j.name for j in robot.joints if j.type in _UNSUPPORTED]

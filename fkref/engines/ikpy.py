@@ -28,6 +28,7 @@ import tempfile
 import warnings
 from collections.abc import Mapping
 from dataclasses import dataclass, field
+from pathlib import Path
 from typing import Any
 
 import numpy as np
@@ -46,7 +47,7 @@ from fkref.engines.base import (
     one_line,
     require_joint_types,
 )
-from fkref.engines.findings import Finding, with_floating_base
+from fkref.engines.findings import load_findings
 from fkref.model.elements import JointType
 from fkref.readers.source import ModelSource
 from fkref.robot import Robot
@@ -55,31 +56,7 @@ __all__ = ["IkpyEngine"]
 
 _UNSUPPORTED = PLANAR_AND_FLOATING
 
-_IKPY = "ikpy 4.2.1"
-_UNSUPPORTED_SUMMARY = "planar and floating joints are not supported: its parser raises 'Unknown joint type'"
-FINDINGS = (
-    *with_floating_base(
-        Finding(
-            "ikpy", "edge/axes", "disagree",
-            "an <axis> is used as written, not normalized: a prismatic joint moves q * |axis| and a revolute one "
-            "gets a skewed, non-orthonormal rotation (Rodrigues' formula with a non-unit axis); the specification's "
-            "axis is a direction (every other reader normalizes it)",
-            _IKPY, links=("l1", "l2", "l3", "l4", "l5"),
-        )
-    ),
-    Finding("ikpy", "edge/pybullet_prismatic_axis", "disagree",
-            "an <axis> is used as written, not normalized: a prismatic joint moves q * |axis|", _IKPY,
-            links=("slider",)),
-    # Axes written to 6 digits, |axis| = 1 +- 6e-7: rotations off by up to 3e-7 rad.
-    *[Finding("ikpy", robot, "disagree", "an <axis> is used as written, not normalized: axes written to six digits "
-              "(|axis| - 1 up to 6e-7) scale the joint's rotation matrix, 1e-7 rad and more off; the specification's "
-              "axis is a direction", _IKPY, links=links) for robot, links in (
-        ("romeo", ('LFinger11Link', 'LFinger12Link', 'LFinger13Link', 'LFinger31Link', 'LFinger32Link', 'LFinger33Link', 'LThumb1Link', 'LThumb2Link', 'LThumb3Link', 'RFinger11Link', 'RFinger12Link', 'RFinger13Link', 'RFinger31Link', 'RFinger32Link', 'RFinger33Link', 'RThumb1Link', 'RThumb2Link', 'RThumb3Link')), ("romeo_laas_small", ('AccelerometerHead_sensor', 'CameraLeft_sensor', 'CameraRight_sensor', 'GyrometerHead_sensor', 'HeadPitch_link', 'HeadRollCollision_shape', 'HeadRoll_link', 'Head_effector', 'LArm_effector', 'LElbowRoll_link', 'LElbowYawCollision_shape', 'LElbowYaw_link', 'LShoulderPitch_link', 'LShoulderYawCollision_shape', 'LShoulderYaw_link', 'LWristPitchPillCollision_shape', 'LWristPitchSphereCollision_shape', 'LWristRoll_link', 'LWristYaw_link', 'NeckPitch_link', 'NeckYaw_link', 'RArm_effector', 'RElbowRoll_link', 'RElbowYawCollision_shape', 'RElbowYaw_link', 'RShoulderPitch_link', 'RShoulderYawCollision_shape', 'RShoulderYaw_link', 'RWristPitchPillCollision_shape', 'RWristPitchSphereCollision_shape', 'RWristRoll_link', 'RWristYaw_link', 'gaze', 'l_gripper', 'l_wrist', 'r_gripper', 'r_wrist')))],
-    *[Finding("ikpy", robot, "unsupported", _UNSUPPORTED_SUMMARY, _IKPY, message=kind)
-      for robot, kind in (("edge/floating_inside", "floating"), ("edge/floating_inside+floating_base", "floating"),
-                          ("edge/floating_then_mimic", "floating"), ("edge/planar_tilted", "planar"),
-                          ("edge/planar_tilted+floating_base", "planar"))],
-)
+FINDINGS = load_findings(Path(__file__).with_suffix(".findings.toml"), "ikpy")
 
 ONE_CHAIN_PER_PATH = Adaptation("one_chain_per_path", "one ikpy chain per root-to-leaf path")
 
@@ -129,7 +106,8 @@ class IkpyEngine(Engine):
     module = "ikpy"
     imports = ("ikpy.chain", "ikpy.logs")
     extra = "ikpy"
-    findings = FINDINGS
+    findings = FINDINGS.corpus
+    findings_outside_corpus = FINDINGS.outside_corpus
     # Its random models leave out planar and floating joints (unsupported) and non-unit
     # axes (used as written: edge/axes).
     random_models = dict(
@@ -186,7 +164,7 @@ class IkpyEngine(Engine):
                 got = [link.name for link in chain.links[1:]]
                 if got != [j.name for j in joints]:
                     raise LoadFailed(f"ikpy followed {got[:5]}, not the path {[j.name for j in joints][:5]}")
-                drivers: list[str | None] = [None] + [None if j.type is JointType.FIXED else j.name for j in joints]
+                drivers: list[str | None] = [None, *(None if j.type is JointType.FIXED else j.name for j in joints)]
                 links = [robot.root_link] + [j.child for j in joints]
                 provided = [(link, k) for k, link in enumerate(links) if link not in seen]
                 seen.update(link for link, _ in provided)

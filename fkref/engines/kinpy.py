@@ -60,6 +60,7 @@ import os
 import re
 from collections.abc import Mapping
 from dataclasses import dataclass, field
+from pathlib import Path
 from typing import Any
 
 import numpy as np
@@ -82,8 +83,7 @@ from fkref.engines.base import (
     one_line,
     require_joint_types,
 )
-from fkref.engines.findings import Finding, disagreements, each, with_floating_base
-from fkref.engines.urdf_parser_py_sdf import sdf_load_failures, sdf_notes
+from fkref.engines.urdf_parser_py_sdf import load_findings_with_sdf, sdf_notes
 from fkref.model.elements import JointType
 from fkref.readers.mjcf.reader import mjcf_features
 from fkref.readers.source import ModelSource
@@ -113,302 +113,10 @@ SDF_ROOT_FRAME = Adaptation(
     "the model frame)"
 )
 
-_KINPY = "kinpy 0.6.1"
-_URDF_FINDINGS: tuple[Finding, ...] = (
-    Finding("kinpy", "edge/floating_then_mimic", "unsupported", "floating joints are not supported", _KINPY,
-            message="floating"),
-    *with_floating_base(
-        Finding("kinpy", "edge/floating_inside", "unsupported", "floating joints are not supported", _KINPY,
-                message="floating")
-    ),
-    *with_floating_base(
-        Finding("kinpy", "edge/planar_tilted", "unsupported", "planar joints are not supported", _KINPY,
-                message="planar")
-    ),
-    # frame.py, Joint.__init__: a joint without axis gets [0, 0, 1]; Frame.get_transform:
-    # prismatic is ``pos=theta * self.joint.axis`` (the revolute quaternion normalizes).
-    *with_floating_base(
-        Finding(
-            "kinpy", "edge/axes", "disagree",
-            "a missing <axis> defaults to (0, 0, 1), not the specification's (1, 0, 0) (l4, l5); and prismatic "
-            "motion is q * axis, a non-unit axis is not normalized (l2, l3): the specification is right on both",
-            _KINPY, links=("l2", "l3", "l4", "l5"),
-        )
-    ),
-    # urdf.py, build_chain_from_urdf: the link's own <origin> (its parser reads one under
-    # <link>) becomes Link.offset, which chain.py's _forward_kinematics applies to that
-    # link's pose only; URDF has no link origin (urdfdom ignores the element).
-    Finding(
-        "kinpy", "edge/kinpy_link_origin", "disagree",
-        "an <origin> under <link>, which URDF does not have, moves that link's frame (not its children): "
-        "the specification (and urdfdom) ignore it",
-        _KINPY, links=("offset_link",),
-    ),
-    Finding(
-        "kinpy", "edge/pybullet_prismatic_axis", "disagree",
-        "prismatic motion is q * axis: a non-unit axis is not normalized (the specification moves q metres)",
-        _KINPY, links=("slider",),
-    ),
-    # Jacobians: each disagreement follows from an FK finding above; its Jacobian agrees
-    # with finite differences of its own FK there (jacobian.py: the prismatic column is
-    # the unnormalized axis, the link's own <origin> is the end point's offset).
-    *with_floating_base(
-        Finding(
-            "kinpy", "edge/axes", "disagree",
-            "follows from the FK finding: the prismatic column is the axis as written, not normalized (l2, l3), and "
-            "a missing <axis> is (0, 0, 1) (l4, l5)",
-            _KINPY, links=("l2 [world_aligned]", "l3 [world_aligned]", "l4 [world_aligned]", "l5 [world_aligned]"),
-            quantity="jacobian",
-        )
-    ),
-    Finding(
-        "kinpy", "edge/kinpy_link_origin", "disagree",
-        "follows from the FK finding: offset_link's Jacobian is taken at its <origin>-moved frame (0.5 m off j1's "
-        "axis, so a linear column where the specification has none); tip is not moved, and agrees",
-        _KINPY, links=("offset_link [world_aligned]",), quantity="jacobian",
-    ),
-    Finding(
-        "kinpy", "edge/pybullet_prismatic_axis", "disagree",
-        "follows from the FK finding: the prismatic column is the axis as written, (0, 0, 2), not the unit axis",
-        _KINPY, links=("slider [world_aligned]",), quantity="jacobian",
-    ),
-    Finding("kinpy", "icub", "load_failed", "its parser rejects a <material><texture> without a filename", _KINPY,
-            message="texture"),
-    Finding("kinpy", "icub_reduced", "load_failed", "its parser rejects a <material><texture> without a filename",
-            _KINPY, message="texture"),
-    Finding("kinpy", "romeo_laas_small", "load_failed",
-            "its parser rejects a <material><texture> without a filename", _KINPY, message="texture"),
-    Finding("kinpy", "pr2", "load_failed",
-            "its parser fails on a <transmission> it does not know (pr2_mechanism_model)", _KINPY,
-            message="transmission"),
-    Finding("kinpy", "quadrotor_base", "load_failed",
-            "a URDF with no joint at all crashes build_chain_from_urdf (UnboundLocalError: no root link found)",
-            _KINPY, message="UnboundLocalError"),
-)
-
-
-
-
-
-# MJCF: mjcf.py over its own parser (mjcf_parser, a copy of dm_control's with an older
-# MuJoCo schema), which keeps attributes as written: no defaults applied, no compiler.
-_MJCF_FINDINGS = (
-    *disagreements(
-        "kinpy", _KINPY,
-        "MJCF: a hinge's or slide's ref is ignored: it moves the body by qpos where MuJoCo moves it by qpos - ref, so "
-        "at qpos0 = ref the body is turned (slid) by ref; the specification (MuJoCo) is right (mjcf.py, "
-        "joint_to_joint reads the joint's pos and axis only)",
-        "follows from the FK finding (ref ignored): the joints after a ref joint see its body turned or slid by ref",
-        (
-            ("edge/kinpy_mjcf_joint_ref", ("a", "b", "tip"), ("b", "tip")),
-            ("edge/pybullet_mjcf_ref", ("a", "b", "c"), ("b", "c")),
-        ),
-    ),
-    *disagreements(
-        "kinpy", _KINPY,
-        "MJCF: a joint's pos puts the frame of the body it moves at pos: its joint frame is Trans(pos) Rot(q), the "
-        "body's children then Trans(-pos) (so they agree), where MuJoCo's body frame is Trans(pos) Rot(q) "
-        "Trans(-pos); the specification (MuJoCo) is right (mjcf.py, joint_to_joint: offset=base * "
-        "Transform(pos=joint.pos))",
-        "follows from the FK finding (the body at its joint's pos): its Jacobian is taken at pos",
-        (
-            ("edge/kinpy_mjcf_joint_pos", ("a", "b"), ("a", "b")),
-            ("edge/pybullet_mjcf_float32", ("a",), ("a",)),
-        ),
-    ),
-    *disagreements(
-        "kinpy", _KINPY,
-        "MJCF: several joints in one body: each joint's pos is applied after the joints before it and undone only "
-        "at the end (Trans(p1) R1 Trans(p2) R2 Trans(-p1 - p2)), where MuJoCo undoes each (Trans(p1) R1 Trans(-p1) "
-        "Trans(p2) R2 Trans(-p2)), and the body is read at the last joint's pos; the specification (MuJoCo) is "
-        "right (mjcf.py, add_composite_joint)",
-        "follows from the FK finding (several joints' pos compounded): the bodies and lever arms after them are off",
-        (
-            ("edge/kinpy_mjcf_multi_joint", ("a", "b", "tip"), ("a", "b", "tip")),
-            ("edge/pybullet_mjcf_multi_joint_pos", ("a", "b", "c"), ("a", "b", "c")),
-        ),
-    ),
-    *disagreements(
-        "kinpy", _KINPY,
-        "MJCF: a body's euler, axisangle, xyaxes and zaxis are ignored (only quat is read), so such bodies are "
-        "unrotated; the specification (MuJoCo) is right (mjcf.py, body_to_link: Transform(body.quat, body.pos))",
-        "follows from the FK finding (orientations other than quat ignored): the axes after them turn the wrong way",
-        (
-            ("edge/kinpy_mjcf_orientations", ("by_axisangle", "by_euler", "by_quat", "by_xyaxes", "by_zaxis", "tip"),
-             ("by_axisangle", "by_euler", "by_quat", "by_xyaxes", "by_zaxis", "tip")),
-            ("edge/pybullet_mjcf_orientations", ("axisangle", "euler", "xyaxes", "zaxis"), ()),
-        ),
-    ),
-    *disagreements(
-        "kinpy", _KINPY,
-        "MJCF: <default> classes are not applied (its parser keeps attributes as written): a joint's axis from a "
-        "class (main, class=, childclass) is its own default 0 0 1, its pos 0; the specification (MuJoCo) is right",
-        "follows from the FK finding (defaults not applied): each joint's column is about (along) z",
-        (
-            ("edge/kinpy_mjcf_defaults", ("base", "lower", "tip", "upper"), ("base", "lower", "tip", "upper")),
-            ("edge/pybullet_mjcf_default_axis", ("a", "b", "c"), ("a", "b", "c")),
-        ),
-    ),
-    *disagreements(
-        "kinpy", _KINPY,
-        "MJCF: a slide moves q * axis as written, not normalized (MuJoCo normalizes the axis: q metres); the "
-        "specification (MuJoCo) is right (frame.py, get_transform: pos=theta * self.joint.axis)",
-        "follows from the FK finding (slide axis not normalized): the slide's column is the axis as written",
-        (
-            ("edge/kinpy_mjcf_slide_axis", ("arm", "carriage", "tip"), ("arm", "carriage", "tip")),
-            ("edge/pybullet_mjcf_slide_axis", ("b",), ("b",)),
-        ),
-    ),
-    *disagreements(
-        "kinpy", _KINPY,
-        "MJCF: only the first body of <worldbody> and its subtree are read (its chain starts at worldbody.body[0]); "
-        "by the specification every body under the world body is part of the model (mjcf.py, build_chain_from_mjcf)",
-        "follows from the FK finding (only the first tree read): no Jacobian of the other trees",
-        (
-            ("edge/kinpy_mjcf_two_trees", ("second", "second_tip"), ("second", "second_tip")),
-            ("edge/pybullet_mjcf_two_bodies", ("right",), ("right",)),
-        ),
-    ),
-    *disagreements(
-        "kinpy", _KINPY,
-        "MJCF: every unnamed joint is named 'none' (frame.py, Joint: name None -> 'none'), so unnamed joints take "
-        "one value; by the specification each is its own (fkref names them joint#ID)",
-        "follows from the FK finding (unnamed joints share one value): the later joints' bodies are elsewhere",
-        (("edge/kinpy_mjcf_unnamed_joints", ("b", "tip"), ("b", "tip")),),
-    ),
-    *each(
-        "kinpy", _KINPY,
-        "load_failed", "MJCF: a <joint> without type= is a KeyError (None): its parser fills in no default and "
-        "mjcf.py's JOINT_TYPE_MAP[joint.type] has hinge and slide only; MuJoCo's default type is hinge (from "
-        "<default> classes too)", "KeyError: None",
-        ("dm_control/ball_in_cup", "dm_control/cartpole", "dm_control/cheetah", "dm_control/manipulator",
-         "dm_control/reacher", "dm_control/stacker", "edge/drake_boundmass", "edge/drake_default_repeated",
-         "edge/drake_empty_joint_name", "edge/drake_multi_joint", "edge/drake_zaxis_snap", "edge/drake_zero_mass",
-         "edge/mjcf_angle_degree", "edge/mjcf_angle_radian", "edge/mjcf_include", "edge/mjcf_include_arm",
-         "edge/mjcf_ref", "edge/pybullet_mjcf_default_hinge", "mjcf/double_pendulum", "mjcf/double_pendulum_continuous",
-         "mjcf/double_pendulum_simple"),
-    ),
-    *each(
-        "kinpy", _KINPY,
-        "load_failed", "MJCF: its parser's schema has no <frame> element (MuJoCo 3's): KeyError", "<frame>",
-        ("edge/drake_frame", "edge/mjcf_defaults", "edge/mjcf_eulerseq_extrinsic", "edge/mjcf_eulerseq_intrinsic",
-         "edge/mjcf_eulerseq_mixed", "edge/mjcf_frames", "edge/mjcf_orientations", "edge/pybullet_mjcf_frame"),
-    ),
-    *each(
-        "kinpy", _KINPY,
-        "load_failed", "MJCF: its parser's schema predates MuJoCo 3's joint attribute actuatorfrcrange, which "
-        "MuJoCo's URDF conversion writes on every joint with an effort limit", "'actuatorfrcrange' is not a valid",
-        ("mjcf/TwoDofs", "mjcf/a1", "mjcf/alex_nub_hands", "mjcf/alex_sake_hands", "mjcf/alexander_v1.lowerBodyOnly",
-         "mjcf/allegro_left_hand", "mjcf/allegro_right_hand", "mjcf/anymal-anymal_b_simple",
-         "mjcf/anymal-anymal_c_simple", "mjcf/anymal-kinova", "mjcf/b1", "mjcf/b1-z1", "mjcf/baxter", "mjcf/bolt",
-         "mjcf/borinot_flying_arm_2", "mjcf/centauro", "mjcf/finger_edu", "mjcf/g1_29dof_rev_1_0",
-         "mjcf/g1_29dof_with_hand_rev_1_0", "mjcf/go1", "mjcf/go2", "mjcf/hextilt_flying_arm_5", "mjcf/human",
-         "mjcf/hyq_no_sensors", "mjcf/icub", "mjcf/icub_reduced", "mjcf/kinova", "mjcf/laikago", "mjcf/panda",
-         "mjcf/panda_collision", "mjcf/pr2", "mjcf/quadruped", "mjcf/romeo", "mjcf/romeo_laas_small",
-         "mjcf/romeo_small", "mjcf/simple_humanoid", "mjcf/simple_humanoid_classical", "mjcf/so100", "mjcf/so101",
-         "mjcf/solo", "mjcf/solo12", "mjcf/talos_full_v2", "mjcf/talos_full_v2_box", "mjcf/talos_left_arm",
-         "mjcf/talos_reduced", "mjcf/talos_reduced_box", "mjcf/talos_reduced_corrected", "mjcf/tiago",
-         "mjcf/tiago_dual", "mjcf/tiago_no_hand", "mjcf/tiago_pro", "mjcf/ur10_joint_limited_robot", "mjcf/ur10_robot",
-         "mjcf/ur3_gripper", "mjcf/ur3_joint_limited_robot", "mjcf/ur3_robot", "mjcf/ur5_gripper",
-         "mjcf/ur5_joint_limited_robot", "mjcf/ur5_robot", "mjcf/xarm7", "mjcf/z1"),
-    ),
-    *each(
-        "kinpy", _KINPY,
-        "load_failed", "MJCF: its parser's schema predates MuJoCo 3's <size memory>", "'memory' is not a valid",
-        ("edge/mjcf_ignored",),
-    ),
-    *each(
-        "kinpy", _KINPY,
-        "load_failed", "MJCF: its parser rejects a name with '/' (its namescope separator), which MuJoCo allows",
-        "cannot contain a '/'", ("mjcf/iris", "mjcf/iris_simple"),
-    ),
-    *each(
-        "kinpy", _KINPY,
-        "load_failed", "MJCF: an unnamed body is a TypeError (mjcf.py: b.name + '_frame' with the name None); "
-        "MuJoCo allows unnamed bodies", "unsupported operand type(s) for +: 'NoneType' and 'str'",
-        ("edge/pybullet_mjcf_unnamed", "edge/pytorch_kinematics_unnamed_bodies"),
-    ),
-    *each(
-        "kinpy", _KINPY,
-        "load_failed", "MJCF: a <geom> without type= (MuJoCo's default: sphere, from <default> classes too) is a "
-        "ValueError (mjcf.py, geoms_to_visuals)", "Invalid geometry type None", ("dm_control/hopper", "dm_control/walker"),
-    ),
-    *each(
-        "kinpy", _KINPY,
-        "load_failed", "MJCF: a capsule or cylinder sized by fromto and its radius alone is an IndexError "
-        "(mjcf.py, geoms_to_visuals reads size[1]); MuJoCo takes the length from fromto", "index 1 is out of bounds",
-        ("dm_control/acrobot", "dm_control/pendulum"),
-    ),
-    *each(
-        "kinpy", _KINPY,
-        "load_failed", "MJCF: its parser's schema lacks the sensors' objtype 'xbody' (a body's frame, which MuJoCo "
-        "knows)", "'xbody' is not a valid namespace", ("dm_control/finger", "dm_control/swimmer"),
-    ),
-    *each(
-        "kinpy", _KINPY,
-        "load_failed", "MJCF: a <worldbody> without a body is an IndexError (its chain starts at worldbody.body[0]); "
-        "MuJoCo's model is then the world body alone", "IndexError: list index out of range", ("dm_control/lqr",),
-    ),
-    *each(
-        "kinpy", _KINPY,
-        "unsupported", "free joints are not supported (its joint types: revolute, prismatic, fixed)",
-        "floating joints are not supported",
-        ("dm_control/dog", "dm_control/fish", "dm_control/humanoid", "dm_control/humanoid_CMU", "dm_control/quadruped",
-         "edge/mjcf_free", "edge/mjcf_unnamed", "edge/pybullet_mjcf_free"),
-    ),
-    *each(
-        "kinpy", _KINPY,
-        "unsupported", "ball joints are not supported (its joint types: revolute, prismatic, fixed)",
-        "ball joints are not supported",
-        ("edge/mjcf_ball", "edge/mjcf_multi_joint", "edge/sdf_ball", "sdf/cassie_simple", "sdf/cassie_wo_gearbox_spring"),
-    ),
-)
-
-# SDFormat: sdf.py over the urdf_parser_py SDF parser it carries: <sdf><model> with its
-# <link>s (<pose>, a required <inertial>) and <joint>s (<parent>, <child>, a required
-# <axis><xyz>); each joint's offset is the parent link's pose inverse times the child's,
-# both read as model-frame poses, the axis in the child link's frame.
-_SDF_FINDINGS = (
-    *disagreements(
-        "kinpy", _KINPY,
-        "SDFormat 1.7: <pose relative_to> is ignored: every link's pose is read in the model frame; the "
-        "specification is right (sdf.py: _convert_transform(link.pose) of the six numbers alone)",
-        "follows from the FK finding (relative_to ignored): the link is elsewhere, and so is its lever arm",
-        (("edge/kinpy_sdf_relative_to", ("hand",), ("hand",)), ("edge/pybullet_sdf_relative_to", ("tip",), ("tip",)),),
-    ),
-    *disagreements(
-        "kinpy", _KINPY,
-        "SDFormat: a joint's <pose> is ignored: the joint frame is its child link's (the offset is the parent's pose "
-        "inverse times the child's), so a joint posed in its child turns about, or slides along, the wrong line; the "
-        "specification is right (sdf.py, _build_chain_recurse: offset=t_p.inverse() * t_c, j.pose unread)",
-        "follows from the FK finding (joint poses ignored): the axes are at the child's origin and in its axes",
-        (("edge/kinpy_sdf_joint_pose", ("slid", "swung"), ("slid", "swung")), ("edge/pybullet_sdf_joint_pose", ("arm",), ("arm",)),),
-    ),
-    *disagreements(
-        "kinpy", _KINPY,
-        "SDFormat 1.7: <xyz expressed_in> is ignored: the axis is read in the joint frame (its child link's); the "
-        "specification is right (sdf.py: axis=j.axis.xyz)",
-        "follows from the FK finding (expressed_in ignored): the joint's column is about (along) the unturned axis",
-        (("edge/kinpy_sdf_expressed_in", ("in_model", "in_parent"), ("in_model", "in_parent")), ("edge/pybullet_sdf_expressed_in", ("arm",), ("arm",)),),
-    ),
-    *disagreements(
-        "kinpy", _KINPY,
-        "SDFormat 1.4: the axis is read in the child link's frame, not the model frame 1.4 specifies; the "
-        "specification is right (sdf.py: axis=j.axis.xyz, the version unread)",
-        "follows from the FK finding (1.4 axis in the child's frame): the joint's column is about the wrong axis",
-        (("edge/kinpy_sdf_v14_axis", ("tilted",), ("tilted",)), ("edge/pybullet_sdf_v14_axis", ("arm",), ("arm",)),),
-    ),
-    *disagreements(
-        "kinpy", _KINPY,
-        "SDFormat 1.5: <use_parent_model_frame>true is ignored (parsed, never used): the axis is read in the child "
-        "link's frame, not the model frame; the specification is right (sdf.py: axis=j.axis.xyz)",
-        "follows from the FK finding (use_parent_model_frame ignored): the joint's column is about the wrong axis",
-        (("edge/kinpy_sdf_use_parent_model_frame", ("model_frame_axis",), ("model_frame_axis",)), ("edge/pybullet_sdf_use_parent_model_frame", ("arm",), ("arm",)),),
-    ),
-    *sdf_load_failures("kinpy", _KINPY),
-)
-
-FINDINGS = _URDF_FINDINGS + _MJCF_FINDINGS + _SDF_FINDINGS
+# The findings: kinpy.findings.toml, then its SDFormat parser's load failures (shared).
+FINDINGS = load_findings_with_sdf(Path(__file__).with_suffix(".findings.toml"), "kinpy")
+_MJCF_FINDINGS = FINDINGS.group("MJCF")
+_SDF_FINDINGS = FINDINGS.group("SDF")
 
 
 @dataclass
@@ -540,9 +248,6 @@ def _mjcf_links(robot: Robot, chain: Any,
     return links, joints
 
 
-
-
-
 class KinpyEngine(Engine):
     name = "kinpy"
     formats = ("urdf", "mjcf", "sdf")
@@ -550,7 +255,8 @@ class KinpyEngine(Engine):
     module = "kinpy"
     imports = ("kinpy", "kinpy.chain")
     extra = "kinpy"
-    findings = FINDINGS
+    findings = FINDINGS.corpus
+    findings_outside_corpus = FINDINGS.outside_corpus
     # Its random models leave out planar and floating joints (unsupported), missing axes
     # (+z there) and non-unit axes (prismatic not normalized): edge/axes.
     random_models = dict(

@@ -41,11 +41,11 @@ from __future__ import annotations
 import xml.etree.ElementTree as ET
 from collections.abc import Mapping
 from dataclasses import dataclass, field
+from pathlib import Path
 from typing import Any
 
 import numpy as np
 
-from fkref.corpus.registry import FLOATING_BASE_SUFFIX
 from fkref.engines.base import (
     COM_ENTRIES,
     GEOMETRY_STRIPPED,
@@ -61,7 +61,7 @@ from fkref.engines.base import (
     one_line,
     strip_geometry,
 )
-from fkref.engines.findings import Finding, with_floating_base
+from fkref.engines.findings import load_findings
 from fkref.model.elements import JointType
 from fkref.readers.source import ModelSource
 from fkref.robot import Robot
@@ -84,7 +84,8 @@ _EIG_FLOOR = 1e-12  # [kg m^2]
 _TINY_MASS = 1e-12  # [kg], for a massless moving link
 _TINY_INERTIA = 1e-12  # [kg m^2]
 
-_FREE_JOINT_INSIDE = "free joint can only be used on top level"
+FINDINGS = load_findings(Path(__file__).with_suffix(".findings.toml"), "mujoco")
+_FREE_JOINT_INSIDE = FINDINGS["FREE_JOINT_INSIDE"].message  # MuJoCo's compiler error for it
 
 FUSESTATIC_DISABLED = Adaptation("fusestatic_disabled", "fusestatic disabled, so fixed-joint children keep their frames")
 INERTIA_EIGENVALUES_RAISED = Adaptation(
@@ -240,45 +241,6 @@ def _balanced(model: Any, eigenvalues: Mapping[str, np.ndarray]) -> bool:
         if bid > 0 and not np.allclose(np.sort(model.body_inertia[bid]), eig, rtol=1e-6, atol=1e-15):
             return True
     return False
-
-
-_MUJOCO = "mujoco 4.0.1"
-FINDINGS = (
-    *with_floating_base(
-        Finding(
-            "mujoco", "edge/floating_inside", "unsupported",
-            "a free joint is only allowed at the top of the tree", _MUJOCO, message=_FREE_JOINT_INSIDE,
-        )
-    ),
-    Finding(
-        "mujoco", "edge/floating_then_mimic", "unsupported",
-        "a free joint is only allowed at the top of the tree", _MUJOCO, message=_FREE_JOINT_INSIDE,
-    ),
-    Finding(
-        "mujoco", "ur5_robot" + FLOATING_BASE_SUFFIX, "unsupported",
-        "a root link named 'world' becomes MuJoCo's world body, which cannot float", _MUJOCO, message="world body",
-    ),
-    # mjXURDF::Body gives the URDF link "world" its inertial on the world body (body_mass[0],
-    # body_ipos[0]); mj_comPos then weights the world body's xipos, which mj_kinematics1
-    # sets to 0 whatever body_ipos[0] is. mj_jacSubtreeCom divides by the same total mass
-    # and the world body does not move, so the COM Jacobian is right.
-    Finding(
-        "mujoco", "edge/mujoco_world_link_mass", "disagree",
-        "the inertial of a URDF link named 'world' goes to MuJoCo's world body: its mass is counted but placed at "
-        "the origin (the world body's xipos is 0), not at the link's centre of mass", _MUJOCO,
-        links=("com",), quantity="com",
-    ),
-    # src/xml/xml_util.cc writes numbers at _mjPRIVATE__get_xml_precision(), 6 digits but in
-    # MuJoCo's own tests (xml_numeric_format.h): principal inertias on the triangle
-    # inequality's edge (thin plates) round to values its compiler then rejects.
-    *(Finding(
-        "mujoco", name, "load_failed",
-        "the MJCF MuJoCo saved for this URDF does not load back: its XML writer rounds the principal inertias to 6 "
-        "digits, breaking A + B >= C (model: fkref/corpus/models/mujoco_saved_inertia.urdf)", _MUJOCO,
-        message="inertia must satisfy A + B >= C",
-    ) for name in ("mjcf/allegro_left_hand", "mjcf/allegro_right_hand", "mjcf/tiago", "mjcf/tiago_dual",
-                   "mjcf/tiago_no_hand")),
-)
 
 
 @dataclass
@@ -453,7 +415,8 @@ class MujocoEngine(Engine):
     distribution = "mujoco"
     module = "mujoco"
     extra = "mujoco"
-    findings = FINDINGS
+    findings = FINDINGS.corpus
+    findings_outside_corpus = FINDINGS.outside_corpus
     # Its random models leave out floating joints: free joints only at the top of the
     # tree (edge/floating_inside).
     random_models = dict(
@@ -464,7 +427,7 @@ class MujocoEngine(Engine):
               "joints driven by the adapter (Jacobian columns folded), floating base as a free joint (its velocity mapped)")
     jacobians = ("world_aligned: `mj_jacBody` per body (world axes at the body origin); free-joint angular columns "
                  "from the body's axes, planar `_TX/_TY/_RZ` and mimic columns folded")
-    centre_of_mass = ("`subtree_com[0]`, `mj_jacSubtreeCom(0)` with the URDF's inertials (only what MuJoCo rejects "
+    center_of_mass = ("`subtree_com[0]`, `mj_jacSubtreeCom(0)` with the URDF's inertials (only what MuJoCo rejects "
                       "repaired: tiny eigenvalues raised, balanceinertia, 1e-12 kg on massless moving links)")
 
     def notes(self, robot: Robot) -> list[str]:
@@ -508,7 +471,7 @@ class MujocoEngine(Engine):
         try:
             try:
                 model, used, eigenvalues = compile_(keep_inertials=True)
-            except Exception as exc:  # noqa: BLE001 - MuJoCo raises ValueError with the compiler's text
+            except Exception as exc:  # MuJoCo raises ValueError with the compiler's text
                 if _FREE_JOINT_INSIDE in one_line(exc):
                     raise
                 # Inertials the adapter does not repair: replaced, as the adapter loaded every

@@ -26,6 +26,7 @@ from __future__ import annotations
 
 from collections.abc import Mapping
 from dataclasses import dataclass, field
+from pathlib import Path
 from typing import Any
 
 import numpy as np
@@ -42,7 +43,7 @@ from fkref.engines.base import (
     names,
     one_line,
 )
-from fkref.engines.findings import Finding, with_floating_base
+from fkref.engines.findings import load_findings
 from fkref.model.elements import JointType
 from fkref.model.joints import JOINT_KINDS
 from fkref.readers.source import ModelSource
@@ -57,39 +58,9 @@ def _xyzw(wxyz: np.ndarray) -> np.ndarray:
     return q[:, [1, 2, 3, 0]]
 
 
-_PIN = "pin 4.1.0"
-FINDINGS = (
-    *with_floating_base(
-        Finding(
-            "pinocchio", "edge/planar_tilted", "disagree",
-            "JointModelPlanar ignores the URDF axis: the plane's normal is always z", _PIN,
-            links=("slider", "arm"),
-        )
-    ),
-    *with_floating_base(
-        Finding(
-            "pinocchio", "edge/planar_tilted", "disagree",
-            "its Jacobians follow the planar FK finding: JointModelPlanar's motion is in the xy plane whatever the "
-            "URDF axis, so the columns of the tilted planar joint are wrong for every link it moves", _PIN,
-            links=tuple(f"{link} [{frame}]" for link in ("arm", "slider") for frame in ("local", "world", "world_aligned")),
-            quantity="jacobian",
-        )
-    ),
-    Finding(
-        "pinocchio", "edge/mimic_continuous", "disagree",
-        "a mimic of a continuous joint sees the master's angle only modulo 2 pi (stored as cos, sin), "
-        "so with a non-integer multiplier the follower is wrong beyond +-pi", _PIN, links=("follower",),
-    ),
-)
-
-
-# Found by the Jacobian cross-check (tests/engines/test_jacobian_pinocchio.py reproduces it in a
-# child process): not an FK finding, so outside the corpus's FK cases.
-NO_DOF_JACOBIAN = Finding(
-    "pinocchio", "edge/no_moving_joint", "outside_corpus",
-    "getFrameJacobian crashes the process (SIGSEGV) on a model without a degree of freedom (nv = 0); the URDF "
-    "is valid and its Jacobian is the empty 6 x 0 matrix", _PIN,
-)
+FINDINGS = load_findings(Path(__file__).with_suffix(".findings.toml"), "pinocchio")
+# tests/engines/test_jacobian_pinocchio.py reproduces it.
+NO_DOF_JACOBIAN = FINDINGS["NO_DOF_JACOBIAN"]
 
 
 @dataclass
@@ -217,8 +188,8 @@ class PinocchioEngine(Engine):
     distribution = "pin"
     module = "pinocchio"
     extra = "pinocchio"
-    findings = FINDINGS
-    findings_outside_corpus = (NO_DOF_JACOBIAN,)
+    findings = FINDINGS.corpus
+    findings_outside_corpus = FINDINGS.outside_corpus
     # Its random models leave out planar joints (JointModelPlanar ignores the axis:
     # edge/planar_tilted) and mimics of continuous joints (edge/mimic_continuous).
     random_models = dict(
@@ -231,7 +202,7 @@ class PinocchioEngine(Engine):
     jacobians = ("world_aligned, local, world: `computeJointJacobians`, `getFrameJacobian` in LOCAL_WORLD_ALIGNED, "
                  "LOCAL, WORLD; free-flyer velocity from the body's axes, planar (vx, vy) from the child's, mimic "
                  "columns folded when the adapter drives mimics")
-    centre_of_mass = ("`centerOfMass`, `jacobianCenterOfMass`; the links fixed to the world (its universe body) "
+    center_of_mass = ("`centerOfMass`, `jacobianCenterOfMass`; the links fixed to the world (its universe body) "
                       "added, which it leaves out by design")
 
     def _build(self, robot: Robot, urdf: str, mimic: bool) -> Any:
@@ -302,7 +273,8 @@ class PinocchioEngine(Engine):
                 raise LoadFailed(f"Pinocchio model has no joint {name!r}")
             joint = model.joints[model.getJointId(name)]
             slots.append((name, types[name], joint.idx_q))
-        columns, moving = {}, []
+        columns: dict[str, int] = {}
+        moving: list[tuple[str, JointType, int, int]] = []
         for name in driven:
             joint = model.joints[model.getJointId(name)]
             if joint.nv == 0:  # Pinocchio's JointModelMimic: folded into its master by Pinocchio

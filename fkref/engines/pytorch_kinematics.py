@@ -59,6 +59,7 @@ import sys
 from collections import Counter
 from collections.abc import Mapping
 from dataclasses import dataclass, field
+from pathlib import Path
 from typing import Any
 
 import numpy as np
@@ -82,9 +83,8 @@ from fkref.engines.base import (
     one_line,
     require_joint_types,
 )
-from fkref.engines.findings import Finding, disagreements, each, with_floating_base
 from fkref.engines.tolerances import Tolerance
-from fkref.engines.urdf_parser_py_sdf import sdf_load_failures, sdf_notes
+from fkref.engines.urdf_parser_py_sdf import load_findings_with_sdf, sdf_notes
 from fkref.model.elements import JointType
 from fkref.readers.mjcf.reader import mjcf_features
 from fkref.readers.source import ModelSource
@@ -126,227 +126,12 @@ SDF_ROOT_FRAME = Adaptation(
     "sdf_root_link_frame", "SDFormat poses re-expressed in the root link's frame (its own are in the model frame)"
 )
 
-_PK = "pytorch-kinematics 0.10.0"
-_URDF_FINDINGS = (
-    Finding("pytorch-kinematics", "edge/floating_then_mimic", "unsupported", "floating joints are not supported", _PK,
-            message="floating"),
-    *with_floating_base(
-        Finding(
-            "pytorch-kinematics", "edge/axes", "disagree",
-            "a missing <axis> defaults to (0, 0, 1), not the specification's (1, 0, 0)",
-            _PK, links=("l4", "l5"),
-        )
-    ),
-    *with_floating_base(
-        Finding("pytorch-kinematics", "edge/floating_inside", "unsupported", "floating joints are not supported", _PK,
-                message="floating")
-    ),
-    *with_floating_base(
-        Finding("pytorch-kinematics", "edge/planar_tilted", "unsupported", "planar joints are not supported", _PK,
-                message="planar")
-    ),
-    Finding(
-        "pytorch-kinematics", "edge/kinpy_link_origin", "disagree",
-        "its parser reads an <origin> directly under <link> (not part of URDF; urdfdom ignores it) and moves that "
-        "link and its children by it", _PK, links=("offset_link", "tip"),
-    ),
-    # Jacobians: each disagreement follows from an FK finding above; its Jacobian agrees
-    # with finite differences of its own FK there (measured to 2e-7, its float32 origins).
-    *with_floating_base(
-        Finding(
-            "pytorch-kinematics", "edge/axes", "disagree",
-            "follows from the FK finding: l4's missing <axis> is read as (0, 0, 1), so the columns of l4 and l5 "
-            "turn about z, not the specification's x",
-            _PK, links=("l4 [world_aligned]", "l5 [world_aligned]"), quantity="jacobian",
-        )
-    ),
-    Finding(
-        "pytorch-kinematics", "edge/kinpy_link_origin", "disagree",
-        "follows from the FK finding (the <origin> under offset_link moves j1's frame and the links beyond): tip's "
-        "lever arm about j1 is off by that origin; offset_link's own origin stays on j1's axis, so its column agrees",
-        _PK, links=("tip [world_aligned]",), quantity="jacobian",
-    ),
-    Finding(
-        "pytorch-kinematics", "icub", "load_failed",
-        "its parser rejects a <material><texture> without a filename", _PK, message="texture",
-    ),
-    Finding(
-        "pytorch-kinematics", "icub_reduced", "load_failed",
-        "its parser rejects a <material><texture> without a filename", _PK, message="texture",
-    ),
-    Finding(
-        "pytorch-kinematics", "pr2", "load_failed",
-        "its parser fails on a <transmission> it does not know (pr2_mechanism_model)", _PK, message="transmission",
-    ),
-    Finding(
-        "pytorch-kinematics", "romeo_laas_small", "load_failed",
-        "its parser rejects a <material><texture> without filename", _PK, message="texture",
-    ),
-    Finding(
-        "pytorch-kinematics", "quadrotor_base", "load_failed",
-        "a URDF with no joint at all crashes its parser (UnboundLocalError)", _PK, message="UnboundLocalError",
-    ),
-)
-
-
-_ENGINE = "pytorch-kinematics"
-
-
-
-# MJCF: MuJoCo compiles the file, then mjcf.py's _build_chain_recurse reads MjModel: each
-# body's pos and quat, its one joint's type, pos, axis and range (not jnt_qpos0, the ref),
-# body and joint names as MjModel has them ("" when unnamed), and every site as a frame.
-_MJCF_FINDINGS = (
-    *disagreements(
-        _ENGINE, _PK,
-        "MJCF: a hinge's or slide's ref is ignored: it moves the body by qpos where MuJoCo moves it by qpos - ref, so "
-        "at qpos0 = ref the body is turned (slid) by ref; the specification (MuJoCo) is right (mjcf.py, "
-        "_build_chain_recurse reads the joint's pos, axis and range, never jnt_qpos0)",
-        "follows from the FK finding (ref ignored): the joints after a ref joint see its body turned or slid by ref",
-        (
-            ("dm_control/finger", ("distal", "proximal"), ("distal",)),
-            ("edge/drake_default_repeated", ("arm", "tip"), ("tip",)),
-            ("edge/kinpy_mjcf_joint_ref", ("a", "b", "tip"), ("b", "tip")),
-            ("edge/mjcf_angle_degree", ("arm", "base", "slider", "tip"), ("arm", "slider", "tip")),
-            ("edge/mjcf_angle_radian", ("arm", "base", "slider", "tip"), ("arm", "slider", "tip")),
-            ("edge/mjcf_ref", ("a", "b", "c"), ("b", "c")),  # and hinge_pos_ref's pos, as below
-            ("edge/pybullet_mjcf_ref", ("a", "b", "c"), ("b", "c")),
-        ),
-    ),
-    *disagreements(
-        _ENGINE, _PK,
-        "MJCF: a joint's pos moves its body and every body after it by pos: it builds Trans(pos) Rot(q) where MuJoCo "
-        "builds Trans(pos) Rot(q) Trans(-pos) (a hinge turns the body about the axis through pos; a slide's pos moves "
-        "nothing); the specification (MuJoCo) is right (mjcf.py: joint_offset = Transform3d(pos=joint.pos), nothing "
-        "undoes it)",
-        "follows from the FK finding (a joint's pos moves its body): the bodies from it on are off by pos, and so "
-        "are their lever arms",
-        (
-            ("edge/kinpy_mjcf_joint_pos", ("a", "b", "tip"), ("a", "b", "tip")),
-            ("edge/pybullet_mjcf_default_axis", ("b", "c"), ("b", "c")),
-            ("edge/pybullet_mjcf_float32", ("a", "b"), ("a", "b")),
-        ),
-    ),
-    *disagreements(
-        _ENGINE, _PK,
-        "MJCF: frames and joint parameters are named after MjModel's names, '' for an unnamed body or joint: unnamed "
-        "bodies share one frame name (forward_kinematics returns one of them: the adapter reports none), unnamed "
-        "joints one parameter (every '' joint takes the first's value and the last's axis); by the specification "
-        "each is its own (fkref names them body#ID, joint#ID; mjcf.py: Frame(name=body.name), Joint(joint.name))",
-        "follows from the FK finding (unnamed bodies and joints share the name ''): no Jacobian of an unnamed body, "
-        "and its SerialChain takes the first frame named '' for each on a path",
-        (
-            ("edge/kinpy_mjcf_unnamed_joints", ("a", "b", "tip"), ("b", "tip")),
-            ("edge/pybullet_mjcf_unnamed", ("body#1", "body#2", "body#3", "named_body"),
-             ("body#1", "body#2", "body#3", "named_body")),
-            ("edge/pytorch_kinematics_unnamed_bodies", ("body#1", "body#3"), ("body#1", "body#3", "tip")),
-        ),
-    ),
-    *each(
-        _ENGINE, _PK,
-        "unsupported", "MJCF: several joints in one body are not supported (mjcf.py raises 'composite joints not "
-        "supported'); MuJoCo applies them in order", "several joints in one body",
-        ("dm_control/ball_in_cup", "dm_control/cheetah", "dm_control/hopper", "dm_control/manipulator",
-         "dm_control/point_mass", "dm_control/stacker", "dm_control/swimmer", "dm_control/walker",
-         "edge/drake_multi_joint", "edge/kinpy_mjcf_multi_joint", "edge/mjcf_defaults", "edge/mjcf_frames",
-         "edge/pybullet_mjcf_multi_joint_pos"),
-    ),
-    *each(
-        _ENGINE, _PK,
-        "unsupported", "free joints are not supported (its joint types: revolute, prismatic, fixed)",
-        "floating joints are not supported",
-        ("dm_control/dog", "dm_control/fish", "dm_control/humanoid", "dm_control/humanoid_CMU", "dm_control/quadruped",
-         "edge/mjcf_free", "edge/mjcf_unnamed", "edge/pybullet_mjcf_free"),
-    ),
-    *each(
-        _ENGINE, _PK,
-        "unsupported", "ball joints are not supported (its joint types: revolute, prismatic, fixed)",
-        "ball joints are not supported",
-        ("edge/mjcf_ball", "edge/mjcf_multi_joint", "edge/sdf_ball", "sdf/cassie_simple", "sdf/cassie_wo_gearbox_spring"),
-    ),
-    *each(
-        _ENGINE, _PK,
-        "load_failed", "MJCF: MuJoCo's compiler, which its reader runs first, rejects the file's inertia (A + B >= C; "
-        "MuJoCo's own conversion of the URDF): MuJoCo is right that the inertia is not physical; fkref reads the "
-        "kinematics, which need none", "balanceinertia",
-        ("mjcf/allegro_left_hand", "mjcf/allegro_right_hand", "mjcf/tiago", "mjcf/tiago_dual", "mjcf/tiago_no_hand"),
-    ),
-)
-
-# SDFormat: sdf.py over the urdf_parser_py SDF parser it vendors: <sdf><model> with its
-# <link>s (<pose>, a required <inertial>) and <joint>s (<parent>, <child>, a required
-# <axis><xyz>, <limit>); each joint's offset is the parent link's pose inverse times the
-# child's, both read as model-frame poses, the axis in the child link's frame.
-_SDF_FINDINGS = (
-    *disagreements(
-        _ENGINE, _PK,
-        "SDFormat: a <pose>'s roll and yaw are swapped: it builds Rz(roll) Ry(pitch) Rx(yaw) "
-        "(euler_angles_to_matrix(pose[3:], 'ZYX')) where the specification's rpy is Rz(yaw) Ry(pitch) Rx(roll) (its "
-        "URDF reader is right: quaternion_from_euler(rpy, 'sxyz')); the specification is right (sdf.py, "
-        "_convert_transform)",
-        "follows from the FK finding (roll and yaw swapped): the rolled and yawed links' axes turn with their frames",
-        (("edge/pytorch_kinematics_sdf_rpy", ("rolled", "yawed"), ("rolled", "yawed")), ("edge/pybullet_sdf_expressed_in", ("arm",), ()), ("edge/pybullet_sdf_use_parent_model_frame", ("arm",), ()), ("edge/pybullet_sdf_v14_axis", ("arm",), ()),),
-    ),
-    *disagreements(
-        _ENGINE, _PK,
-        "SDFormat 1.7: <pose relative_to> is ignored: every link's pose is read in the model frame; the "
-        "specification is right (sdf.py: _convert_transform(link.pose) of the six numbers alone)",
-        "follows from the FK finding (relative_to ignored): the link is elsewhere, and so is its lever arm",
-        (("edge/kinpy_sdf_relative_to", ("hand",), ("hand",)),),
-    ),
-    *disagreements(
-        _ENGINE, _PK,
-        "SDFormat: a joint's <pose> is ignored: the joint frame is its child link's (the offset is the parent's pose "
-        "inverse times the child's), so a joint posed in its child turns about, or slides along, the wrong line; the "
-        "specification is right (sdf.py, _build_chain_recurse: offset=t_p.inverse().compose(t_c), j.pose unread)",
-        "follows from the FK finding (joint poses ignored): the axes are at the child's origin and in its axes",
-        (("edge/kinpy_sdf_joint_pose", ("slid", "swung"), ("slid", "swung")), ("edge/pybullet_sdf_joint_pose", ("arm",), ("arm",)),),
-    ),
-    *disagreements(
-        _ENGINE, _PK,
-        "SDFormat 1.7: <xyz expressed_in> is ignored: the axis is read in the joint frame (its child link's); the "
-        "specification is right (sdf.py: axis=j.axis.xyz)",
-        "follows from the FK finding (expressed_in ignored): the joint's column is about (along) the unturned axis",
-        (("edge/kinpy_sdf_expressed_in", ("in_model", "in_parent"), ("in_model", "in_parent")),),
-    ),
-    *disagreements(
-        _ENGINE, _PK,
-        "SDFormat 1.4: the axis is read in the child link's frame, not the model frame 1.4 specifies (libsdformat "
-        "agrees with the specification); the specification is right (sdf.py: axis=j.axis.xyz, the version unread)",
-        "follows from the FK finding (1.4 axis in the child's frame): the joint's column is about the wrong axis",
-        (("edge/kinpy_sdf_v14_axis", ("tilted",), ("tilted",)),),
-    ),
-    *disagreements(
-        _ENGINE, _PK,
-        "SDFormat 1.5: <use_parent_model_frame>true is ignored (parsed, never used): the axis is read in the child "
-        "link's frame, not the model frame; the specification is right (sdf.py: axis=j.axis.xyz)",
-        "follows from the FK finding (use_parent_model_frame ignored): the joint's column is about the wrong axis",
-        (("edge/kinpy_sdf_use_parent_model_frame", ("model_frame_axis",), ("model_frame_axis",)),),
-    ),
-    # Both of the findings above at once: 'arm' (yawed 1.5) is rolled instead, and 'tip',
-    # posed relative_to 'arm', is placed in the model frame.
-    *disagreements(
-        _ENGINE, _PK,
-        "SDFormat: two findings in one model: a <pose>'s roll and yaw swapped turn 'arm', and <pose relative_to> "
-        "ignored places 'tip' in the model frame (the findings on edge/pytorch_kinematics_sdf_rpy and "
-        "edge/kinpy_sdf_relative_to); the specification is right",
-        "follows from the FK findings (roll and yaw swapped, relative_to ignored)",
-        (("edge/pybullet_sdf_relative_to", ("arm", "tip"), ("arm", "tip")),),
-    ),
-    *sdf_load_failures(_ENGINE, _PK),
-)
-
-FINDINGS = _URDF_FINDINGS + _MJCF_FINDINGS + _SDF_FINDINGS
-
-# Outside the corpus (tests/engines/test_pytorch_kinematics.py reproduces it): without
-# MJCF_JOINT_TYPES_BY_INT, build_chain_from_mjcf fails on every model with a joint.
-MJCF_JOINT_TYPE_KEYERROR = Finding(
-    _ENGINE, "edge/kinpy_mjcf_joint_ref", "outside_corpus",
-    "build_chain_from_mjcf raises KeyError on every hinge or slide joint with MuJoCo 4: its JOINT_TYPE_MAP is keyed "
-    "by mujoco.mjtJoint members, which MuJoCo 4 no longer makes equal to MjModel's np.int32 jnt_type (mjcf.py, "
-    "_build_chain_recurse: JOINT_TYPE_MAP[joint.type[0]]); the adapter keys the map by int",
-    _PK,
-)
+# The findings: pytorch_kinematics.findings.toml, then its SDFormat parser's load failures (shared).
+FINDINGS = load_findings_with_sdf(Path(__file__).with_suffix(".findings.toml"), "pytorch-kinematics")
+_MJCF_FINDINGS = FINDINGS.group("MJCF")
+_SDF_FINDINGS = FINDINGS.group("SDF")
+# Outside the corpus: tests/engines/test_pytorch_kinematics.py reproduces it.
+MJCF_JOINT_TYPE_KEYERROR = FINDINGS["MJCF_JOINT_TYPE_KEYERROR"]
 
 
 @dataclass
@@ -581,9 +366,6 @@ def _load_sdf(robot: Robot, source: ModelSource) -> PytorchKinematicsModel:
                   np.linalg.inv(T_model_root))
 
 
-
-
-
 class PytorchKinematicsEngine(Engine):
     name = "pytorch-kinematics"
     formats = ("urdf", "mjcf", "sdf")
@@ -591,8 +373,8 @@ class PytorchKinematicsEngine(Engine):
     module = "pytorch_kinematics"
     imports = ("torch", "pytorch_kinematics", "pytorch_kinematics.mjcf", "pytorch_kinematics.transforms")
     extra = "pytorch-kinematics"
-    findings = FINDINGS
-    findings_outside_corpus = (MJCF_JOINT_TYPE_KEYERROR,)
+    findings = FINDINGS.corpus
+    findings_outside_corpus = FINDINGS.outside_corpus
     # Its joint origins are built in float32 at parse time (even after .to(float64)):
     # measured up to 3e-7 m and 5e-7 rad on example-robot-data; float32 epsilon is 1.2e-7.
     # A float32 rotation (e.g. sin(pi) = -8.7e-8) moves a point 115 m away by 1e-5 m, so

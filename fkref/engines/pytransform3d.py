@@ -28,6 +28,7 @@ from __future__ import annotations
 
 from collections.abc import Mapping
 from dataclasses import dataclass, field
+from pathlib import Path
 from typing import Any
 
 import numpy as np
@@ -46,7 +47,7 @@ from fkref.engines.base import (
     one_line,
     require_joint_types,
 )
-from fkref.engines.findings import Finding, with_floating_base
+from fkref.engines.findings import load_findings
 from fkref.model.elements import JointType
 from fkref.readers.source import ModelSource
 from fkref.robot import Robot
@@ -55,96 +56,7 @@ __all__ = ["Pytransform3dEngine"]
 
 _UNSUPPORTED = PLANAR_AND_FLOATING
 
-_PT3D = "pytransform3d 3.18.0"
-
-# urdf.py, UrdfTransformManager.set_joint: ``value = min(max(value, limits[0]), limits[1])``
-# (documented: "joint values are clipped to their limits"), with the limits _parse_limits
-# reads from any <limit lower upper>, continuous joints included (_add_joints makes them
-# "revolute" with those limits). URDF limits bound what a controller may command; they
-# do not change FK: the specification (and fkref) put a joint at q is at q.
-_ZERO = ("set_joint clips each value to the joint's limits: at the neutral pose (0), outside these limits, "
-         "the joint sits at its nearest limit instead of at 0")
-_CONTINUOUS = ("set_joint clips continuous joints to a <limit lower upper> written on them, which the "
-               "specification ignores for continuous joints")
-_MIMIC = ("set_joint clips a mimic joint (driven with multiplier * master + offset) to its own limits, "
-          "which that value leaves")
-
-
-def _clipped(robot: str, summary: str, links: tuple[str, ...]) -> Finding:
-    return Finding("pytransform3d", robot, "disagree", summary, _PT3D, links=links)
-
-
-_LEGS = ("FL_calf", "FL_foot", "FR_calf", "FR_foot", "RL_calf", "RL_foot", "RR_calf", "RR_foot")
-_ALLEGRO = ("link_12.0", "link_13.0", "link_14.0", "link_15.0", "link_15.0_tip")
-_KINOVA = ("j2s6s200_end_effector", "j2s6s200_link_2", "j2s6s200_link_3", "j2s6s200_link_4", "j2s6s200_link_5",
-           "j2s6s200_link_6", "j2s6s200_link_finger_1", "j2s6s200_link_finger_2", "j2s6s200_link_finger_tip_1",
-           "j2s6s200_link_finger_tip_2")
-_ICUB = ("l_elbow_1", "l_forearm", "l_forearm_dh_frame", "l_gripper", "l_hand", "l_hand_dh_frame", "l_wrist_1",
-         "r_elbow_1", "r_forearm", "r_forearm_dh_frame", "r_gripper", "r_hand", "r_hand_dh_frame", "r_wrist_1")
-_PANDA = ("panda_hand", "panda_hand_tcp", "panda_leftfinger", "panda_link4", "panda_link5", "panda_link6",
-          "panda_link7", "panda_link8", "panda_rightfinger")
-_HUMANOID = ("LARM_LINK2", "LARM_LINK3", "LARM_LINK4", "LARM_LINK5", "LARM_LINK6", "RARM_LINK2", "RARM_LINK3",
-             "RARM_LINK4", "RARM_LINK5", "RARM_LINK6", "l_wrist", "r_wrist")
-_TALOS = tuple(
-    [f"arm_{s}_{i}_link" for s in ("left", "right") for i in range(2, 8)]
-    + [f"gripper_{s}_{p}_link" for s in ("left", "right") for p in (
-        "base", "fingertip_1", "fingertip_2", "fingertip_3", "inner_double", "inner_single", "motor_double",
-        "motor_single")]
-    + [f"wrist_{s}_ft{t}_link" for s in ("left", "right") for t in ("", "_tool")]
-)
-
-FINDINGS: tuple[Finding, ...] = (
-    Finding("pytransform3d", "edge/floating_then_mimic", "unsupported", "floating joints are not supported "
-            "(its parser raises 'Unsupported joint type')", _PT3D, message="floating"),
-    *with_floating_base(
-        Finding("pytransform3d", "edge/floating_inside", "unsupported", "floating joints are not supported", _PT3D,
-                message="floating")
-    ),
-    *with_floating_base(
-        Finding("pytransform3d", "edge/planar_tilted", "unsupported", "planar joints are not supported", _PT3D,
-                message="planar")
-    ),
-    # The minimal models of the clipping, one per way it shows.
-    _clipped("edge/pytransform3d_limits_exclude_zero", _ZERO, ("knee", "slide")),
-    _clipped("edge/pytransform3d_continuous_limits", _CONTINUOUS, ("wheel",)),
-    _clipped("edge/pytransform3d_mimic_limits", _MIMIC, ("follower",)),
-    # urdf.py, initialize_urdf_transform_manager: ``tm.add_transform(links[0].name,
-    # robot_name, np.eye(4))``: frames share one namespace, so a link named like the robot
-    # gets an identity edge to the first link, which get_transform takes as a shortcut.
-    # Robot and link names are separate in URDF: the specification is right.
-    _clipped("edge/pytransform3d_robot_named_like_link",
-             "a link named like the robot is joined to the first <link> by an identity (the robot's own frame "
-             "shares the link namespace): get_transform returns the identity for it", ("tip",)),
-    # The corpus: every case is the clipping (an adapter that clips the canonical values
-    # to pytransform3d's limits agrees to 1e-9 on all of them).
-    *with_floating_base(_clipped("a1", _ZERO, _LEGS)),
-    *with_floating_base(_clipped("panda", _ZERO, _PANDA)),
-    _clipped("panda_collision", _ZERO, _PANDA),
-    _clipped("allegro_left_hand", _ZERO, _ALLEGRO),
-    _clipped("allegro_right_hand", _ZERO, _ALLEGRO),
-    _clipped("anymal-kinova", _ZERO, _KINOVA),
-    _clipped("kinova", _ZERO + "; and " + _CONTINUOUS.replace("set_joint clips", "it clips")
-             + " (at the large-angle edge cases)", ("j2s6s200_link_1",) + _KINOVA),
-    _clipped("b1", _ZERO, _LEGS),
-    _clipped("b1-z1", _ZERO, _LEGS),
-    _clipped("go1", _ZERO, _LEGS),
-    _clipped("go2", _ZERO, _LEGS),
-    _clipped("laikago", _ZERO, _LEGS),
-    _clipped("hyq_no_sensors", _ZERO, ("lf_foot", "lf_lowerleg", "lh_foot", "lh_lowerleg", "rf_foot", "rf_lowerleg",
-                                       "rh_foot", "rh_lowerleg")),
-    _clipped("centauro", _ZERO, ("arm1_2", "arm1_3", "arm1_4", "arm1_5", "arm1_6", "arm1_8", "arm2_2", "arm2_3",
-                                 "arm2_4", "arm2_5", "arm2_6", "arm2_8", "ball1", "ball1_tip", "ball2", "ball2_tip")),
-    _clipped("icub", _ZERO, _ICUB),
-    _clipped("icub_reduced", _ZERO, _ICUB),
-    _clipped("simple_humanoid", _ZERO, _HUMANOID),
-    _clipped("simple_humanoid_classical", _ZERO, _HUMANOID),
-    _clipped("talos_full_v2", _ZERO, _TALOS),
-    _clipped("talos_full_v2_box", _ZERO, _TALOS),
-    _clipped("double_pendulum_continuous", _CONTINUOUS + " (here lower = upper = 0: the joints never move)",
-             ("link1", "link2")),
-    _clipped("pr2", _MIMIC + " (the gripper's parallel root joints, multiplier 1, limits [0, 0.548])",
-             ("l_gripper_r_parallel_link", "r_gripper_r_parallel_link")),
-)
+FINDINGS = load_findings(Path(__file__).with_suffix(".findings.toml"), "pytransform3d")
 
 
 @dataclass
@@ -194,7 +106,8 @@ class Pytransform3dEngine(Engine):
     module = "pytransform3d"
     imports = ("pytransform3d.urdf",)
     extra = "pytransform3d"
-    findings = FINDINGS
+    findings = FINDINGS.corpus
+    findings_outside_corpus = FINDINGS.outside_corpus
     # Its random models leave out planar and floating joints (its parser rejects them) and
     # mimic joints: a generated mimic's multiplier and offset often take it past its own
     # limits, where set_joint clips it (edge/pytransform3d_mimic_limits). Generated

@@ -16,31 +16,19 @@ from __future__ import annotations
 
 import importlib
 import importlib.metadata
+from collections.abc import Iterable
 
 from fkref.engines.base import (
-    Adaptation,
     Engine,
-    EngineError,
-    EngineModel,
     EngineUnavailable,
-    LoadFailed,
-    Unsupported,
     one_line,
 )
+from fkref.engines.findings import CORPUS_FINDINGS, Finding
+from fkref.engines.status import Status
+from fkref.engines.tolerances import Tolerance
 
-__all__ = [
-    "ENGINES",
-    "ENTRY_POINT_GROUP",
-    "Adaptation",
-    "Engine",
-    "EngineError",
-    "EngineModel",
-    "EngineUnavailable",
-    "LoadFailed",
-    "Unsupported",
-    "available_engines",
-    "get_engine",
-]
+__all__ = ["ENGINES", "ENTRY_POINT_GROUP", "available_engines", "get_engine", "tolerance_for", "all_findings",
+           "finding_for"]
 
 ENTRY_POINT_GROUP = "fkref.engines"
 
@@ -82,3 +70,41 @@ def available_engines() -> dict[str, Engine | str]:
             continue
         out[name] = engine.why_unavailable() or engine
     return out
+
+
+def tolerance_for(engine: str) -> Tolerance:
+    """The tolerance of a registered engine (its adapter's `Engine.tolerance`)."""
+    return get_engine(engine).tolerance
+
+
+def all_findings(outside_corpus: bool = False) -> list[Finding]:
+    """The corpus's findings and every registered engine's (`Engine.findings`), and with
+    ``outside_corpus`` those a test reproduces instead (`Engine.findings_outside_corpus`)."""
+    found = list(CORPUS_FINDINGS)
+    for name in ENGINES:
+        try:
+            engine = get_engine(name)
+        except Exception:  # noqa: BLE001 - an adapter that cannot even be imported has no findings to offer
+            continue
+        found += engine.findings
+        if outside_corpus:
+            found += engine.findings_outside_corpus
+    return found
+
+
+# Statuses of the whole case, whichever quantity: the model does not load at all.
+_CASE_STATUSES = frozenset({Status.LOAD_FAILED, Status.UNSUPPORTED, Status.INVALID})
+
+
+def finding_for(engine: str, robot: str, quantity: str = "fk") -> Finding | None:
+    """The recorded finding of one case and quantity (engine ``"fkref"``: the corpus's
+    own); a finding of a model that does not load holds for every quantity."""
+    if engine == "fkref":
+        candidates: Iterable[Finding] = CORPUS_FINDINGS
+    else:
+        candidates = get_engine(engine).findings
+    return next(
+        (f for f in candidates
+         if f.engine == engine and f.robot == robot and (f.quantity == quantity or f.status in _CASE_STATUSES)),
+        None,
+    )

@@ -44,6 +44,7 @@ import warnings
 import xml.etree.ElementTree as ET
 from collections.abc import Mapping
 from dataclasses import dataclass, field
+from pathlib import Path
 from typing import Any
 
 import numpy as np
@@ -65,7 +66,7 @@ from fkref.engines.base import (
     require_joint_types,
     strip_geometry,
 )
-from fkref.engines.findings import Finding, with_floating_base
+from fkref.engines.findings import load_findings
 from fkref.model.elements import JointType
 from fkref.readers.source import ModelSource
 from fkref.robot import Robot
@@ -86,81 +87,7 @@ def prepare_urdf(urdf: str) -> str:
 _JACOBIANS = {"world_aligned": "jacob0", "local": "jacobe"}
 
 
-_RTB = "roboticstoolbox-python 1.5.0"
-_OBLIQUE = (
-    "a joint axis with two or more non-zero components (even 6e-17 of exporter noise) is mishandled: its "
-    "loader rotates the joint frame by angvec2r(|axis| = 1 rad, axis) and then moves about that frame's z, so the "
-    "child is turned by 1 rad and moves about the wrong axis (fixed joints with such an <axis> too); the "
-    "specification moves the child about the axis, in the joint frame"
-)
-_TRANSMISSION = (
-    "a <transmission> naming a joint the model lacks makes the whole load fail; transmissions are not kinematics "
-    "(urdfdom ignores them), so the model's FK is well defined (the file's transmission is stale upstream)"
-)
-_ICUB_LINKS = (
-    "chest", "chest_skin_frame", "codyco_balancing_world", "head", "imu_frame", "l_ankle_1", "l_ankle_2",
-    "l_elbow_1", "l_foot", "l_foot_dh_frame", "l_forearm", "l_forearm_dh_frame", "l_gripper", "l_hand",
-    "l_hand_dh_frame", "l_hip_1", "l_hip_2", "l_hip_3", "l_lower_leg", "l_shoulder_1", "l_shoulder_2",
-    "l_shoulder_3", "l_sole", "l_upper_arm", "l_upper_arm_dh_frame", "l_upper_leg", "l_wrist_1", "neck_1",
-    "neck_2", "r_ankle_1", "r_ankle_2", "r_elbow_1", "r_foot", "r_foot_dh_frame", "r_forearm",
-    "r_forearm_dh_frame", "r_gripper", "r_hand", "r_hand_dh_frame", "r_hip_1", "r_hip_2", "r_hip_3",
-    "r_lower_leg", "r_shoulder_1", "r_shoulder_2", "r_shoulder_3", "r_sole", "r_upper_arm",
-    "r_upper_arm_dh_frame", "r_upper_leg", "r_wrist_1", "torso", "torso_1", "torso_2",
-)
-# The corpus robots with axes off x, y and z (oblique, or exporter noise such as 6e-17): the links that disagree.
-_OBLIQUE_LINKS = {
-    "icub": _ICUB_LINKS,
-    "icub_reduced": _ICUB_LINKS,  # the same robot, the same links
-    "romeo": (
-        "LFinger11Link", "LFinger12Link", "LFinger13Link", "LFinger21Link", "LFinger22Link", "LFinger23Link",
-        "LFinger31Link", "LFinger32Link", "LFinger33Link", "LThumb1Link", "LThumb2Link", "LThumb3Link",
-        "RFinger11Link", "RFinger12Link", "RFinger13Link", "RFinger21Link", "RFinger22Link", "RFinger23Link",
-        "RFinger31Link", "RFinger32Link", "RFinger33Link", "RThumb1Link", "RThumb2Link", "RThumb3Link",
-    ),
-    "romeo_laas_small": (
-        "AccelerometerHead_sensor", "CameraLeft_sensor", "CameraRight_sensor", "GyrometerHead_sensor",
-        "HeadPitch_link", "HeadRollCollision_shape", "HeadRoll_link", "Head_effector", "LArm_effector",
-        "LElbowRoll_link", "LElbowYawCollision_shape", "LElbowYaw_link", "LShoulderPitch_link",
-        "LShoulderYawCollision_shape", "LShoulderYaw_link", "LWristPitchPillCollision_shape",
-        "LWristPitchSphereCollision_shape", "LWristRoll_link", "LWristYaw_link", "NeckPitch_link", "NeckYaw_link",
-        "RArm_effector", "RElbowRoll_link", "RElbowYawCollision_shape", "RElbowYaw_link", "RShoulderPitch_link",
-        "RShoulderYawCollision_shape", "RShoulderYaw_link", "RWristPitchPillCollision_shape",
-        "RWristPitchSphereCollision_shape", "RWristRoll_link", "RWristYaw_link", "gaze", "l_gripper", "l_wrist",
-        "r_gripper", "r_wrist",
-    ),
-}
-_OBLIQUE_JACOBIAN = (
-    "follows from the FK finding (a joint axis with two or more non-zero components is mishandled): jacob0 and "
-    "jacobe are the Jacobians of its own, wrong, kinematics (they match finite differences of its fkine to 1e-10)"
-)
-# Its Jacobians wherever its link poses disagree (both frames), except below a fixed
-# joint that only turns its child in place: a link no joint moves has a zero Jacobian.
-_OBLIQUE_JACOBIAN_LINKS = {
-    "edge/axes": ("l2", "l3", "l4", "l5"),
-    "edge/roboticstoolbox_oblique_axis": ("hinge", "slider"),
-    **_OBLIQUE_LINKS,
-}
-FINDINGS = (
-    *with_floating_base(
-        Finding("roboticstoolbox", "edge/axes", "disagree", _OBLIQUE, _RTB, links=("l2", "l3", "l4", "l5"))
-    ),
-    Finding("roboticstoolbox", "edge/roboticstoolbox_oblique_axis", "disagree", _OBLIQUE, _RTB,
-            links=("hinge", "slider", "bracket")),
-    *[Finding("roboticstoolbox", robot, "disagree", _OBLIQUE, _RTB, links=links)
-      for robot, links in _OBLIQUE_LINKS.items()],
-    *[Finding("roboticstoolbox", robot, "unsupported", "planar and floating joints are not supported: its loader "
-              "makes them fixed joints", _RTB, message=kind)
-      for robot, kind in (("edge/floating_inside", "floating"), ("edge/floating_inside+floating_base", "floating"),
-                          ("edge/floating_then_mimic", "floating"), ("edge/planar_tilted", "planar"),
-                          ("edge/planar_tilted+floating_base", "planar"))],
-    *[Finding("roboticstoolbox", robot, "disagree", _OBLIQUE_JACOBIAN, _RTB, quantity="jacobian",
-              links=tuple(f"{link} [{frame}]" for link in links for frame in _JACOBIANS))
-      for robot, links in _OBLIQUE_JACOBIAN_LINKS.items()],
-    Finding("roboticstoolbox", "edge/roboticstoolbox_transmission_unknown_joint", "load_failed", _TRANSMISSION, _RTB,
-            message="has invalid joint name"),
-    Finding("roboticstoolbox", "talos_left_arm", "load_failed", _TRANSMISSION, _RTB,
-            message="has invalid joint name arm_left_1_joint"),
-)
+FINDINGS = load_findings(Path(__file__).with_suffix(".findings.toml"), "roboticstoolbox")
 
 
 @dataclass
@@ -229,7 +156,8 @@ class RoboticstoolboxEngine(Engine):
     module = "roboticstoolbox"
     imports = ("roboticstoolbox", "roboticstoolbox.models.URDF.URDFRobot")
     extra = "roboticstoolbox"
-    findings = FINDINGS
+    findings = FINDINGS.corpus
+    findings_outside_corpus = FINDINGS.outside_corpus
     # Its random models leave out planar and floating joints (unsupported) and axes off
     # x, y, z (edge/roboticstoolbox_oblique_axis; the option also drops scaled axes along
     # x, y, z, which it normalizes correctly: edge/axes's long_axis_revolute agrees).
@@ -280,11 +208,12 @@ class RoboticstoolboxEngine(Engine):
                 finally:
                     tempfile.tempdir = saved_tempdir
         joint_names = set(robot.joint_names) | set(robot.mimics)
-        columns, unknown = [], []
+        columns: list[tuple[int, str]] = []
+        unknown: list[str] = []
         for link in model.links:
             if link.isjoint:
                 joint = getattr(link, "_joint_name", None)
-                if joint in joint_names:
+                if joint in joint_names and link.jindex is not None:  # a joint's link has its column
                     columns.append((link.jindex, joint))
                 else:
                     unknown.append(joint or link.name)

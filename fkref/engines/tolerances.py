@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-__all__ = ["Tolerance", "FLOAT64", "tolerance_for"]
+__all__ = ["Tolerance", "FLOAT64"]
 
 
 @dataclass(frozen=True)
@@ -24,10 +24,3 @@ class Tolerance:
 # real convention error (those are millimetres and milliradians or worse). An engine's
 # own tolerance is `Engine.tolerance` in its adapter, with its reason; this is the default.
 FLOAT64 = Tolerance(1e-9, 1e-9, "float64 throughout: agrees to ~1e-15, 1e-9 leaves margin for long chains")
-
-
-def tolerance_for(engine: str) -> Tolerance:
-    """The tolerance of a registered engine (its adapter's `Engine.tolerance`)."""
-    from fkref.engines.registry import get_engine
-
-    return get_engine(engine).tolerance

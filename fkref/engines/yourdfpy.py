@@ -11,7 +11,7 @@ How it is driven, and why:
 - that also bypasses a flaw of the scene graph: trimesh's ``EnforcedForest.add_edge``
   keeps an edge's old transform when the new one is within 1e-8 of it, so results
   through ``get_transform`` depend on the previous pose. It is a finding of its own
-  (``YOURDFPY_STALE_UPDATE`` in fkref/engines/findings.py, with a reproducer test);
+  (``STALE_UPDATE`` in fkref/engines/yourdfpy.findings.toml, with a reproducer test);
 - it has no floating base: the adapter composes the base pose onto its link poses.
 Not adapted, so measured: it ignores the values of floating and planar joints, scales
 prismatic motion by |axis| (no normalization), and does not follow chains of mimics.
@@ -25,6 +25,7 @@ import logging
 import math
 from collections.abc import Mapping
 from dataclasses import dataclass, field
+from pathlib import Path
 from typing import Any
 
 import numpy as np
@@ -40,7 +41,7 @@ from fkref.engines.base import (
     names,
     one_line,
 )
-from fkref.engines.findings import Finding, with_floating_base
+from fkref.engines.findings import load_findings
 from fkref.model.elements import JointType
 from fkref.readers.source import ModelSource
 from fkref.robot import Robot
@@ -51,58 +52,9 @@ __all__ = ["YourdfpyEngine"]
 logging.getLogger("yourdfpy").setLevel(logging.ERROR)
 
 
-_YOURDFPY = "yourdfpy 0.0.60"
-FINDINGS = (
-    *with_floating_base(
-        Finding(
-            "yourdfpy", "edge/axes", "disagree",
-            "prismatic motion scales with |axis|: a non-unit axis is not normalized", _YOURDFPY,
-            links=("l2", "l3", "l4", "l5"),
-        )
-    ),
-    Finding(
-        "yourdfpy", "edge/pybullet_prismatic_axis", "disagree",
-        "prismatic motion scales with |axis|: a non-unit axis is not normalized", _YOURDFPY, links=("slider",),
-    ),
-    *with_floating_base(
-        Finding(
-            "yourdfpy", "edge/floating_inside", "disagree",
-            "floating joint values are ignored (the child stays at the joint origin)", _YOURDFPY,
-            links=("free_body", "free_arm"),
-        )
-    ),
-    *with_floating_base(
-        Finding(
-            "yourdfpy", "edge/planar_tilted", "disagree",
-            "planar joint values are ignored (the child stays at the joint origin)", _YOURDFPY,
-            links=("slider", "arm"),
-        )
-    ),
-    *with_floating_base(
-        Finding(
-            "yourdfpy", "edge/mimic_chain", "disagree",
-            "a mimic of a mimic is not followed: the joint takes 0 + offset", _YOURDFPY, links=("c",),
-        )
-    ),
-    Finding(
-        "yourdfpy", "edge/floating_then_mimic", "disagree",
-        "floating joint values are ignored; and a mimic reads its master's value at the master's index among the "
-        "actuated joints, not at its coordinate's index, so after a floating or planar joint it reads the wrong one",
-        _YOURDFPY, links=("free", "b"),
-    ),
-)
-
-# Found by this suite's Hypothesis search (a1, FR_hip_joint moved from ~1e-9 to 1e-300):
-# yourdfpy's scene graph is trimesh's EnforcedForest, whose add_edge keeps the old edge
-# when the new matrix is allclose (atol 1e-8) to it. A joint moved by less than ~1e-8
-# rad or m keeps its previous pose, so get_transform depends on the previous pose. The
-# adapter bypasses the scene graph; tests/engines/test_adapters.py reproduces the finding
-# through yourdfpy's public API on a fresh model.
-STALE_UPDATE = Finding(
-    "yourdfpy", "edge/joint_types", "outside_corpus",
-    "update_cfg drops a joint motion within 1e-8 of the previous transform (trimesh add_edge allclose)",
-    _YOURDFPY,
-)
+FINDINGS = load_findings(Path(__file__).with_suffix(".findings.toml"), "yourdfpy")
+# tests/engines/test_adapters.py reproduces it.
+STALE_UPDATE = FINDINGS["STALE_UPDATE"]
 
 
 @dataclass
@@ -147,8 +99,8 @@ class YourdfpyEngine(Engine):
     distribution = "yourdfpy"
     module = "yourdfpy"
     extra = "yourdfpy"
-    findings = FINDINGS
-    findings_outside_corpus = (STALE_UPDATE,)
+    findings = FINDINGS.corpus
+    findings_outside_corpus = FINDINGS.outside_corpus
     # Its random models leave out floating and planar joints (values ignored), non-unit
     # axes (not normalized) and mimic chains (not followed): edge/floating_inside,
     # edge/planar_tilted, edge/axes, edge/mimic_chain.

@@ -30,8 +30,9 @@ from dataclasses import replace
 from typing import Any
 
 from fkref.errors import FkrefError
-from fkref.harness.isolation import CaseSpec, Interrupted, RunOutcome, _crashed, run_isolated
-from fkref.harness.runner import CaseResult, _one_line
+from fkref.harness.pool import Interrupted, RunOutcome, crashed, run_isolated
+from fkref.harness.runner import CaseResult, exception_line
+from fkref.harness.worker import CaseSpec
 
 __all__ = ["ExecutorError", "run_on_executor", "dask_executor"]
 
@@ -129,7 +130,7 @@ def run_on_executor(
                 task_results = {i: flat[start:start + n] for i, start, n in zip(task, starts, per_case)}
             except Exception as exc:  # noqa: BLE001 - the executor's worker failed, not the cases: recorded
                 # The task's own time never came back: zero, not the time it queued.
-                task_results = {i: _crashed(specs[i], f"executor task failed: {_one_line(exc)}", 0.0) for i in task}
+                task_results = {i: crashed(specs[i], f"executor task failed: {exception_line(exc)}", 0.0) for i in task}
             for i in task:
                 results[i] = task_results[i]
                 for result in task_results[i]:
@@ -170,5 +171,5 @@ def dask_executor(address: str | None = None, workers: int = 2) -> Iterator[cf.E
             try:
                 client = stack.enter_context(distributed.Client(address))
             except OSError as exc:  # distributed's connect timeout is an OSError
-                raise ExecutorError(f"fkref: cannot reach the Dask scheduler at {address}: {_one_line(exc)}") from None
+                raise ExecutorError(f"fkref: cannot reach the Dask scheduler at {address}: {exception_line(exc)}") from None
         yield client.get_executor()

@@ -11,7 +11,7 @@ A result's status is a `fkref.engines.status.Status`:
 - ``unsupported``: the model uses a feature the engine lacks, the engine does not
   compute the quantity, or the model does not define it (no mass, no velocity);
 - ``crashed``: the engine (or its adapter) raised, or its worker process died or hung
-  (set by `fkref.harness.isolation`);
+  (set by `fkref.harness.pool`);
 - ``invalid``: fkref rejects the model, or its reference FK overflows on a sampled pose;
 - ``fkref_error``: fkref's own part of the case failed: never blamed on the engine.
 Whether a result fails the run is `fkref.harness.verdict.is_failure`'s to say.
@@ -121,11 +121,11 @@ def poses_for(robot: Robot, n_random: int, seed: int, extra: Mapping[str, np.nda
     return q, N_EDGE_CASES + n_random + (0 if extra is None else len(next(iter(extra.values()), ())))
 
 
-def _slice(q: dict[str, np.ndarray], start: int, stop: int) -> dict[str, np.ndarray]:
+def slice_poses(q: dict[str, np.ndarray], start: int, stop: int) -> dict[str, np.ndarray]:
     return {name: v[start:stop] for name, v in q.items()}
 
 
-def _one_line(exc: BaseException, limit: int = 240) -> str:
+def exception_line(exc: BaseException, limit: int = 240) -> str:
     text = " ".join(str(exc).split())
     return f"{type(exc).__name__}: {text[:limit]}"
 
@@ -150,7 +150,7 @@ def _load(engine: Engine, robot: Robot, source: ModelSource, result: CaseResult)
     except LoadFailed as exc:
         result.status, result.reason = Status.LOAD_FAILED, str(exc)
     except Exception as exc:  # noqa: BLE001 - an engine (or adapter) raising is the engine's crash
-        result.status, result.reason = Status.CRASHED, f"raised during load: {_one_line(exc)}"
+        result.status, result.reason = Status.CRASHED, f"raised during load: {exception_line(exc)}"
     finally:
         result.load_time_s = time.perf_counter() - t0
         result.engine_time_s += result.load_time_s
@@ -165,7 +165,7 @@ def _reference(quantity: Quantity, robot: Robot, q: dict[str, np.ndarray], B: in
     except NonFiniteError as exc:
         result.status, result.reason = Status.INVALID, str(exc)
     except Exception as exc:  # noqa: BLE001 - fkref's own failure, never the engine's
-        result.status, result.reason = Status.FKREF_ERROR, f"fkref failed computing the reference: {_one_line(exc)}"
+        result.status, result.reason = Status.FKREF_ERROR, f"fkref failed computing the reference: {exception_line(exc)}"
     raise _Stop
 
 
@@ -176,7 +176,7 @@ def _engine_values(quantity: Quantity, robot: Robot, model: EngineModel, q: dict
     try:
         return quantity.engine(robot, model, q, B, entries)
     except Exception as exc:  # noqa: BLE001 - an engine raising mid-run is recorded, not fatal
-        result.status, result.reason = Status.CRASHED, f"raised during {quantity.title}: {_one_line(exc)}"
+        result.status, result.reason = Status.CRASHED, f"raised during {quantity.title}: {exception_line(exc)}"
         raise _Stop from None
     finally:
         result.engine_time_s += time.perf_counter() - t0
@@ -192,7 +192,7 @@ def _compare(quantity: Quantity, robot: Robot, model: EngineModel, q: dict[str, 
     entries = quantity.entries(robot, model)
     for start in range(0, n, quantity.batch):
         stop = min(n, start + quantity.batch)
-        qb = _slice(q, start, stop)
+        qb = slice_poses(q, start, stop)
         ref, distance = _reference(quantity, robot, qb, stop - start, entries, result)
         got = _engine_values(quantity, robot, model, qb, stop - start, entries, result)
         absent |= entries - set(got)
@@ -272,7 +272,7 @@ def _reproduce(quantity: Quantity, robot: Robot, model: EngineModel, tol: Tolera
     try:
         result.reproducer = minimal_reproducer(robot, errors, tol, result.worst["configuration"])  # type: ignore[index]
     except Exception as exc:  # noqa: BLE001
-        result.reason += f"; no minimal reproducer ({_one_line(exc, 120)})"
+        result.reason += f"; no minimal reproducer ({exception_line(exc, 120)})"
 
 
 def _figure(quantity: Quantity, robot: Robot, model: EngineModel, result: CaseResult) -> None:
@@ -339,13 +339,13 @@ def run_case(
         try:
             q, n = poses_for(robot, n_poses, seed, extra_poses)
         except Exception as exc:  # noqa: BLE001 - fkref's part
-            case.status, case.reason = Status.FKREF_ERROR, f"fkref failed sampling poses: {_one_line(exc)}"
+            case.status, case.reason = Status.FKREF_ERROR, f"fkref failed sampling poses: {exception_line(exc)}"
             raise _Stop from None
         try:
             engine = registry.get_engine(engine_name)
             case.engine_version = engine.version()
         except Exception as exc:  # noqa: BLE001 - an engine that fails to import or report
-            case.status, case.reason = Status.CRASHED, f"engine unavailable in the worker: {_one_line(exc)}"
+            case.status, case.reason = Status.CRASHED, f"engine unavailable in the worker: {exception_line(exc)}"
             raise _Stop from None
         tol = tolerance or engine.tolerance
         model = _load(engine, robot, source, case)

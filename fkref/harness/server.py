@@ -4,8 +4,8 @@ compiled kernels and every installed engine, and forks the workers of ``check`` 
 Robotics Toolbox) and starts its cases at once.
 
 It never runs an engine itself: each worker is forked from its clean state and then runs
-exactly as a worker of `isolation.run_isolated`'s own forkserver does (the same
-``_serve``, the same pipes, a watchdog on the caller's lifeline, the caller's
+exactly as a worker of `pool.run_isolated`'s own forkserver does (the same
+``worker.serve``, the same pipes, a watchdog on the caller's lifeline, the caller's
 environment and temporary folder). The caller sees a process handle with a pid, an exit
 status (the server reaps the worker and reports its status, so a crash is named by its
 signal as before) and ``kill``.
@@ -152,13 +152,13 @@ def _recv_message(sock: socket.socket, max_fds: int = 0) -> tuple[dict[str, Any]
         for fd in fds:
             os.close(fd)
         raise EOFError("the message ended early")
-    message = pickle.loads(payload)  # noqa: S301 - the socket's folder and the peer's uid are this user's
+    message = pickle.loads(payload)  # the socket's folder and the peer's uid are this user's
     return message, list(fds)
 
 
 class ServedProcess:
     """A worker forked by the engine server: the handful of `multiprocessing.Process`
-    methods that `isolation.run_isolated` uses. Its exit status comes from the server,
+    methods that `pool.run_isolated` uses. Its exit status comes from the server,
     which reaps it; the pidfd (Linux) makes ``kill`` safe from pid reuse."""
 
     def __init__(self, pid: int, pidfd: int | None, status: socket.socket) -> None:
@@ -214,7 +214,7 @@ class EngineServer:
 
     def start_worker(self, conn: Connection, lifeline: Connection, threads: int, workdir: str,
                      alarm_s: int, environ: dict[str, str]) -> ServedProcess:
-        """Fork a worker running ``isolation._serve(conn, lifeline, ...)``; the two
+        """Fork a worker running ``worker.serve(conn, lifeline, ...)``; the two
         connections' ends are passed to it, and the caller closes its copies."""
         sock = socket.socket(socket.AF_UNIX, socket.SOCK_STREAM)
         try:
@@ -265,7 +265,7 @@ def _preload(log: Callable[[str], None]) -> None:
     forked from one whose engines ran threads (OpenMP) can hang."""
     start = time.perf_counter()
     from fkref.engines import base, registry
-    from fkref.harness import isolation, warm  # noqa: F401 - imported for the workers
+    from fkref.harness import warm, worker  # noqa: F401 - imported for the workers
 
     imported, failed = [], []
     for name in registry.ENGINES:
@@ -291,9 +291,9 @@ def _child(fds: list[int], request: dict[str, Any], close: list[socket.socket]) 
             signal.signal(signum, signal.SIG_DFL)
         for sock in close:
             sock.close()
-        from fkref.harness.isolation import _serve
+        from fkref.harness.worker import serve
 
-        _serve(Connection(fds[0]), Connection(fds[1], writable=False), int(request["threads"]),
+        serve(Connection(fds[0]), Connection(fds[1], writable=False), int(request["threads"]),
                str(request["workdir"]), int(request["alarm_s"]), dict(request["environ"]))
         code = 0
     finally:

@@ -1,4 +1,4 @@
-"""Imported once by the workers' server (`isolation._context`) before any worker forks:
+"""Imported once by the workers' server (`pool._context`) before any worker forks:
 loads fkref's one-thread compiled kernels (FK, Jacobians, centre of mass) from numba's
 disk cache, so that no worker pays numba's start-up (about half a second) for its first
 reference computation. Only one-thread kernels: running a parallel one would start

@@ -175,7 +175,7 @@ class _StaticColumns:
     at_child: np.ndarray  # (m,) bool
 
 
-def _static_columns(robot: Robot) -> _StaticColumns:
+def static_columns(robot: Robot) -> _StaticColumns:
     index = robot.link_index
     offsets = _offsets(robot)
     rows: list[tuple[str, int, float, int, np.ndarray, int, np.ndarray, bool, bool]] = []
@@ -231,7 +231,7 @@ def _static_columns(robot: Robot) -> _StaticColumns:
     )
 
 
-def _flat_columns(static: _StaticColumns, T: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+def flat_columns(static: _StaticColumns, T: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """``u, w, c`` ``(B, m, 3)`` of every edge column for poses ``T`` (as `_Column`);
     compiled when numba is there."""
     if _compiled_columns is not None:
@@ -376,9 +376,9 @@ def link_jacobians(
         _check_link(robot, link)
     T, batch_shape = _poses(robot, q, batch_size)
     B = T.shape[0]
-    plan: _Plan = robot._jacobian_plan
+    plan: JacobianPlan = robot._jacobian_plan
     static, structure, nv = plan.static, plan.structure, plan.nv
-    u, w, c = _flat_columns(static, T)
+    u, w, c = flat_columns(static, T)
     C = np.empty((B, 6, len(static.keys)))
     C[:, :3] = np.swapaxes(u + np.cross(c, w), 1, 2)  # the spatial column: the world origin's velocity
     C[:, 3:] = np.swapaxes(w, 1, 2)
@@ -397,13 +397,13 @@ def link_jacobians(
 _FRAME_CODES = {"world": 0, "world_aligned": 1, "local": 2}
 
 
-class _Plan:
+class JacobianPlan:
     """What `link_jacobians` needs of a robot that does not depend on the poses, built
     once per robot (`Robot._jacobian_plan`): rebuilding it cost more than the arithmetic
     at the harness's blocks of a few hundred poses."""
 
     def __init__(self, robot: Robot) -> None:
-        self.static = _static_columns(robot)
+        self.static = static_columns(robot)
         self.structure = _structure(robot, self.static)
         self.nv = len(velocity_names(robot))
         self._index = robot.link_index
@@ -500,7 +500,7 @@ def _assemble_poses(C, T, rows, indptr, cols, targets, weights, uptr, ucols, fra
 
 
 def _columns(T, parent, origin, child, direction, rotational, at_child, u, w, c):  # pragma: no cover - compiled
-    """`_flat_columns` per pose and edge column: the joint frame ``T[parent] @ origin``
+    """`flat_columns` per pose and edge column: the joint frame ``T[parent] @ origin``
     (the world's for parent -1), the direction in the world, the reference point."""
     B, m = T.shape[0], parent.shape[0]
     for b in range(B):

@@ -26,7 +26,7 @@ from fkref.kinematics import compiled
 from fkref.kinematics.compiled import FIXED
 from fkref.kinematics.fk import FREE_BASE, joint_motion
 from fkref.kinematics.fk_numpy import rodrigues_terms
-from fkref.kinematics.jacobian import _static_columns, velocity_names
+from fkref.kinematics.jacobian import static_columns, velocity_names
 from fkref.model.config import Configuration
 from fkref.spatial import invert_transform, make_transform
 
@@ -61,7 +61,7 @@ def _total_mass(robot: Robot) -> float:
 
 
 @dataclass(frozen=True)
-class _Folded:
+class FoldedMass:
     """The robot prepared once for `_com_kernel`: the FK of the kept links (`fk`, a
     `CompiledFK` over them), each kept link's mass and first moment ``m c`` in its own
     frame, its subtree mass, and one row per Jacobian column (`fkref.kinematics.jacobian._StaticColumns`
@@ -84,7 +84,7 @@ class _Folded:
     nv: int
 
 
-def _fold(robot: Robot) -> _Folded:
+def fold_fixed_links(robot: Robot) -> FoldedMass:
     full = robot._compiled_fk
     n_links = full.n_links
     # Kept: the root, every link a joint moves, and the parent of a joint walked backwards
@@ -137,11 +137,11 @@ def _fold(robot: Robot) -> _Folded:
     subtree = m_kept.copy()
     for s in reversed(range(len(steps))):  # children before parents
         subtree[fk._parent[s]] += subtree[fk._child[s]]
-    static = _static_columns(robot)
+    static = static_columns(robot)
     parent = np.where(static.parent < 0, -1, anchor[np.maximum(static.parent, 0)])
     frame = np.where((static.parent < 0)[:, None, None], np.eye(4), T_anchor[np.maximum(static.parent, 0)]) @ static.origin
     total = mass(robot)  # 0 for a massless model, which the callers reject first
-    return _Folded(
+    return FoldedMass(
         fk=fk, mass=m_kept, moment=moment, subtree_mass=subtree,
         parent=parent.astype(np.int64),
         direction=np.einsum("mij,mj->mi", frame[:, :3, :3], static.direction),
@@ -203,7 +203,7 @@ def center_of_mass_jacobian(robot: Robot, q: Configuration | None = None, batch_
 def _numpy_com(robot: Robot, q: Configuration | None, batch_size: int | None, total: float
                ) -> tuple[np.ndarray, np.ndarray]:
     """The NumPy path: every link's pose, then the same sums as array operations."""
-    from fkref.kinematics.jacobian import _flat_columns
+    from fkref.kinematics.jacobian import flat_columns
 
     poses = robot.fk(q, batch_size, method="numpy")
     batch_shape = poses.batch_shape
@@ -223,10 +223,10 @@ def _numpy_com(robot: Robot, q: Configuration | None, batch_size: int | None, to
         S[order[edge.parent]] += S[order[edge.child]]
         sub_mass[order[edge.parent]] += sub_mass[order[edge.child]]
     com = S[0] / total
-    static = _static_columns(robot)
+    static = static_columns(robot)
     nv = len(velocity_names(robot))
     moved = np.array([order[key or robot.root_link] for key in static.keys], dtype=np.intp)
-    u, w, point = _flat_columns(static, T)
+    u, w, point = flat_columns(static, T)
     M_k = sub_mass[moved][None, :, None]
     contribution = M_k * u + np.cross(w, np.swapaxes(S[moved], 0, 1) - M_k * point)  # (B, m, 3)
     W = np.zeros((len(static.keys), nv))

@@ -18,6 +18,7 @@ from __future__ import annotations
 import math
 from collections.abc import Mapping
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 from numpy.typing import ArrayLike
@@ -302,3 +303,9 @@ def from_vector(coords: tuple[Coordinate, ...], vector: ArrayLike, robot: str) -
         q[coord.name] = part[..., 0].copy() if coord.nq == 1 else part.copy()
         start += coord.nq
     return q
+
+
+def value_text(value: Any) -> str:
+    """A joint's value as the command line's ``joint=value`` reads it (several numbers
+    joined by commas): how reproducers and diffs print a pose."""
+    return ",".join(repr(float(v)) for v in value) if isinstance(value, list) else repr(float(value))

@@ -16,7 +16,7 @@ import re
 from collections.abc import Iterable
 from pathlib import Path
 
-from fkref.readers.formats import _FIRST_ELEMENT
+from fkref.readers.formats import FIRST_ELEMENT
 
 __all__ = ["MODEL_SUFFIXES", "model_files"]
 
@@ -32,7 +32,7 @@ _HEAD_BYTES = 4096  # enough to reach the root element past a licence comment
 def _root(path: Path) -> str | None:
     with path.open("rb") as f:
         head = f.read(_HEAD_BYTES).decode("utf-8", errors="replace")
-    match = _FIRST_ELEMENT.match(head)
+    match = FIRST_ELEMENT.match(head)
     return match.group(1).rsplit(":", 1)[-1] if match else None
 
 

@@ -75,7 +75,7 @@ FORMATS: dict[str, Format] = {
 
 # The first element's name, after the declaration, comments, processing instructions and
 # a doctype: enough to tell the formats apart without parsing the file.
-_FIRST_ELEMENT = re.compile(r"(?:\s|<\?.*?\?>|<!--.*?-->|<!DOCTYPE[^>]*>)*<([A-Za-z_][\w.:-]*)", re.S)
+FIRST_ELEMENT = re.compile(r"(?:\s|<\?.*?\?>|<!--.*?-->|<!DOCTYPE[^>]*>)*<([A-Za-z_][\w.:-]*)", re.S)
 
 
 def get_format(name: str) -> Format:
@@ -88,7 +88,7 @@ def get_format(name: str) -> Format:
 
 def detect_format(text: str, path: str | None = None) -> str:
     """The format of a model whose decoded ``text`` (or its start) is given."""
-    match = _FIRST_ELEMENT.match(text)
+    match = FIRST_ELEMENT.match(text)
     if match is not None:
         tag = match.group(1).rsplit(":", 1)[-1]
         for fmt in FORMATS.values():

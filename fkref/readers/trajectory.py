@@ -171,7 +171,7 @@ def write_link_poses(robot: Robot, trajectory: Trajectory, links: Sequence[str],
     # A file is written beside its name, then renamed: an error half way leaves no half file.
     partial = None if out is None else Path(out).with_name(Path(out).name + ".partial")
     handle: IO[str] = (stdout if partial is None else io.StringIO() if to_npz
-                       else open(partial, "w", newline=""))  # noqa: SIM115
+                       else open(partial, "w", newline=""))
     try:
         writer = csv.writer(handle, lineterminator="\n")
         if not to_npz:

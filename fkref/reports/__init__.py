@@ -1,1 +1,3 @@
-"""TODO"""
+"""Reports of a run: the JSON document (`document`), writing files safely (`write`),
+loading one back (`load`), one renderer per format (`markdown`, `html`, `junit`, with
+`figures`), and baselines (`baseline`)."""

@@ -5,53 +5,23 @@
     def test_my_robot():
         assert_engines_agree("urdf/my_robot.urdf", engines=["pinocchio", "mujoco"])
 
-`assert_engines_agree` runs ``fkref check`` on the model (a file or a folder of them) and
-raises `AssertionError` whose message is the check's verdict when anything fails. The
+`assert_engines_agree` runs the check pipeline of ``fkref check`` (`fkref.check`) on the model
+(a file or a folder of them) and raises `AssertionError` whose message is the check's
+verdict when anything fails. The
 pytest plugin (`fkref.testing.plugin`, registered on install) makes one such test per
 model file from the ``fkref_models`` ini option.
 """
 
 from __future__ import annotations
 
-import contextlib
-import io
 import os
-import re
 from collections.abc import Sequence
+from pathlib import Path
+
+from fkref.check import CheckOptions, check_model, check_models, failed, model_paths, verdict, worst_entries
+from fkref.errors import FkrefError
 
 __all__ = ["assert_engines_agree"]
-
-_PROGRESS = re.compile(r"fkref: (\d+/\d+ results|wrote )")  # stderr lines that are not errors
-
-
-def _check_argv(path: str, engines: Sequence[str] | None, poses: int, seed: int, quantities: Sequence[str] | None,
-                floating_base: bool, strict: bool) -> list[str]:
-    argv = ["check", path, "--poses", str(poses), "--seed", str(seed)]
-    if engines is not None:
-        argv += ["--engines", ",".join(engines)]
-    if quantities is not None:
-        argv += ["--quantities", ",".join(quantities)]
-    if floating_base:
-        argv.append("--floating-base")
-    if strict:
-        argv.append("--strict")
-    return argv
-
-
-def _message(path: str, code: int, out: str, err: str) -> str:
-    """What the check said: its verdict and worst entries (one model), its summary
-    table (several), or the one-line error (bad input)."""
-    lines = out.splitlines()
-    if any(line.startswith("Verdict: ") for line in lines):  # one model
-        verdict = next(line for line in lines if line.startswith("Verdict: "))
-        start = next((i for i, line in enumerate(lines) if line.startswith("Worst entries")), None)
-        worst = []
-        if start is not None:
-            worst = [line for line in lines[start + 1:] if line.startswith("  ")]
-        return "\n".join([f"fkref check {path}: {verdict[len('Verdict: '):]}", *worst])
-    table = [line for line in lines if line.strip() and not line.startswith("fkref check FILE")]
-    errors = [line for line in err.splitlines() if line and not _PROGRESS.match(line)]
-    return "\n".join([f"fkref check {path} failed (exit status {code})", *errors, *table])
 
 
 def assert_engines_agree(
@@ -74,11 +44,24 @@ def assert_engines_agree(
     raise `AssertionError` with the check's verdict as its message. An engine that does
     not support the model is not a failure, as in ``fkref check``.
     """
-    from fkref.cli import main
+    from fkref.harness.quantities import QUANTITIES
+    from fkref.readers.source import read_source
 
     where = os.fspath(path)
-    out, err = io.StringIO(), io.StringIO()
-    with contextlib.redirect_stdout(out), contextlib.redirect_stderr(err):
-        code = main(_check_argv(where, engines, poses, seed, quantities, floating_base, strict))
-    if code != 0:
-        raise AssertionError(_message(where, code, out.getvalue(), err.getvalue()))
+    try:
+        options = CheckOptions.resolve(engines, poses=poses, seed=seed, strict=strict,
+                                       quantities=tuple(quantities) if quantities is not None else QUANTITIES)
+        if not Path(where).is_dir():
+            checked = check_model(read_source(where), options, floating_base=floating_base)
+            if failed(checked.report, strict):
+                raise AssertionError("\n".join([f"fkref check {where}: {verdict(checked.report, options)}",
+                                                 *worst_entries(checked.report)]))
+            return
+        models = check_models(model_paths([where]), options, floating_base=floating_base)
+    except FkrefError as exc:  # bad input: the one line ``fkref check`` would print
+        raise AssertionError(f"fkref check {where} failed: {str(exc).splitlines()[0] if str(exc) else exc!r}") from None
+    if models.unreadable or failed(models.report, strict):
+        lines = [f"{p}: cannot be read: {why}" for p, why in models.unreadable.items()]
+        lines += [f"{p}: {verdict(models.model_report(p), options)}" for p in models.read
+                  if failed(models.model_report(p), strict)]
+        raise AssertionError("\n".join([f"fkref check {where} failed", *lines]))

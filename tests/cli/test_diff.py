@@ -10,7 +10,8 @@ import re
 import pytest
 
 from fkref import diff as fdiff
-from fkref.cli import EXIT_FOUND, EXIT_OK, EXIT_USAGE, UsageError, _Parser
+from fkref.cli import diff as diff_command
+from fkref.cli.options import EXIT_FOUND, EXIT_OK, EXIT_USAGE, Parser, UsageError
 
 
 def _joint(name, type_, parent, child, xyz="0 0 0", rpy="0 0 0", axis="0 0 1", limit=None, mimic=""):
@@ -46,9 +47,9 @@ def _arm(**over):
 
 
 def _parser():
-    parser = _Parser(prog="fkref")
-    sub = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
-    fdiff.add_parser(sub)
+    parser = Parser(prog="fkref")
+    sub = parser.add_subparsers(dest="command", required=True, parser_class=Parser)
+    diff_command.add_parser(sub)
     return parser
 
 
@@ -63,7 +64,7 @@ def run(capsys, tmp_path, old_text, new_text, *extra):
 def run_args(capsys, *argv):
     try:
         args = _parser().parse_args(["diff", *argv])
-        code = fdiff.run(args)
+        code = diff_command.run(args)
     except UsageError as exc:  # what fkref.cli.main does with it
         print(str(exc), file=__import__("sys").stderr)
         code = EXIT_USAGE
@@ -300,12 +301,12 @@ def test_json_markdown_html_escape_names(capsys, tmp_path):
 
 
 def test_main_end_to_end(capsys, tmp_path):
-    from fkref.cli import build_parser, main
+    from fkref.cli.main import build_parser, main
 
     try:
         build_parser().parse_args(["diff", "a", "b"])
     except UsageError:
-        pytest.skip("diff is not registered in fkref.cli.build_parser yet")
+        pytest.skip("diff is not registered in fkref.cli.main.build_parser yet")
     text = _urdf(_arm())
     old = tmp_path / "old.urdf"
     old.write_text(text)
@@ -317,9 +318,9 @@ def test_main_end_to_end(capsys, tmp_path):
 def test_parser_registers_the_command():
     parser = argparse.ArgumentParser()
     sub = parser.add_subparsers(dest="command")
-    fdiff.add_parser(sub)
+    diff_command.add_parser(sub)
     args = parser.parse_args(["diff", "a", "b", "--map", "x=y", "--tolerance", "1e-6,2e-6", "--poses", "3"])
-    assert args.func is fdiff.run and args.map == [("x", "y")] and args.tolerance == (1e-6, 2e-6)
+    assert args.func is diff_command.run and args.map == [("x", "y")] and args.tolerance == (1e-6, 2e-6)
     assert args.poses == 3 and args.seed == 0 and not args.strict
 
 

@@ -1,7 +1,8 @@
 """fkref in users' own pipelines: ``fkref check`` on several files and folders,
-`fkref.testing.assert_engines_agree`, the pytest plugin, and the README's CI job and
-pre-commit hook, each run as the README writes it on a folder of real models, with real
-engines (Pinocchio and MuJoCo: the two the README's snippets name)."""
+`fkref.testing.assert_engines_agree`, the pytest plugin, and the documented CI job and
+pre-commit hook, each run as the documentation writes it (README.md and docs/*.md, read
+together: a block may live in either) on a folder of real models, with real engines
+(Pinocchio and MuJoCo: the two the snippets name)."""
 
 from __future__ import annotations
 
@@ -25,7 +26,15 @@ pytest.importorskip("mujoco")
 
 ROOT = Path(__file__).resolve().parents[2]
 MODELS = ROOT / "fkref" / "corpus" / "models"
-README = (ROOT / "README.md").read_text(encoding="utf-8")
+
+
+def _documentation() -> str:
+    """README.md and every docs/*.md, one after another: where the snippets are looked up."""
+    pages = [ROOT / "README.md", *sorted((ROOT / "docs").glob("*.md"))]
+    return "\n".join(page.read_text(encoding="utf-8") for page in pages)
+
+
+DOCS = _documentation()
 # Both engines agree on these; Pinocchio disagrees on planar_tilted (its planar joint
 # about a tilted axis: a recorded finding the corpus explains, a failure for check).
 GOOD = ("axes.urdf", "continuous_spin.urdf")
@@ -34,10 +43,10 @@ BROKEN = '<robot name="broken"><link name="a"/><joint name="j" type="revolute"><
          '<child link="b"/></joint><link name="b"/></robot>'
 
 
-def readme_block(marker: str) -> str:
-    """The code block after ``<!-- marker -->`` in the README."""
-    match = re.search(rf"<!-- {marker} -->\n```\w*\n(.*?)```", README, re.S)
-    assert match, f"README has no block marked <!-- {marker} -->"
+def doc_block(marker: str) -> str:
+    """The code block after ``<!-- marker -->`` in README.md or docs/*.md."""
+    match = re.search(rf"<!-- {marker} -->\n```\w*\n(.*?)```", DOCS, re.S)
+    assert match, f"neither README.md nor docs/*.md has a block marked <!-- {marker} -->"
     return match.group(1)
 
 
@@ -124,7 +133,7 @@ def test_assert_engines_agree_on_an_unreadable_model_says_why(tmp_path: Path) ->
         assert_engines_agree(tmp_path / "broken.urdf", engines=["pinocchio"], poses=8)
 
 
-# -- the README's snippets --------------------------------------------------------------
+# -- the documentation's snippets -------------------------------------------------------
 def _pytest_in(folder: Path) -> subprocess.CompletedProcess[str]:
     return subprocess.run([sys.executable, "-m", "pytest", "-p", "no:cacheprovider", "-q"], cwd=folder,
                           capture_output=True, text=True, timeout=600)
@@ -132,7 +141,7 @@ def _pytest_in(folder: Path) -> subprocess.CompletedProcess[str]:
 
 @pytest.mark.slow(reason="pytest in a subprocess")
 def test_pytest_plugin_one_test_per_model_as_the_readme_configures_it(repo: Path) -> None:
-    (repo / "pytest.ini").write_text(readme_block("pytest-plugin"))
+    (repo / "pytest.ini").write_text(doc_block("pytest-plugin"))
     shutil.copy(MODELS / BAD, repo / "urdf" / BAD)
     result = _pytest_in(repo)
     assert result.returncode == 1, result.stdout + result.stderr
@@ -168,9 +177,9 @@ def test_pytest_plugin_is_idle_without_models(tmp_path: Path) -> None:
     assert result.returncode == 0 and "1 passed" in result.stdout, result.stdout
 
 
-@pytest.mark.slow(reason="the README's job, as a subprocess")
+@pytest.mark.slow(reason="the documented job, as a subprocess")
 def test_readme_ci_job_checks_the_folder_and_writes_junit_and_html(repo: Path) -> None:
-    steps = yaml.safe_load(readme_block("ci-job"))["jobs"]["fkref"]["steps"]
+    steps = yaml.safe_load(doc_block("ci-job"))["jobs"]["fkref"]["steps"]
     (command,) = [s["run"] for s in steps if "run" in s and s["run"].startswith("fkref ")]
     uploaded = [s["with"] for s in steps if "uses" in s and s.get("if") == "always()"]
     result = subprocess.run(shlex.split(command), cwd=repo, capture_output=True, text=True, timeout=600)
@@ -196,9 +205,9 @@ def _pre_commit_run(hook: dict, repo: Path, changed: list[str]) -> subprocess.Co
                           timeout=600)
 
 
-@pytest.mark.slow(reason="the README's hook, as a subprocess")
+@pytest.mark.slow(reason="the documented hook, as a subprocess")
 def test_readme_pre_commit_hook_checks_the_changed_models(repo: Path) -> None:
-    (hook,) = yaml.safe_load(readme_block("pre-commit"))["repos"][0]["hooks"]
+    (hook,) = yaml.safe_load(doc_block("pre-commit"))["repos"][0]["hooks"]
     assert hook["language"] == "system"
     changed = ["urdf/axes.urdf", "package.xml", "README.md"]
     assert _pre_commit_run(hook, repo, changed).returncode == 0
@@ -215,11 +224,12 @@ def test_published_hook_runs_fkref_check_on_model_files() -> None:
 
 
 def _console_block(start: str) -> list[str]:
-    """The README's ``console`` block whose first command starts with ``start``."""
-    for block in re.findall(r"```console\n(.*?)```", README, re.S):
-        if block.startswith(f"$ {start}"):
-            return block.splitlines()
-    raise AssertionError(f"README has no console block starting with $ {start}")
+    """The documentation's ``console`` block whose first command starts with ``start``
+    (one only: a second copy would go stale untested)."""
+    blocks = [b for b in re.findall(r"```console\n(.*?)```", DOCS, re.S) if b.startswith(f"$ {start}")]
+    assert blocks, f"neither README.md nor docs/*.md has a console block starting with $ {start}"
+    assert len(blocks) == 1, f"README.md and docs/*.md have {len(blocks)} console blocks starting with $ {start}"
+    return blocks[0].splitlines()
 
 
 def test_readme_check_example_is_the_commands_output(capsys, monkeypatch) -> None:

@@ -12,7 +12,7 @@ def pytest_collection_modifyitems(items: list[pytest.Item]) -> None:
         case = callspec.params.get("case") if callspec is not None else None
         return "" if case is None else case.id
 
-    conformance = [i for i, item in enumerate(items) if item.module is not None
+    conformance = [i for i, item in enumerate(items) if isinstance(item, pytest.Function) and item.module is not None
                    and item.module.__name__.endswith("test_conformance")]
     if conformance:
         ordered = sorted((items[i] for i in conformance), key=case_id)  # stable: test order within a case kept

@@ -58,7 +58,9 @@ def test_mujoco_input_is_stripped_and_unfused():
     root = ET.fromstring(prepare_urdf(corpus.get("panda").urdf))
     assert not root.findall("link/visual") and not root.findall("link/collision")
     assert all(len(link.findall("inertial")) == 1 for link in root.findall("link"))
-    assert root.find("mujoco/compiler").get("fusestatic") == "false"
+    compiler = root.find("mujoco/compiler")
+    assert compiler is not None
+    assert compiler.get("fusestatic") == "false"
 
 
 def test_mujoco_adaptations_are_named():
@@ -88,7 +90,7 @@ def test_pinocchio_mimic_fallback_when_the_mimic_sorts_before_its_master():
 
 
 def test_yourdfpy_drops_small_updates_finding():
-    # YOURDFPY_STALE_UPDATE, through yourdfpy's public API on a fresh model: moving a
+    # yourdfpy's STALE_UPDATE (fkref/engines/yourdfpy.findings.toml), through yourdfpy's public API on a fresh model: moving a
     # joint from 0 to 5e-9 rad leaves the link where it was (trimesh's add_edge treats
     # matrices within 1e-8 as unchanged). When this fails, yourdfpy or trimesh fixed it:
     # remove the finding.

@@ -1,6 +1,6 @@
 """Cross-engine conformance: every registered robot x every engine, one test id each.
 
-The cases are the corpus's own (`fkref.corpus.cases`: robot x engine x floating-base
+The cases are the corpus's own (`fkref.harness.cases`: robot x engine x floating-base
 variant). Each loads the robot into the engine and compares every link with the
 reference, on a fixed batch (edge-case poses and uniform random ones) and over poses
 drawn by Hypothesis, which shrinks a failure to a minimal configuration; then every
@@ -25,7 +25,9 @@ from fkref import corpus
 from fkref.corpus import Case
 from fkref.engines import base, registry
 from fkref.engines.compare import compare_poses, describe, disagreeing_links
-from fkref.engines.findings import CORPUS_FINDINGS, Finding, all_findings, finding_for, match_finding
+from fkref.engines.findings import CORPUS_FINDINGS, Finding, match_finding
+from fkref.engines.registry import all_findings, finding_for
+from fkref.harness.cases import cases
 from fkref.harness.quantities import get_quantity
 from fkref.harness.runner import poses_for
 from fkref.readers.source import ModelSource
@@ -37,9 +39,9 @@ ENGINES = list(registry.ENGINES)
 # edge model with the most findings. Every other case is in the full tier (pytest
 # --full): CI's `fkref corpus` checks every case already, each engine in its own worker.
 SAMPLE = frozenset({"panda", "mjcf/panda", "edge/axes", "edge/mjcf_ball", "edge/kinpy_sdf_nested"})
+ALL_CASES = cases(ENGINES)
 CASES = [pytest.param(case, id=case.id, marks=() if case.model.name in SAMPLE else pytest.mark.full)
-         for case in corpus.cases(ENGINES)]
-ALL_CASES = [p.values[0] for p in CASES]
+         for case in ALL_CASES]
 
 
 # tests/engines/conftest.py runs each case's tests one after another, so a few loaded
@@ -176,8 +178,9 @@ def test_random_models_match_reference(engine_name, data):
     """Random models, minus what the engine's `random_models` leaves out (each a
     finding, or a feature it lacks, asserted on the registry's edge cases)."""
     engine = registry.get_engine(engine_name)
-    if engine.why_unavailable():
-        pytest.skip(engine.why_unavailable())
+    why = engine.why_unavailable()
+    if why:
+        pytest.skip(why)
     tol = engine.tolerance
     generated = data.draw(urdf_models(max_links=6, inertials=True, **engine.random_models))
     robot = generated.robot

@@ -21,12 +21,13 @@ import pytest
 import fkref
 from fkref import corpus
 from fkref.engines import base, registry
-from fkref.engines.findings import finding_for
+from fkref.engines.registry import finding_for
 from fkref.harness.runner import run_case
 from fkref.readers.source import ModelSource, read_source
 
 pytest.importorskip("pydrake")
-drake_adapter = pytest.importorskip("fkref.engines.drake")
+from fkref.engines.drake.common import DrakeModel, drake_messages
+from fkref.engines.drake.findings import MJCF_SDF_FINDINGS
 
 _MIMIC = """<robot name="mimic">
   <link name="base"/><link name="master"/><link name="follower"/>
@@ -51,6 +52,7 @@ def test_parser_warnings_are_collected_not_printed(capfd):
     model = corpus.get("panda")  # <safety_controller> tags: Drake warns once per joint
     before = logging.getLogger("drake").handlers[:]
     loaded = registry.get_engine("drake").load(model.load(), model.model_source)
+    assert isinstance(loaded, DrakeModel)
     out, err = capfd.readouterr()
     assert (out, err) == ("", "")
     assert any("safety_controller" in m for m in loaded.parser_warnings), loaded.parser_warnings
@@ -65,7 +67,7 @@ def test_coupler_constraints_are_not_kinematic():
     from pydrake.multibody.plant import MultibodyPlant
 
     plant = MultibodyPlant(time_step=0.0)
-    with drake_adapter._drake_messages():
+    with drake_messages():
         Parser(plant).AddModelsFromString(_MIMIC, "urdf")
     plant.WeldFrames(plant.world_frame(), plant.GetFrameByName("base"))
     plant.Finalize()
@@ -73,7 +75,7 @@ def test_coupler_constraints_are_not_kinematic():
     context = plant.CreateDefaultContext()
     q = np.zeros(plant.num_positions())
     q[plant.GetJointByName("master_joint").position_start()] = 0.5
-    plant.SetPositions(context, q)
+    plant.SetPositions(context, q)  # type: ignore[arg-type]  # pydrake's stubs: ndarray[float64, ...] matches no array
     follower = plant.EvalBodyPoseInWorld(context, plant.GetBodyByName("follower"))
     assert np.allclose(follower.rotation().matrix(), np.eye(3))
 
@@ -105,6 +107,7 @@ def test_floating_base_uses_drakes_quaternion_layout():
     model = corpus.get("edge/joint_types")
     robot = model.load().with_floating_base()
     loaded = registry.get_engine("drake").load(robot, model.model_source)
+    assert isinstance(loaded, DrakeModel)
     [(name, _, idx, _)] = [s for s in loaded.slots if s[0] == robot.floating_base]
     joint = loaded.plant.GetJointByName(name)
     assert joint.type_name() == "quaternion_floating"
@@ -136,7 +139,9 @@ def test_spatial_rows_and_free_velocity_are_angular_first():
     joint = plant.GetJointByName("free")
     assert [joint.velocity_suffix(i) for i in range(6)] == ["wx", "wy", "wz", "vx", "vy", "vz"]
     context = plant.CreateDefaultContext()
-    plant.SetFreeBodyPose(context, body, RigidTransform(RollPitchYaw(0.3, -0.4, 1.2), [0.5, -1.0, 2.0]))
+    # pydrake's stubs want an ndarray[float64, ...] (no array matches it) where pybind11 converts a list
+    pose = RigidTransform(RollPitchYaw(0.3, -0.4, 1.2), [0.5, -1.0, 2.0])  # type: ignore[call-overload]
+    plant.SetFreeBodyPose(context, body, pose)
     world = plant.world_frame()
     J = plant.CalcJacobianSpatialVelocity(context, JacobianWrtVariable.kV, body.body_frame(), np.zeros(3), world, world)
     assert np.allclose(J, np.eye(6), atol=1e-15)
@@ -170,6 +175,7 @@ def test_massless_link_with_inertia_weighs_one_kg():
     model = corpus.get("edge/drake_massless_inertia")
     robot = model.load()
     loaded = registry.get_engine("drake").load(robot, model.model_source)
+    assert isinstance(loaded, DrakeModel)
     assert any("mass > 0" in m for m in loaded.parser_warnings), loaded.parser_warnings
     tip = loaded.plant.GetBodyByName("tip")
     assert tip.default_mass() == pytest.approx(1.0)
@@ -213,7 +219,7 @@ def _drake_plant(path: Path):
     from pydrake.multibody.plant import MultibodyPlant
 
     plant = MultibodyPlant(time_step=0.0)
-    with drake_adapter._drake_messages() as messages:
+    with drake_messages() as messages:
         Parser(plant).AddModels(path)
     return plant, messages
 
@@ -316,6 +322,7 @@ def test_unnamed_mjcf_bodies_and_joints_are_matched_to_drakes_names(tmp_path):
     robot = source.load()
     assert robot.named_links == ("world", "two", "body#2", "body#3", "body#4", "hand")
     model = ENGINE.load(robot, source)
+    assert isinstance(model, DrakeModel)
     plant = model.plant
     from pydrake.multibody.tree import BodyIndex
 
@@ -339,6 +346,7 @@ def test_ball_joint_is_roll_pitch_yaw_with_the_joint_frames_angular_velocity():
     m = corpus.get("edge/mjcf_ball")
     robot = m.load()
     model = ENGINE.load(robot, m.model_source)
+    assert isinstance(model, DrakeModel)
     balls = [(name, idx) for name, kind, idx, _ in model.slots if kind is fkref.JointType.BALL]
     assert balls
     for name, _ in balls:
@@ -353,7 +361,7 @@ def test_ball_joint_is_roll_pitch_yaw_with_the_joint_frames_angular_velocity():
     assert max(fkref.position_error(got[k], ref[k]).max() for k in got) < 1e-12
 
 
-def test_mass_from_geoms_means_no_centre_of_mass():
+def test_mass_from_geoms_means_no_center_of_mass():
     m = corpus.get("edge/mjcf_ignored")
     model = ENGINE.load(m.load(), m.model_source)
     assert model.com_entries == () and "geoms" in model.not_computed["com"]
@@ -412,7 +420,7 @@ def test_each_mjcf_and_sdf_finding_reproduces_on_its_minimal_model(name):
 
 def test_every_mjcf_and_sdf_finding_names_a_registered_model():
     registered = {m.name for m in corpus.registry()}
-    missing = sorted({f.robot for f in drake_adapter.MJCF_SDF_FINDINGS} - registered)
+    missing = sorted({f.robot for f in MJCF_SDF_FINDINGS} - registered)
     assert not missing, missing
 
 

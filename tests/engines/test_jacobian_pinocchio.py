@@ -94,7 +94,7 @@ def test_jacobians_match_pinocchio(model_entry):
 
 
 def test_pinocchio_frame_jacobian_crashes_without_a_degree_of_freedom():
-    # The finding NO_DOF_JACOBIAN (fkref/engines/pinocchio.py), reproduced in a child
+    # The finding NO_DOF_JACOBIAN (fkref/engines/pinocchio.findings.toml), reproduced in a child
     # process since it kills the interpreter. When this fails, Pinocchio was fixed.
     import subprocess
     import sys

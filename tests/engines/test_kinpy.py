@@ -22,8 +22,7 @@ from fkref import corpus
 from fkref.engines import kinpy as kinpy_adapter
 from fkref.engines.base import LoadFailed
 from fkref.engines.compare import compare_jacobians
-from fkref.engines.findings import finding_for
-from fkref.engines.registry import get_engine
+from fkref.engines.registry import finding_for, get_engine
 from fkref.harness.runner import run_case
 from fkref.readers.source import ModelSource
 
@@ -126,6 +125,7 @@ def test_mjcf_it_reads_right_agrees(tmp_path: Path) -> None:
     source = ModelSource(path.read_bytes(), str(path), "mjcf", str(path))
     robot = source.load()
     model = ENGINE.load(robot, source)
+    assert isinstance(model, kinpy_adapter.KinpyModel)
     assert {a.name for a in model.adaptations} == {"mjcf_body_after_its_joints", "mjcf_world_identity"}
     assert model.links["arm"] == ("arm_child", "pitch_joint_frame") and model.links["world"] is None
     _assert_agrees(robot, source, "readable")

@@ -17,9 +17,10 @@ import fkref
 from fkref import corpus
 from fkref.engines import registry
 from fkref.engines.compare import compare_com, compare_jacobians, disagreeing_links
+from fkref.readers.source import ModelSource
 
 mujoco = pytest.importorskip("mujoco")
-from fkref.engines import mujoco as adapter  # noqa: E402 - needs MuJoCo installed
+from fkref.engines import mujoco as adapter  # needs MuJoCo installed
 
 ENGINE = registry.get_engine("mujoco")
 TOL = ENGINE.tolerance
@@ -28,7 +29,9 @@ TOL = ENGINE.tolerance
 def _load(name: str, floating: bool = False) -> tuple[fkref.Robot, adapter.MujocoModel]:
     m = corpus.get(name)
     robot = m.load().with_floating_base() if floating else m.load()
-    return robot, ENGINE.load(robot, m.model_source)
+    model = ENGINE.load(robot, m.model_source)
+    assert isinstance(model, adapter.MujocoModel)
+    return robot, model
 
 
 def _poses(robot: fkref.Robot, B: int = 6) -> tuple[dict[str, np.ndarray], dict[str, np.ndarray]]:
@@ -98,6 +101,7 @@ def test_the_urdf_inertials_are_kept():
     for link in robot.links:
         bid = model.body_ids[link.name]
         assert model.model.body_mass[bid] == link.mass
+        assert link.inertial_origin is not None
         assert np.array_equal(model.model.body_ipos[bid], link.inertial_origin.xyz)
 
 
@@ -120,7 +124,9 @@ def _joint(name: str, parent: str, child: str, kind: str = "revolute") -> str:
 def _robot(*parts: str) -> tuple[fkref.Robot, adapter.MujocoModel]:
     text = '<robot name="t">' + "".join(parts) + "</robot>"
     robot = fkref.parse_urdf(text)
-    return robot, ENGINE.load(robot, fkref.readers.source.ModelSource(text.encode(), "t.urdf"))
+    model = ENGINE.load(robot, ModelSource(text.encode(), "t.urdf"))
+    assert isinstance(model, adapter.MujocoModel)
+    return robot, model
 
 
 def test_only_what_mujoco_rejects_is_changed():
@@ -166,5 +172,5 @@ def test_a_world_link_inertial_is_counted_at_the_origin():
     assert np.allclose(d.subtree_com[0], [0.5 / 3, 0, 0.1 / 3])  # the arm's 1 kg only, over 3 kg
     robot = m.load()
     assert np.allclose(robot.center_of_mass(), [2.5 / 3, 0, 0.1 / 3])  # the reference: 2 kg at x = 1 too
-    finding = fkref.engines.findings.finding_for("mujoco", "edge/mujoco_world_link_mass", "com")
+    finding = registry.finding_for("mujoco", "edge/mujoco_world_link_mass", "com")
     assert finding is not None and finding.links == ("com",)

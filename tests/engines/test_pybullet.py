@@ -1,7 +1,7 @@
 """PyBullet's own URDF link frame (getLinkState entries 4 and 5) is float32; what its
 Jacobian adaptations rest on; and its MJCF and SDFormat paths.
 
-`fkref.engines.pybullet.LINK_FRAME_FLOAT32`: b3GetLinkState (PhysicsClientC_API.cpp)
+`fkref.engines.pybullet.findings.LINK_FRAME_FLOAT32`: b3GetLinkState (PhysicsClientC_API.cpp)
 computes ``worldLinkFramePosition/Orientation`` with b3Transform, which is float32 in
 pybullet's build (no B3_USE_DOUBLE_PRECISION); the centre-of-mass pose it starts from is
 float64. The adapter composes the link frame itself; this reproduces the finding through
@@ -28,8 +28,7 @@ import pytest
 import fkref
 from fkref import corpus
 from fkref.corpus.registry import EDGE_CASES_DIR
-from fkref.engines.findings import finding_for
-from fkref.engines.registry import get_engine
+from fkref.engines.registry import finding_for, get_engine
 from fkref.harness.runner import run_case
 from fkref.readers.source import ModelSource, read_source
 
@@ -54,7 +53,7 @@ def test_world_link_frame_is_float32() -> None:
     # No inertial: the centre of mass is the link frame, exactly (0.1, 0.2, 0.3) in float64.
     assert np.abs(com_position - [0.1, 0.2, 0.3]).max() < 1e-15
     # Its own link frame is those numbers rounded to float32 (0.1 -> 0.10000000149011612).
-    assert np.array_equal(link_frame_position, np.float32([0.1, 0.2, 0.3]).astype(np.float64))
+    assert np.array_equal(link_frame_position, np.array([0.1, 0.2, 0.3], dtype=np.float32).astype(np.float64))
     assert np.abs(link_frame_position - [0.1, 0.2, 0.3]).max() > 1e-9
 
 
@@ -142,7 +141,9 @@ def test_adapter_jacobians_with_turned_base_inertial(floating: bool) -> None:
 
 # -- MJCF and SDFormat ---------------------------------------------------------------
 
-from fkref.engines import pybullet as adapter  # noqa: E402 - after the importorskip
+from fkref.engines.base import LoadFailed, Unsupported  # after the importorskip
+from fkref.engines.pybullet.common import PybulletModel, _crash_probe, captured_output, pose
+from fkref.engines.pybullet.mjcf import _mjcf_plan
 
 ENGINE = get_engine("pybullet")
 TOL = ENGINE.tolerance
@@ -205,7 +206,7 @@ MJCF_TEXT = """<mujoco model="pybullet_mjcf_text">
 </mujoco>"""
 
 
-def _assert_agrees(robot: fkref.Robot, model: adapter.PybulletModel, batch: int = 8) -> None:
+def _assert_agrees(robot: fkref.Robot, model: PybulletModel, batch: int = 8) -> None:
     q = robot.random_configuration(rng=5, batch_size=batch)
     values, _ = robot.joint_values(q, batch)
     ref = robot.fk(q, batch_size=batch)
@@ -246,11 +247,12 @@ def test_text_without_a_path_agrees(text: str, fmt: str, floating: bool) -> None
     source = ModelSource(text.encode(), "<stdin>", fmt)
     robot = source.load()
     if floating and fmt == "mjcf":
-        with pytest.raises(adapter.Unsupported, match="world body"):
+        with pytest.raises(Unsupported, match="world body"):
             ENGINE.load(robot.with_floating_base(), source)
         return
     robot = robot.with_floating_base() if floating else robot
     model = ENGINE.load(robot, source)
+    assert isinstance(model, PybulletModel)
     assert model.jacobian_frames == ("world_aligned",)
     if fmt == "sdf":  # its root has mass: PyBullet's SDF body floats, driven or not
         assert model.base_dofs == 6
@@ -281,7 +283,7 @@ def test_each_mjcf_and_sdf_finding_reproduces_on_its_minimal_model(name: str) ->
 def _pybullet() -> Any:
     from pybullet_utils import bullet_client
 
-    with adapter._captured_output():
+    with captured_output():
         return bullet_client.BulletClient(connection_mode=pybullet.DIRECT)
 
 
@@ -299,14 +301,14 @@ def test_mjcf_ref_is_never_read() -> None:
     robot = ModelSource(text.encode(), "<text>", "mjcf").load()
     client = _pybullet()
     with tempfile.TemporaryDirectory() as tmp:
-        with adapter._captured_output():
+        with captured_output():
             (_, body) = client.loadMJCF(_write(tmp, "m.xml", text))
     hinge = next(i for i in range(client.getNumJoints(body)) if client.getJointInfo(body, i)[1] == b"hinge")
     child = client.getJointInfo(body, hinge)[12].decode()
     link = next(i for i in range(client.getNumJoints(body)) if client.getJointInfo(body, i)[12] == b"a")
     client.resetJointState(body, hinge, 0.0)
     state = client.getLinkState(body, link, computeForwardKinematics=True)
-    T_com = adapter._pose(state[0], state[1]) @ np.linalg.inv(adapter._pose(state[2], state[3]))
+    T_com = pose(state[0], state[1]) @ np.linalg.inv(pose(state[2], state[3]))
     at_ref = robot.fk({"hinge": 0.5, "slide": 0.0, "wrist": 0.0})["a"]
     at_zero = robot.fk({"hinge": 0.0, "slide": 0.0, "wrist": 0.0})["a"]
     assert child.startswith("link")  # the joint's own link; the body hangs from it
@@ -316,7 +318,7 @@ def test_mjcf_ref_is_never_read() -> None:
 
 def test_mjcf_joint_without_type_makes_no_joint() -> None:
     client = _pybullet()
-    with adapter._captured_output() as printed:
+    with captured_output() as printed:
         bodies = client.loadMJCF(os.path.join(MODELS, "pybullet_mjcf_default_hinge.xml"))
     (body,) = bodies
     assert client.getNumJoints(body) == 0  # its massless root link alone: 'arm' and 'tip' dropped
@@ -333,7 +335,7 @@ def test_mjcf_numbers_are_parsed_as_float32() -> None:
       </body></worldbody></mujoco>"""
     urdf = URDF.replace('xyz="0.1 0.2 0.3"', 'xyz="0 0 0.6"')
     with tempfile.TemporaryDirectory() as tmp:
-        with adapter._captured_output():
+        with captured_output():
             (m,) = client.loadMJCF(_write(tmp, "m.xml", mjcf))
             u = client.loadURDF(_write(tmp, "u.urdf", urdf), useFixedBase=True)
     assert client.getJointInfo(u, 0)[14][2] == 0.6
@@ -343,7 +345,7 @@ def test_mjcf_numbers_are_parsed_as_float32() -> None:
 def test_sdf_joint_pose_is_never_read() -> None:
     # Its joint frame is the child's frame: the joint's <pose> -0.25 0 0 does not move it.
     client = _pybullet()
-    with adapter._captured_output():
+    with captured_output():
         (body,) = client.loadSDF(os.path.join(MODELS, "pybullet_sdf_joint_pose.sdf"))
     assert np.abs(np.array(client.getJointInfo(body, 0)[14]) - [0.5, 0.0, 0.25]).max() < 1e-15
 
@@ -355,20 +357,20 @@ def test_sdf_joint_pose_is_never_read() -> None:
 ])
 def test_crashes_are_probed_in_a_subprocess(loader: str, model: str, crash: str) -> None:
     path = os.path.join(MODELS, model)
-    said = adapter._crash_probe(loader, path)
+    said = _crash_probe(loader, path)
     assert said is not None and crash in said
     source = read_source(path)
-    with pytest.raises(adapter.LoadFailed, match="crashed the process"):
+    with pytest.raises(LoadFailed, match="crashed the process"):
         ENGINE.load(source.load(), source)
-    assert adapter._crash_probe(loader, os.path.join(MODELS, "pybullet_mjcf_ref.xml"
+    assert _crash_probe(loader, os.path.join(MODELS, "pybullet_mjcf_ref.xml"
                                                      if loader == "loadMJCF" else "pybullet_sdf_joint_pose.sdf")) is None
 
 
 def test_mjcf_plan_replays_pybullet_names() -> None:
     path = os.path.join(MODELS, "pybullet_mjcf_unnamed.xml")
-    plan = adapter._mjcf_plan(read_source(path).text)
+    plan = _mjcf_plan(read_source(path).text)
     client = _pybullet()
-    with adapter._captured_output():
+    with captured_output():
         (body,) = client.loadMJCF(path)
     links = {client.getJointInfo(body, i)[12].decode() for i in range(client.getNumJoints(body))}
     assert plan.world_root and plan.models == ["body"]

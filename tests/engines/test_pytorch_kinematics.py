@@ -24,8 +24,7 @@ from fkref import corpus
 from fkref.corpus import EDGE_CASES_DIR
 from fkref.engines import pytorch_kinematics as pk_adapter
 from fkref.engines.compare import compare_jacobians
-from fkref.engines.findings import finding_for
-from fkref.engines.registry import get_engine
+from fkref.engines.registry import finding_for, get_engine
 from fkref.harness.runner import run_case
 from fkref.readers.source import ModelSource
 
@@ -167,7 +166,9 @@ def test_its_mjcf_build_is_build_chain_from_mjcf_with_the_joint_types_keyed_by_i
 
     path = EDGE_CASES_DIR / "kinpy_mjcf_orientations.xml"
     m = corpus.get("edge/kinpy_mjcf_orientations")
-    ours = ENGINE.load(m.load(), m.model_source).chain
+    loaded = ENGINE.load(m.load(), m.model_source)
+    assert isinstance(loaded, pk_adapter.PytorchKinematicsModel)
+    ours = loaded.chain
     monkeypatch.setattr(pk_mjcf, "JOINT_TYPE_MAP", {int(k): v for k, v in pk_mjcf.JOINT_TYPE_MAP.items()})
     own = pk.build_chain_from_mjcf(path.read_text()).to(dtype=torch.float64)
     assert own.get_frame_names(exclude_fixed=False) == ours.get_frame_names(exclude_fixed=False)
@@ -193,6 +194,7 @@ def test_path_serial_chain_is_the_engines_own_on_mjcf_and_sdf(name: str, link: s
     # each frame of the path by name (unnamed MJCF bodies: the first frame named "").
     m = corpus.get(name)
     model = ENGINE.load(m.load(), m.model_source)
+    assert isinstance(model, pk_adapter.PytorchKinematicsModel)
     own = pk.SerialChain(model.chain, link, dtype=torch.float64)
     ours = model._serial_chain(link)
     n = len(own.get_joint_parameter_names())

@@ -16,9 +16,10 @@ import time
 import pytest
 
 from fkref import corpus
-from fkref.cli import main
+from fkref.cli.main import main
 from fkref.harness.executors import ExecutorError, _isolated_cases, dask_executor, run_on_executor
-from fkref.harness.isolation import CaseSpec, Interrupted, run_isolated
+from fkref.harness.pool import Interrupted, run_isolated
+from fkref.harness.worker import CaseSpec
 from fkref.readers.source import read_source
 
 EDGE = corpus.EDGE_CASES_DIR

@@ -12,12 +12,15 @@ import pytest
 
 import fkref
 from fkref import corpus
-from fkref.cli import main
+from fkref.cli.main import main
 from fkref.engines import registry
-from fkref.harness.isolation import CaseSpec, run_isolated
+from fkref.harness.cases import cases
+from fkref.harness.pool import run_isolated
+from fkref.harness.worker import CaseSpec
 from fkref.readers.source import read_source
 from fkref.reports import baseline
-from fkref.reports.document import SCHEMA_PATH, load_report
+from fkref.reports.document import SCHEMA_PATH
+from fkref.reports.load import load_report
 from tests.conftest import run_cli
 
 EDGE = corpus.EDGE_CASES_DIR
@@ -197,7 +200,8 @@ def test_baseline_catches_an_injected_regression(tmp_path, capsys):
     # Pretend yourdfpy agreed on edge/axes before: today's disagreement is a regression.
     for r in report["results"]:
         if (r["robot"], r["engine"], r["quantity"]) == ("edge/axes", "yourdfpy", "fk"):
-            r.update(status="agree", known_finding=None, max_position_error=1e-16, max_rotation_error=1e-16)
+            r.update({"status": "agree", "known_finding": None,
+                      "max_position_error": 1e-16, "max_rotation_error": 1e-16})
     old = tmp_path / "old.json"
     old.write_text(json.dumps(report))
     code, stdout, _ = run_cli(capsys, "corpus", "edge/axes", "--engines", "yourdfpy", "--poses", "8", "--jobs", "1",
@@ -226,14 +230,14 @@ def test_committed_report_is_valid_and_covers_the_registry():
     report = load_report(REPORTS / "report.json")
     jsonschema.validate(report, SCHEMA)
     assert report["complete"]
-    cases = {(r["robot"], r["engine"]) for r in report["results"]}
+    covered = {(r["robot"], r["engine"]) for r in report["results"]}
     for model in corpus.registry():
         if model.invalid:
-            assert (model.name, "fkref") in cases, model.name
+            assert (model.name, "fkref") in covered, model.name
     # Every case of the one list (each model with each engine that reads its format).
-    expected = {(case.name, case.engine) for case in corpus.cases(list(registry.ENGINES))}
-    assert not expected - cases, sorted(expected - cases)[:5]
-    assert {engine for _, engine in cases} == {*registry.ENGINES, "fkref"}
+    expected = {(case.name, case.engine) for case in cases(list(registry.ENGINES))}
+    assert not expected - covered, sorted(expected - covered)[:5]
+    assert {engine for _, engine in covered} == {*registry.ENGINES, "fkref"}
     for name in ("report.md", "report.html", "junit.xml"):
         assert (REPORTS / name).stat().st_size > 0
 
@@ -245,7 +249,7 @@ def test_no_engine_is_imported_by_fkref_fk_or_the_parent_of_check(tmp_path):
     probe = (
         "import sys\n"
         "from fkref.engines import registry\n"
-        "from fkref.cli import main\n"
+        "from fkref.cli.main import main\n"
         f"main(['fk', {str(EDGE / 'joint_types.urdf')!r}, 'rev_joint=0.3'])\n"
         "main(['engines'])\n"
         f"main(['check', {str(EDGE / 'joint_types.urdf')!r}, '--poses', '2', '--jobs', '1'])\n"

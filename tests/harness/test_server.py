@@ -17,7 +17,8 @@ import pytest
 
 from fkref import corpus
 from fkref.harness import server
-from fkref.harness.isolation import CaseSpec, run_isolated
+from fkref.harness.pool import run_isolated
+from fkref.harness.worker import CaseSpec
 from fkref.readers.source import read_source
 
 EDGE = corpus.EDGE_CASES_DIR
@@ -33,7 +34,7 @@ def _with_our_path(code: str) -> str:
 def _start(runtime: Path, idle_timeout_s: float | None = 300.0, argv: list[str] | None = None) -> subprocess.Popen:
     """A server with this process's sys.path (the fingerprint includes it) in ``runtime``
     (the idle timeout a backstop: every test also stops its servers, `servers`)."""
-    code = _with_our_path(f"from fkref.cli import main; sys.exit(main({argv!r}))" if argv is not None else
+    code = _with_our_path(f"from fkref.cli.main import main; sys.exit(main({argv!r}))" if argv is not None else
                           f"from fkref.harness.server import serve; serve({idle_timeout_s!r}, "
                           "log=lambda m: print(m, file=sys.stderr, flush=True))")
     return subprocess.Popen([sys.executable, "-c", code], stdout=subprocess.DEVNULL, stderr=subprocess.PIPE,
@@ -127,7 +128,7 @@ def test_served_workers_have_the_callers_environment_and_thread_limits(engine_se
 
 def test_check_says_it_used_the_server_and_no_server_opts_out(engine_server):
     argv = ["check", str(EDGE / "joint_types.urdf"), "--engines", "pinocchio", "--poses", "4", "--quantities", "fk"]
-    code = _with_our_path("from fkref.cli import main; sys.exit(main(sys.argv[1:]))")
+    code = _with_our_path("from fkref.cli.main import main; sys.exit(main(sys.argv[1:]))")
     served = subprocess.run([sys.executable, "-c", code, *argv], capture_output=True, text=True, timeout=300)
     own = subprocess.run([sys.executable, "-c", code, *argv, "--no-server"], capture_output=True, text=True,
                          timeout=300)

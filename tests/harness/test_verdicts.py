@@ -18,19 +18,23 @@ import sys
 import time
 import xml.etree.ElementTree as ET
 from pathlib import Path
+from typing import cast
 
 import numpy as np
 import pytest
 
 import fkref
 from fkref import corpus
-from fkref.cli import main
+from fkref.cli.main import main
 from fkref.engines import registry
-from fkref.engines.findings import Finding, finding_for, match_finding
+from fkref.engines.findings import Finding, match_finding
+from fkref.engines.registry import finding_for
 from fkref.engines.status import Match, Status
-from fkref.harness.isolation import CaseSpec, run_isolated, threads_per_worker
+from fkref.harness.pool import run_isolated, threads_per_worker
 from fkref.harness.runner import run_case
+from fkref.harness.schema import ResultJSON
 from fkref.harness.verdict import is_failure
+from fkref.harness.worker import CaseSpec
 from fkref.readers.source import ModelSource, read_source
 from tests.conftest import run_cli
 
@@ -144,7 +148,7 @@ FINDING = Finding("e", "r", "disagree", "axis defaults differ", "e 1.0", links=(
 def test_a_finding_explains_exactly_its_links(status, links, version, match):
     got, detail = match_finding(FINDING, status, links, "", version)
     assert got == match, detail
-    result = {"status": status, "finding": {"match": str(got)}}
+    result = cast(ResultJSON, {"status": status, "finding": {"match": str(got)}})
     expected_failure = {Match.EXPLAINED: False, Match.UNEXPLAINED: True, Match.RESOLVED: True,
                         Match.RESOLVED_IN_NEWER: False}[match]
     assert is_failure(result) is expected_failure
@@ -154,13 +158,16 @@ def test_a_finding_explains_exactly_its_links(status, links, version, match):
 def test_a_second_disagreeing_link_is_not_masked_by_a_known_finding():
     model = corpus.get("edge/axes")
     known = finding_for("pytorch-kinematics", "edge/axes")
+    assert known is not None
     narrowed = Finding(**{**known.__dict__, "links": known.links[:1]})  # as if only one link were known
     [result] = run_case(model.load(), model.model_source, "edge/axes", "pytorch-kinematics", n_poses=8,
                         find_reproducer=False, findings={"fk": narrowed}, quantities=("fk",))
-    assert result.finding["match"] == "unexplained" and is_failure(result.to_json())
+    assert (result.finding is not None and result.finding["match"] == "unexplained"
+            and is_failure(cast(ResultJSON, result.to_json())))
     [exact] = run_case(model.load(), model.model_source, "edge/axes", "pytorch-kinematics", n_poses=8,
                        find_reproducer=False, findings={"fk": known}, quantities=("fk",))
-    assert exact.finding["match"] == "explained" and not is_failure(exact.to_json())
+    assert (exact.finding is not None and exact.finding["match"] == "explained"
+            and not is_failure(cast(ResultJSON, exact.to_json())))
 
 
 def test_a_finding_that_no_longer_reproduces_fails_the_corpus():
@@ -170,8 +177,8 @@ def test_a_finding_that_no_longer_reproduces_fails_the_corpus():
                     links=("rev",))
     [result] = run_case(model.load(), model.model_source, "edge/joint_types", "mujoco", n_poses=4,
                         findings={"fk": stale}, quantities=("fk",))
-    assert result.status == Status.AGREE and result.finding["match"] == "resolved"
-    assert is_failure(result.to_json())
+    assert result.status == Status.AGREE and result.finding is not None and result.finding["match"] == "resolved"
+    assert is_failure(cast(ResultJSON, result.to_json()))
 
 
 # -- quaternions ----------------------------------------------------------------------
@@ -301,7 +308,7 @@ def test_a_printed_reproducer_is_safe_to_paste(tmp_path, capsys):
 
 # -- interrupts, dead parents, hygiene: the real command in a subprocess --------------
 _LAUNCH = ("import sys; from fkref.engines import registry; from tests.crashing_engine import TEST_ENGINES; registry.ENGINES.update(TEST_ENGINES); "
-           "from fkref.cli import main; sys.exit(main(sys.argv[1:]))")
+           "from fkref.cli.main import main; sys.exit(main(sys.argv[1:]))")
 
 
 def launch(*argv: str, cwd: Path = REPO, env: dict | None = None) -> subprocess.Popen:
@@ -381,12 +388,12 @@ def test_workers_and_threads_do_not_multiply(test_engines):
 
 def test_an_internal_error_is_one_line_and_fails(monkeypatch, capsys):
     # fkref's own bug must neither print a traceback nor exit 0.
-    import fkref.cli
+    import fkref.cli.main as cli_main
 
     def broken(args):
         raise RuntimeError("boom\nsecond line")
 
-    monkeypatch.setattr(fkref.cli, "cmd_engines", broken)
+    monkeypatch.setattr(cli_main, "cmd_engines", broken)
     code, _, err = run_cli(capsys, "engines")
     assert code == 1 and "internal error: RuntimeError: boom second line" in err
     assert err.count("\n") == 1 and "Traceback" not in err

@@ -16,6 +16,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import replace
+from typing import cast
 
 import numpy as np
 import pytest
@@ -117,7 +118,7 @@ def fd_world_twists(robot: fkref.Robot, q: dict, link: str, h: float = H) -> np.
     if nv == 0:
         return np.zeros((6, 0))
     configs = [displaced(robot, q, k, s) for k in range(nv) for s in (h, -h)]
-    T = robot.fk(as_batch(configs))[link]
+    T = robot.fk(as_batch(cast(list[dict[str, object]], configs)))[link]  # as_batch's dict is invariant
     T0_inv = inverse(robot.fk(q)[link])
     logs = np.array([se3_log(T[j] @ T0_inv) for j in range(2 * nv)])
     return ((logs[0::2] - logs[1::2]) / (2 * h)).T
@@ -260,7 +261,7 @@ def test_floating_base_blocks():
     p_base = np.array([0.3, -1.0, 2.0])
     R = Rotation.from_rotvec([0.2, -0.5, 0.9])
     x, y, z, w = R.as_quat()
-    q = {"root_joint": [*p_base, w, x, y, z], "j1": 0.4, "j2": -0.3}
+    q: fkref.Configuration = {"root_joint": [*p_base, w, x, y, z], "j1": 0.4, "j2": -0.3}
     R = R.as_matrix()
     J = robot.jacobian(q, "base")
     close(J, np.hstack([np.eye(6), np.zeros((6, 2))]), CLOSED)  # the joint frame is the world
@@ -319,7 +320,7 @@ def test_unknown_link_and_frame_name_what_exists():
         robot.jacobian({}, "tip", point=[1.0, 2.0])
 
 
-def test_zero_mass_has_no_centre_of_mass():
+def test_zero_mass_has_no_center_of_mass():
     robot = two_r()
     assert robot.mass == 0.0
     with pytest.raises(ConfigurationError, match="mass"):
@@ -329,7 +330,7 @@ def test_zero_mass_has_no_centre_of_mass():
 
 
 # -- centre of mass, closed form --------------------------------------------------------
-def test_centre_of_mass_of_the_2r_arm():
+def test_center_of_mass_of_the_2r_arm():
     robot = fkref.parse_urdf(
         '<robot name="t">'
         '<link name="base"/>'
@@ -460,27 +461,31 @@ def massive_robots(draw):
 
 
 @given(data=st.data())
-def test_centre_of_mass_and_its_jacobian(data):
+def test_center_of_mass_and_its_jacobian(data):
     robot = data.draw(massive_robots())
     q = data.draw(configurations(robot))
-    weighed: list[Link] = [link for link in robot.links if link.mass is not None]
-    assert robot.mass == pytest.approx(sum(link.mass for link in weighed), rel=1e-15)
+    weighed: list[tuple[Link, float, Origin]] = []  # each link with a mass: it, its mass, its centre of mass
+    for link in robot.links:
+        if link.mass is not None:
+            assert link.inertial_origin is not None
+            weighed.append((link, link.mass, link.inertial_origin))
+    assert robot.mass == pytest.approx(sum(mass for _, mass, _ in weighed), rel=1e-15)
     positions = robot.com_positions(q)
-    com = sum(link.mass * positions[link.name] for link in weighed) / robot.mass
+    com = sum(mass * positions[link.name] for link, mass, _ in weighed) / robot.mass
     close(robot.center_of_mass(q), com, CONSISTENCY)
     # The mass-weighted mean of the link Jacobians at each centre.
-    J = sum(link.mass * robot.jacobian(q, link.name, point=link.inertial_origin.xyz)[:3] for link in weighed)
+    J = sum(mass * robot.jacobian(q, link.name, point=centre.xyz)[:3] for link, mass, centre in weighed)
     close(robot.center_of_mass_jacobian(q), J / robot.mass, CONSISTENCY)
     # Finite differences of the centre of mass itself.
     nv = robot.nv
     if nv:
         configs = [displaced(robot, q, k, s) for k in range(nv) for s in (H, -H)]
-        c = robot.center_of_mass(as_batch(configs))
+        c = robot.center_of_mass(as_batch(cast(list[dict[str, object]], configs)))  # as_batch's dict is invariant
         close(robot.center_of_mass_jacobian(q), ((c[0::2] - c[1::2]) / (2 * H)).T, FINITE_DIFFERENCE)
 
 
 @given(data=st.data(), batch=st.integers(1, 4))
-def test_centre_of_mass_batched_equals_unbatched(data, batch):
+def test_center_of_mass_batched_equals_unbatched(data, batch):
     robot = data.draw(massive_robots())
     configs = [data.draw(configurations(robot)) for _ in range(batch)]
     com = robot.center_of_mass(as_batch(configs), batch_size=batch)

@@ -10,6 +10,7 @@ from __future__ import annotations
 import math
 import warnings
 from fractions import Fraction
+from typing import cast
 
 import numpy as np
 import pytest
@@ -180,8 +181,9 @@ def test_normalize_quaternion_is_batched_and_scale_free():
         assert out.shape == (2, 3, 4)
         np.testing.assert_allclose(out, unit, atol=CLOSED_FORM, rtol=0)
     # Components of very different magnitudes: the tiny one is lost, not the rest.
-    np.testing.assert_allclose(normalize_quaternion([1e300, 0.0, 1e-300, 1e300]), [h := math.sqrt(0.5), 0, 0, h])
-    np.testing.assert_allclose(quat_wxyz_to_matrix([1e-200, 0, 0, 0]), np.eye(3), atol=0)
+    np.testing.assert_allclose(normalize_quaternion(np.array([1e300, 0.0, 1e-300, 1e300])),
+                               [h := math.sqrt(0.5), 0, 0, h])
+    np.testing.assert_allclose(quat_wxyz_to_matrix(np.array([1e-200, 0, 0, 0])), np.eye(3), atol=0)
 
 
 @pytest.mark.parametrize(
@@ -455,7 +457,8 @@ def test_non_finite_floating_base_is_named():
 
 def test_finite_poses_pass():
     robot = mimic_chain(50, multiplier=-1.0)
-    assert check_finite(robot, robot.fk(robot.random_configuration(0, 16))) is None
+    # check_finite is annotated -> None: the cast lets the test still assert what it returns.
+    assert cast(object, check_finite(robot, robot.fk(robot.random_configuration(0, 16)))) is None
 
 
 def _angles_for_sincos() -> np.ndarray:

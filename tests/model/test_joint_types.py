@@ -282,11 +282,12 @@ def test_edge_cases_take_the_default_in_the_neutral_row_only():
 
 
 def test_a_joint_carries_its_default():
-    joint = Joint("j", JointType.BALL, "a", "b", default=[0, 1, 0, 0])
+    joint = Joint("j", JointType.BALL, "a", "b", default=[0, 1, 0, 0])  # type: ignore[arg-type]  # a list on purpose
     assert joint.default == (0.0, 1.0, 0.0, 0.0) and isinstance(joint.default, tuple)
     hash(joint)  # a list would have made the joint unhashable
     assert Joint("j", JointType.REVOLUTE, "a", "b").default is None
-    assert Joint("j", JointType.REVOLUTE, "a", "b", default=np.array([0.3])).default == (0.3,)
+    assert Joint("j", JointType.REVOLUTE, "a", "b",
+                 default=np.array([0.3])).default == (0.3,)  # type: ignore[arg-type]  # an array on purpose
     assert Joint("j", JointType.FIXED, "a", "b", default=()).default == ()
 
 

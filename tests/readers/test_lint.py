@@ -109,7 +109,7 @@ def test_duplicate_inertial_elements_use_the_first():
     assert "<link name='arm'> <inertial>: 2 <mass> elements" in messages[1]
     assert "<link name='arm'>: 2 <inertial> elements" in messages[2]
     arm = robot.link("arm")
-    assert arm.inertial_origin.xyz == (1.0, 0.0, 0.0) and arm.mass == 3.0
+    assert arm.inertial_origin is not None and arm.inertial_origin.xyz == (1.0, 0.0, 0.0) and arm.mass == 3.0
 
 
 @pytest.mark.parametrize(

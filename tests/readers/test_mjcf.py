@@ -14,14 +14,20 @@ from hypothesis import strategies as st
 
 import fkref
 from fkref.corpus.registry import EDGE_CASES_DIR
+from fkref.engines.mujoco import FINDINGS as MUJOCO_FINDINGS
 from fkref.errors import MJCFError
 from fkref.model.elements import JointType
-from fkref.readers.mjcf.reader import load_mjcf, parse_mjcf
+from fkref.readers.mjcf.reader import parse_mjcf
 from fkref.readers.mjcf.rotations import matrix_to_rpy
+from fkref.readers.source import load_mjcf
 from fkref.spatial import quat_wxyz_to_matrix, rpy_to_matrix
 from tests.mutations import mutated
 
-mujoco = pytest.importorskip("mujoco")
+try:
+    import mujoco
+except ImportError:  # the reader's own tests still run; those that compare with MuJoCo skip
+    mujoco = None
+needs_mujoco = pytest.mark.skipif(mujoco is None, reason="MuJoCo is not installed: the comparison with it")
 
 MODELS_DIR = EDGE_CASES_DIR
 MJCF_MODELS = sorted(MODELS_DIR.glob("mjcf_*.xml"))
@@ -30,7 +36,7 @@ CONVERTED = sorted((MODELS_DIR / "mjcf_from_urdf").glob("*.xml"))  # fkref/corpu
 ERD_ROBOTS = ("panda", "ur5_robot", "a1", "solo12", "talos_reduced")
 TOLERANCE = 1e-12
 N_RANDOM = 32
-FREE, BALL = int(mujoco.mjtJoint.mjJNT_FREE), int(mujoco.mjtJoint.mjJNT_BALL)
+FREE, BALL = (int(mujoco.mjtJoint.mjJNT_FREE), int(mujoco.mjtJoint.mjJNT_BALL)) if mujoco else (0, 1)
 INERTIAL = '<inertial pos="0 0 0" mass="1" diaginertia="0.01 0.01 0.01"/>'
 
 
@@ -99,11 +105,13 @@ def check_against_mujoco(robot: fkref.Robot, model, seed: int = 0) -> None:
     assert max_error(robot, model, configuration(model, qpos), qpos) < TOLERANCE
 
 
+@needs_mujoco
 @pytest.mark.parametrize("path", MJCF_MODELS, ids=lambda p: p.stem)
 def test_edge_model_matches_mujoco(path: Path):
     check_against_mujoco(load_mjcf(path), mujoco.MjModel.from_xml_path(str(path)))
 
 
+@needs_mujoco
 @pytest.mark.parametrize("path", MJCF_MODELS, ids=lambda p: p.stem)
 def test_neutral_configuration_is_qpos0(path: Path):
     robot, model = load_mjcf(path), mujoco.MjModel.from_xml_path(str(path))
@@ -114,6 +122,7 @@ def test_neutral_configuration_is_qpos0(path: Path):
     assert np.allclose(robot.configuration_to_vector(robot.neutral_configuration()), model.qpos0, rtol=0, atol=1e-15)
 
 
+@needs_mujoco
 @pytest.mark.parametrize("path", MJCF_MODELS, ids=lambda p: p.stem)
 def test_masses_and_centres_of_mass_match_mujoco(path: Path):
     robot, model = load_mjcf(path), mujoco.MjModel.from_xml_path(str(path))
@@ -130,8 +139,9 @@ def test_masses_and_centres_of_mass_match_mujoco(path: Path):
         np.testing.assert_allclose(com[name], data.xipos[i], rtol=0, atol=TOLERANCE, err_msg=name)
 
 
-FREE_JOINT_INSIDE = "free joint can only be used on top level"  # MuJoCo's finding: edge/floating_inside
-SAVED_INERTIA = "inertia must satisfy A + B >= C"  # MuJoCo's finding: edge/mujoco_saved_inertia
+# MuJoCo's findings (fkref/engines/mujoco.findings.toml): edge/floating_inside, edge/mujoco_saved_inertia
+FREE_JOINT_INSIDE = MUJOCO_FINDINGS["FREE_JOINT_INSIDE"].message
+SAVED_INERTIA = MUJOCO_FINDINGS["SAVED_INERTIA"].message
 
 
 def _mujoco_model(path: Path) -> mujoco.MjModel:
@@ -161,6 +171,7 @@ def _converted(urdf_text: str, tmp_path: Path) -> Path | None:
     return path
 
 
+@needs_mujoco
 @pytest.mark.parametrize("path", URDF_MODELS, ids=lambda p: p.stem)
 def test_mujoco_converted_urdf_matches_mujoco(path: Path, tmp_path: Path):
     converted = _converted(path.read_text(encoding="utf-8"), tmp_path)
@@ -168,6 +179,7 @@ def test_mujoco_converted_urdf_matches_mujoco(path: Path, tmp_path: Path):
         check_against_mujoco(load_mjcf(converted), _mujoco_model(converted))
 
 
+@needs_mujoco
 @pytest.mark.parametrize("name", ERD_ROBOTS)
 def test_mujoco_converted_example_robot_matches_mujoco(name: str, tmp_path: Path):
     from fkref.corpus.registry import get
@@ -177,6 +189,7 @@ def test_mujoco_converted_example_robot_matches_mujoco(name: str, tmp_path: Path
     check_against_mujoco(load_mjcf(converted), _mujoco_model(converted))
 
 
+@needs_mujoco
 @pytest.mark.parametrize("path", CONVERTED, ids=lambda p: p.stem)
 def test_committed_mujoco_conversion_matches_mujoco(path: Path):
     check_against_mujoco(load_mjcf(path), _mujoco_model(path))
@@ -206,11 +219,12 @@ def test_joint_types_limits_and_defaults():
     free = load_mjcf(MODELS_DIR / "mjcf_free.xml")
     floater = free.joint("floater_free")
     assert floater.type is JointType.FLOATING and floater.parent == "world" and floater.origin == fkref.Origin()
-    assert floater.default[:3] == (1.0, 2.0, 3.0)
+    assert floater.default is not None and floater.default[:3] == (1.0, 2.0, 3.0)
     ball = load_mjcf(MODELS_DIR / "mjcf_ball.xml").joint("ball_origin")
     assert ball.type is JointType.BALL and ball.limits == fkref.Limits()
 
 
+@needs_mujoco
 def test_auxiliary_frames_only_where_needed():
     robot = load_mjcf(MODELS_DIR / "mjcf_multi_joint.xml")
     aux = {link.name for link in robot.links if link.auxiliary}
@@ -221,6 +235,7 @@ def test_auxiliary_frames_only_where_needed():
     assert [j.name for j in plain.joints] == ["j", "c#weld"] and plain.joint("j").child == "b"
 
 
+@needs_mujoco
 def test_mass_from_geometry_is_unknown_and_warned():
     robot = load_mjcf(MODELS_DIR / "mjcf_ignored.xml")
     assert robot.link("link1").mass is None and robot.link("target").mass is None
@@ -232,11 +247,13 @@ def test_mass_from_geometry_is_unknown_and_warned():
     assert everywhere.link("b").mass is None and everywhere.warnings[0].code == "mass_from_geometry"
 
 
+@needs_mujoco
 def test_negative_mass_is_raised_to_boundmass_as_mujoco_does():
     xml = mjcf('<body name="b"><inertial pos="0 0 0" mass="-1"/></body>')  # boundmass defaults to 0
     assert parse_mjcf(xml).link("b").mass == 0.0 == mujoco.MjModel.from_xml_string(xml).body_mass[1]
 
 
+@needs_mujoco
 def test_inverted_range_is_unlimited_and_warned():
     xml = mjcf(f'<body><joint name="j" range="1 -1"/>{INERTIAL}</body>')
     robot = parse_mjcf(xml)
@@ -245,6 +262,7 @@ def test_inverted_range_is_unlimited_and_warned():
     assert [w.code for w in robot.warnings] == ["range_ignored"]
 
 
+@needs_mujoco
 def test_compiler_mass_settings_match_mujoco(monkeypatch, tmp_path: Path):
     monkeypatch.chdir(tmp_path)  # MuJoCo 4 warns settotalmass is deprecated, into ./MUJOCO_LOG.TXT
     body = ('<body name="a"><inertial pos="0 0 0" mass="0.001" diaginertia="1 1 1"/><joint/></body>'
@@ -254,6 +272,7 @@ def test_compiler_mass_settings_match_mujoco(monkeypatch, tmp_path: Path):
         assert [robot.link(n).mass for n in ("a", "b")] == pytest.approx(model.body_mass[1:], rel=1e-15)
 
 
+@needs_mujoco
 def test_include_rules_match_mujoco(tmp_path: Path):
     """Relative to the model's directory first, then to the including file's; at body level."""
     (tmp_path / "parts" / "deeper").mkdir(parents=True)
@@ -276,6 +295,7 @@ def test_include_rules_match_mujoco(tmp_path: Path):
     assert parse_mjcf(path.read_bytes(), "top.xml", base_dir=tmp_path).link_names == robot.link_names
 
 
+@needs_mujoco
 def test_include_looks_in_the_models_directory_first(tmp_path: Path):
     """MuJoCo's legacy rule: even a nested include is first looked for in the model's
     directory, and only then in the including file's."""
@@ -290,6 +310,7 @@ def test_include_looks_in_the_models_directory_first(tmp_path: Path):
     assert body_names(model)[-1] == "hand_in_top"
 
 
+@needs_mujoco
 def test_include_errors_name_the_included_file(tmp_path: Path):
     (tmp_path / "part.xml").write_text('<m><body name="p"><joint type="spin"/></body></m>')
     (tmp_path / "top.xml").write_text('<mujoco><worldbody><include file="part.xml"/></worldbody></mujoco>')
@@ -303,6 +324,7 @@ def test_include_errors_name_the_included_file(tmp_path: Path):
         load_mjcf(tmp_path / "twice.xml")
 
 
+@needs_mujoco
 def test_bytes_are_decoded_by_the_declaration():
     text = f'<?xml version="1.0" encoding="ISO-8859-1"?><mujoco><worldbody><body name="caf\u00e9">{INERTIAL}' \
            '<joint/></body></worldbody></mujoco>'
@@ -311,6 +333,7 @@ def test_bytes_are_decoded_by_the_declaration():
     assert [w.code for w in robot.warnings] == ["text_before_declaration"]
 
 
+@needs_mujoco
 def test_source_names_the_file_and_load_reads_once(tmp_path: Path):
     path = tmp_path / "r.xml"
     path.write_text(mjcf('<body name="b"/>'))
@@ -435,6 +458,7 @@ def test_error_is_one_line_naming_file_and_element(name: str, tmp_path: Path):
         assert fragment in message, message
 
 
+@needs_mujoco
 @pytest.mark.parametrize("name", [n for n, (_, _, rejects) in ERRORS.items() if rejects])
 def test_mujoco_rejects_them_too(name: str, tmp_path: Path):
     xml = ERRORS[name][0]
@@ -444,6 +468,7 @@ def test_mujoco_rejects_them_too(name: str, tmp_path: Path):
         mujoco.MjModel.from_xml_path(str(path))
 
 
+@needs_mujoco
 def test_what_fkref_rejects_and_mujoco_accepts_is_deliberate():
     """Non-decimal numbers, a frame-moving free joint alignment, fkref's own names: each
     accepted by MuJoCo, rejected by fkref rather than read into a pose it cannot vouch for."""

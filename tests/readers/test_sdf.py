@@ -18,6 +18,7 @@ import re
 import xml.etree.ElementTree as ET
 from collections.abc import Iterator
 from pathlib import Path
+from types import ModuleType
 
 import numpy as np
 import pytest
@@ -28,7 +29,8 @@ import fkref
 from fkref.corpus.registry import EDGE_CASES_DIR
 from fkref.model.elements import JointType
 from fkref.readers.sdf.frames import matrix_to_rpy
-from fkref.readers.sdf.reader import AUXILIARY_SUFFIXES, CLOSED_LOOP, load_sdf, parse_sdf
+from fkref.readers.sdf.reader import AUXILIARY_SUFFIXES, CLOSED_LOOP, parse_sdf
+from fkref.readers.source import load_sdf
 from fkref.spatial import quat_wxyz_to_matrix, rpy_to_matrix
 from tests.mutations import mutated
 
@@ -63,7 +65,13 @@ def named(robot: fkref.Robot) -> list[str]:
 
 
 # -- Drake ---------------------------------------------------------------------------------
-pydrake = pytest.importorskip("pydrake", reason="Drake is the independent SDFormat implementation")
+pydrake: ModuleType | None
+try:
+    pydrake = importlib.import_module("pydrake")
+except ImportError:  # the reader's own tests still run; those that compare with Drake skip
+    pydrake = None
+needs_pydrake = pytest.mark.skipif(pydrake is None, reason="Drake (the independent SDFormat implementation) is "
+                                                           "not installed")
 
 
 @contextlib.contextmanager
@@ -87,7 +95,7 @@ def drake_plant(text: str, packages: dict[str, str] | None = None):
     plant = MultibodyPlant(time_step=0.0)
     parser = Parser(plant)
     for name, directory in (PACKAGES if packages is None else packages).items():
-        parser.package_map().Add(name, directory)
+        parser.package_map().Add(name, Path(directory))
     with _quiet_drake():
         instances = parser.AddModelsFromString(text, "sdf")
         plant.Finalize()
@@ -127,13 +135,13 @@ def drake_poses(robot: fkref.Robot, text: str, q: dict[str, np.ndarray], batch: 
     world's), fkref's joint values set through each Drake joint's positions. fkref's
     scoped name ``arm::link`` is body ``link`` of model instance ``<top>::arm``."""
     from pydrake.math import RollPitchYaw, RotationMatrix
-    from pydrake.multibody.tree import BodyIndex, JointIndex
+    from pydrake.multibody.tree import BodyIndex, JointIndex, RigidBody
 
     kept = {j.name for j in robot.joints}
     cut = {name for name in _sdf_joint_names(text) if name not in kept}
     plant, instance = drake_plant(without_joints(text, cut) if cut else text, packages)
     top = plant.GetModelInstanceName(instance)
-    bodies: dict[str, object] = {}
+    bodies: dict[str, RigidBody] = {}
     names: dict[int, str] = {}
     for i in range(plant.num_bodies()):
         body = plant.get_body(BodyIndex(i))
@@ -202,6 +210,7 @@ def assert_matches_drake(robot: fkref.Robot, text: str, packages: dict[str, str]
     return worst
 
 
+@needs_pydrake
 @pytest.mark.parametrize("name", [n for n in EDGE_MODELS if n not in DRAKE_FINDINGS])
 def test_edge_model_matches_drake(name):
     robot = load_sdf(MODELS / name)  # valid without search paths: the registry reads them so
@@ -211,6 +220,7 @@ def test_edge_model_matches_drake(name):
     assert_matches_drake(robot, text)
 
 
+@needs_pydrake
 def test_include_through_search_paths_matches_drake(tmp_path):
     """``model://`` through fkref's search paths, and the same package in Drake's map."""
     (tmp_path / "fingers").mkdir()
@@ -266,12 +276,14 @@ TEXT_CASES = {  # small cases the edge-case models leave out
 }
 
 
+@needs_pydrake
 @pytest.mark.parametrize("name", list(TEXT_CASES))
 def test_text_case_matches_drake(name):
     text = TEXT_CASES[name]
     assert_matches_drake(parse_sdf(text), text)
 
 
+@needs_pydrake
 @pytest.mark.skipif(not ERD_SDF, reason="example-robot-data has no SDF files here")
 @pytest.mark.parametrize("path", ERD_SDF, ids=os.path.basename)
 def test_example_robot_data_sdf_matches_drake(path):
@@ -299,6 +311,7 @@ def test_cassie_loops_are_cut_and_reported():
     assert robot.root_link == "pelvis"
 
 
+@needs_pydrake
 def test_drake_finding_non_unit_quaternion_moves_the_origin():
     """A finding: ``@rotation_format="quat_xyzw"`` with a quaternion that is not unit.
 
@@ -333,6 +346,7 @@ def test_drake_finding_non_unit_quaternion_moves_the_origin():
     assert np.linalg.norm(theirs[:3, 3] - expected[:3, 3]) > 1e-2  # still there: update this finding if not
 
 
+@needs_pydrake
 def test_drake_finding_subnormal_numbers():
     """A finding: a subnormal number (below 2.2e-308, e.g. 1e-310) in a ``<pose>``. The
     specification's type is a double, and a subnormal is one; fkref reads it. Drake's
@@ -345,6 +359,7 @@ def test_drake_finding_subnormal_numbers():
         drake_plant(text)
 
 
+@needs_pydrake
 @pytest.mark.parametrize("kind", ["revolute", "prismatic"])
 def test_drake_finding_axis_near_a_coordinate_axis(kind):
     """A finding: an axis within about 1.8e-8 of a coordinate axis. By the specification
@@ -443,6 +458,7 @@ def random_sdf(draw: st.DrawFn) -> str:
     return sdf("".join(top), version, "random")
 
 
+@needs_pydrake
 @settings(max_examples=40)
 @given(text=random_sdf())
 def test_random_models_match_drake(text):
@@ -559,7 +575,8 @@ def test_include_relative_path_and_model_directory(tmp_path):
 def test_ball_joint_values_are_quaternions():
     robot = load_sdf(MODELS / "sdf_ball.sdf")
     assert robot.joint("ball_at_origin").type is JointType.BALL
-    q = {"ball_at_origin": np.array([0.0, 0.0, 0.0, 1.0]), "hinge": 0.0, "ball_offset": np.array([1.0, 0, 0, 0])}
+    q: fkref.Configuration = {"ball_at_origin": np.array([0.0, 0.0, 0.0, 1.0]), "hinge": 0.0,
+                              "ball_offset": np.array([1.0, 0, 0, 0])}
     poses = robot.fk(q)
     rest = robot.fk()
     # A half turn about the joint frame's z (the child's own: no joint pose), about its origin.
@@ -620,7 +637,8 @@ def test_masses_default_to_sdformat_inertial():
                           '<joint name="j" type="fixed"><parent>a</parent><child>b</child></joint>'
                           '<joint name="k" type="fixed"><parent>a</parent><child>c</child></joint>'))
     assert [link.mass for link in robot.links] == [1.0, 2.0, 1.0]  # libsdformat's and Drake's default
-    assert robot.link("b").inertial_origin.xyz == (0.1, 0.0, 0.0)
+    origin = robot.link("b").inertial_origin
+    assert origin is not None and origin.xyz == (0.1, 0.0, 0.0)
     np.testing.assert_allclose(robot.center_of_mass(), [0.05, 0.05, 0.0])
 
 
@@ -628,7 +646,9 @@ def test_inertial_pose_relative_to():
     robot = parse_sdf(sdf('<link name="a"/><link name="b"><pose>1 0 0 0 0 0</pose>'
                           '<inertial><pose relative_to="a">0 0.5 0 0 0 0</pose></inertial></link>'
                           '<joint name="j" type="fixed"><parent>a</parent><child>b</child></joint>'))
-    np.testing.assert_allclose(robot.link("b").inertial_origin.xyz, (-1.0, 0.5, 0.0))
+    origin = robot.link("b").inertial_origin
+    assert origin is not None
+    np.testing.assert_allclose(origin.xyz, (-1.0, 0.5, 0.0))
 
 
 def test_mimic_of_sdformat_1_11():
@@ -658,6 +678,7 @@ def test_empty_pose_is_identity():
     np.testing.assert_array_equal(robot.fk()["b"], np.eye(4))
 
 
+@needs_pydrake
 def test_world_file_with_one_included_model():
     text = ('<sdf version="1.9"><world name="w"><include><uri>model://models/sdf_include_part.sdf</uri>'
             "<name>f</name><pose>1 2 3 0 0 0</pose></include></world></sdf>")
@@ -711,7 +732,7 @@ def joint(kind: str = "revolute", body: str = "<axis><xyz>0 0 1</xyz></axis>", p
     return f'<joint name="{name}" type="{kind}"><parent>{parent}</parent><child>{child}</child>{body}</joint>'
 
 
-ERRORS = {
+ERRORS: dict[str, tuple[str | bytes, list[str]]] = {
     "not XML": ("<sdf version='1.9'><model", ["not well-formed XML"]),
     "empty": ("", ["not well-formed XML"]),
     "not sdf": ("<robot name='r'/>", ["<robot>: the root element must be <sdf>"]),

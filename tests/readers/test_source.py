@@ -48,7 +48,8 @@ def test_declared_encodings_load_and_text_gives_the_same_names(case, tmp_path):
     assert isinstance(text, str) and "<?xml" not in text and "\ufeff" not in text
     root = ET.fromstring(text)
     assert [e.get("name") for e in root.findall("link")] == ["caf\u00e9", "arm"]
-    assert ET.fromstring(text.encode("utf-8")).find("link").get("name") == "caf\u00e9"
+    link = ET.fromstring(text.encode("utf-8")).find("link")
+    assert link is not None and link.get("name") == "caf\u00e9"
     assert source.load().link_names == robot.link_names
 
 
@@ -112,7 +113,12 @@ def test_stdin_is_read_once(monkeypatch):
 def test_a_pipe_like_process_substitution_is_read_once():
     # <(cmd) is /dev/fd/N: a pipe that can be read once, so the bytes must be kept.
     read_end, write_end = os.pipe()
-    writer = threading.Thread(target=lambda: (os.write(write_end, BODY.encode()), os.close(write_end)))
+
+    def write() -> None:
+        os.write(write_end, BODY.encode())
+        os.close(write_end)
+
+    writer = threading.Thread(target=write)
     writer.start()
     try:
         source = read_source(f"/dev/fd/{read_end}")
@@ -144,7 +150,7 @@ def test_non_utf8_file_name_is_printable(tmp_path, capsys):
 @pytest.mark.parametrize("bad", [None, 3, ["robot.urdf"]])
 def test_read_source_of_a_non_path_says_what_it_expects(bad):
     with pytest.raises(fkref.URDFError, match=f"expected a URDF file path .*got {type(bad).__name__}"):
-        read_source(bad)  # type: ignore[arg-type]
+        read_source(bad)
 
 
 def test_read_errors_name_the_file(tmp_path):

@@ -7,6 +7,7 @@ import csv
 import io
 import json
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 import pytest
@@ -69,8 +70,10 @@ def test_npz_in_and_out_the_same_poses_as_csv(tmp_path: Path, capsys) -> None:
     q_plane = np.array([[0.1, 0.2, 0.3], [-0.4, 0.5, 1.2]])
     q_arm = np.array([0.7, -0.3])
     np.savez(tmp_path / "joint_arrays.npz", plane_joint=q_plane, arm_joint=q_arm)
-    np.savez(tmp_path / "columns.npz", **{"plane_joint:x": q_plane[:, 0], "plane_joint:y": q_plane[:, 1],
-                                          "plane_joint:theta": q_plane[:, 2], "arm_joint": q_arm})
+    # Any: mypy matches a ** dict against np.savez's keyword allow_pickle (a bool) too
+    columns: dict[str, Any] = {"plane_joint:x": q_plane[:, 0], "plane_joint:y": q_plane[:, 1],
+                               "plane_joint:theta": q_plane[:, 2], "arm_joint": q_arm}
+    np.savez(tmp_path / "columns.npz", **columns)
     expected = robot.fk({"plane_joint": q_plane, "arm_joint": q_arm})
     for clip in ("joint_arrays.npz", "columns.npz"):
         out = tmp_path / f"{clip}.poses.npz"

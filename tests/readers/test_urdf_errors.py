@@ -175,7 +175,7 @@ CASES = {
 def test_bad_urdf_gets_a_clear_one_line_error(case):
     text, error, fragments = CASES[case]
     with pytest.raises(error) as info:
-        fkref.parse_urdf(text, source="bad.urdf")
+        fkref.parse_urdf(text, source="bad.urdf")  # type: ignore[arg-type]  # "not text" passes None on purpose
     message = str(info.value)
     assert isinstance(info.value, fkref.FkrefError)
     assert message.startswith("bad.urdf: "), message

@@ -12,6 +12,7 @@ import pytest
 from fkref import URDFError
 from fkref.errors import XacroError
 from fkref.readers.source import read_source
+from fkref.readers.urdf.reader import parse_urdf
 from fkref.readers.xacro.expand import expand_xacro, is_xacro, parse_package_path, split_xacro_args
 
 pytest.importorskip("xacro")
@@ -91,7 +92,7 @@ def test_macro_arm_expands_and_loads(tmp_path):
     assert {j.name for j in robot.joints} == {"upper_joint", "lower_joint"}
     assert robot.warnings == ()
     # the same through expand_xacro directly
-    assert set(expand_xacro(path).load().link_names) == {"base", "upper", "lower"}
+    assert set(parse_urdf(expand_xacro(path)).link_names) == {"base", "upper", "lower"}
 
 
 def test_arg_default_and_override(tmp_path):

@@ -13,27 +13,30 @@ import stat
 import threading
 import xml.etree.ElementTree as ET
 from pathlib import Path
+from typing import Any, cast
 
 import jsonschema
 import pytest
 
 from fkref.engines.status import Match, Status
 from fkref.harness import verdict
+from fkref.harness.schema import Report
 from fkref.reports import baseline, html, junit, markdown
 from fkref.reports.document import (
     DEFAULT_FILE_NAMES,
     SCHEMA_PATH,
     SCHEMA_VERSION,
-    ReportError,
-    ReportWriteError,
     build_report,
-    check_out_dir,
-    check_targets,
-    load_report,
     number,
     render_json,
     render_timings,
     sanitize,
+)
+from fkref.reports.load import ReportError, load_report
+from fkref.reports.write import (
+    ReportWriteError,
+    check_out_dir,
+    check_targets,
     targets_for,
     write_json,
     write_reports,
@@ -78,7 +81,7 @@ def disagreeing(robot: str = "r", engine: str = "e1", match: Match | None = None
     f = finding(match) if match is not None else None
     fields = dict(reason="1 links outside tolerance, worst 'tip'",
                   max_position_error=0.5, max_rotation_error=0.1, disagreeing_links=["tip"],
-                  known_finding=f["summary"] if match == Match.EXPLAINED else None, finding=f,
+                  known_finding=f["summary"] if f is not None and match == Match.EXPLAINED else None, finding=f,
                   reproducer={"configuration": {"j1": 0.5}, "joints_moved": ["j1"], "link": "tip",
                               "position_error": 0.5, "rotation_error": 0.1,
                               "note": "joints not listed are at their neutral value",
@@ -87,7 +90,7 @@ def disagreeing(robot: str = "r", engine: str = "e1", match: Match | None = None
 
 
 def report(results=None, *, engines=None, complete=True, interrupted=None, strict=False, warnings=None,
-           planned=None, wall_time_s=12.5, created=None, **extra) -> dict:
+           planned=None, wall_time_s=12.5, created=None, **extra) -> Report:
     results = [result(), result(engine="e2")] if results is None else results
     if engines is None:
         names = dict.fromkeys(r["engine"] for r in results if r["engine"] != "fkref") or {"e1": None}
@@ -101,11 +104,11 @@ def report(results=None, *, engines=None, complete=True, interrupted=None, stric
     )
     if created is not None:
         rep["created"] = created
-    rep.update(extra)
+    rep.update(cast(Report, extra))
     return rep
 
 
-def nasty_report() -> dict:
+def nasty_report() -> Report:
     results = []
     for i, name in enumerate(NASTY):
         link = f"link {name}"
@@ -135,6 +138,20 @@ def table_rows(md: str) -> list[str]:
 def cells(row: str) -> list[str]:
     """A GFM table row's cells: a pipe preceded by a backslash does not split."""
     return re.split(r"(?<!\\)\|", row.strip())[1:-1]
+
+
+def child(element: ET.Element, path: str) -> ET.Element:
+    """The element at ``path`` under ``element``, which the test expects to be there."""
+    found = element.find(path)
+    assert found is not None, path
+    return found
+
+
+def child_text(element: ET.Element, path: str) -> str:
+    """The text of the element at ``path`` under ``element``, which the test expects to have some."""
+    text = child(element, path).text
+    assert text is not None, path
+    return text
 
 
 # -- 1. JSON without NaN/inf -----------------------------------------------------------
@@ -222,7 +239,10 @@ def test_summary_sorted_and_failures_from_verdict():
 # -- 3. atomic writes and upfront checks ---------------------------------------------------
 def test_write_reports_writes_every_kind_and_the_json_validates(tmp_path):
     rep = nasty_report()
-    targets = targets_for(tmp_path / "out", {})
+    targets: dict[str, Path] = {}
+    for kind, path in targets_for(tmp_path / "out", {}).items():
+        assert path is not None  # --out gives every kind a path
+        targets[kind] = path
     assert {k: p.name for k, p in targets.items()} == DEFAULT_FILE_NAMES
     check_targets(targets)
     check_out_dir(tmp_path / "out")
@@ -404,7 +424,9 @@ def test_markdown_escape_and_code(name):
     assert "\n" not in text and "<" not in text and not re.search(r"(?<!\\)[|`*\[\]]", text)
     assert not re.search(r"&(?!amp;|lt;|gt;)", text)
     span = markdown.code(name)
-    fence = re.match("`+", span).group()
+    fence_match = re.match("`+", span)
+    assert fence_match is not None
+    fence = fence_match.group()
     inner = span[len(fence):-len(fence)]
     assert "\n" not in span and fence not in inner and span.endswith(fence)
     assert "|" not in markdown.code(name, in_table=True).replace("\\|", "")
@@ -483,10 +505,10 @@ def test_junit_failures_follow_the_verdict():
         assert failed == {r["robot"] for r in rep["results"] if verdict.is_failure(r, strict)}
         for name in failed:
             r = next(r for r in rep["results"] if r["robot"] == name)
-            assert by_name[name].find("failure").get("message") == verdict.failure_reason(r, strict)
+            assert child(by_name[name], "failure").get("message") == verdict.failure_reason(r, strict)
         assert root.get("failures") == str(len(failed)) and root.get("errors") == "0"
-        assert root.find("properties/property[@name='complete']").get("value") == "true"
-    assert "fkref fk model.urdf" in ET.fromstring(junit.render(rep)).find("testcase[@name='a']/failure").text
+        assert child(root, "properties/property[@name='complete']").get("value") == "true"
+    assert "fkref fk model.urdf" in child_text(ET.fromstring(junit.render(rep)), "testcase[@name='a']/failure")
 
 
 def test_junit_interrupted_run_is_an_error():
@@ -497,7 +519,8 @@ def test_junit_interrupted_run_is_an_error():
     assert root.get("errors") == "1" and root.get("tests") == "3"
     [run] = root.findall("testcase[@classname='fkref.run']")
     assert run.get("name") == "run-complete"
-    assert "interrupted (SIGTERM); 2 of 9 cases ran" in run.find("error").get("message")
+    message = child(run, "error").get("message")
+    assert message is not None and "interrupted (SIGTERM); 2 of 9 cases ran" in message
 
 
 def test_junit_lint_warnings_and_times():
@@ -505,11 +528,11 @@ def test_junit_lint_warnings_and_times():
                  warnings={"a": [{"code": "zero-axis", "message": "joint 'j' has a zero axis"}]})
     root = ET.fromstring(junit.render(rep))
     for case in root.findall("testcase"):
-        assert "zero-axis: joint 'j' has a zero axis" in case.find("system-out").text
+        assert "zero-axis: joint 'j' has a zero axis" in child_text(case, "system-out")
         assert case.get("time") == "0.050"
     assert root.get("time") == "12.500"
     loaded = strict_json(render_json(rep))  # no timings in a loaded report: no time attributes
-    assert ET.fromstring(junit.render(loaded)).find("testcase").get("time") is None
+    assert child(ET.fromstring(junit.render(loaded)), "testcase").get("time") is None
 
 
 # -- 6. HTML -----------------------------------------------------------------------------
@@ -574,7 +597,9 @@ def _good(tmp_path: Path) -> Path:
 
 def test_a_written_report_loads_back(tmp_path):
     data = load_report(_good(tmp_path))
-    assert data["schema_version"] == SCHEMA_VERSION and data["results"][0]["max_position_error_nonfinite"] == "nan"
+    # ResultJSON does not declare the *_nonfinite flags the written JSON carries: read the entry as plain JSON.
+    entry = cast(dict[str, Any], data["results"][0])
+    assert data["schema_version"] == SCHEMA_VERSION and entry["max_position_error_nonfinite"] == "nan"
 
 
 def _mutate(path: Path, change) -> str:
@@ -602,7 +627,7 @@ def _corruptions(good: Path) -> dict[str, tuple[str | bytes, str]]:
             del data[keys[-1]]
         return change
 
-    m = lambda change: _mutate(good, change)  # noqa: E731
+    m = lambda change: _mutate(good, change)
     return {
         "empty": ("", "invalid JSON (truncated?)"),
         "truncated": (text[: len(text) // 2], "invalid JSON (truncated?)"),

@@ -4,6 +4,7 @@ helpers the same way), since every property test and the conformance suite rest 
 from __future__ import annotations
 
 import math
+from typing import cast
 
 import numpy as np
 import pytest
@@ -81,7 +82,8 @@ def test_scalar_values_stay_within_limits(mode, data):
 def test_large_mode_drives_continuous_joints_beyond_pi():
     robot = find(urdf_models(max_links=2, joint_types=(JointType.CONTINUOUS,)), lambda m: len(m.robot.joints) == 1).robot
     [coord] = robot.coordinates
-    assert abs(find(joint_values(coord, "large"), lambda v: abs(v) > 10 * math.pi)) > 10 * math.pi
+    large = cast(st.SearchStrategy[float], joint_values(coord, "large"))  # a continuous joint's value is a float
+    assert abs(find(large, lambda v: abs(v) > 10 * math.pi)) > 10 * math.pi
 
 
 @pytest.mark.slow(reason="a Hypothesis search")

@@ -92,12 +92,11 @@ from fkref.readers.mjcf.xml import (
     read_compiler,
     read_defaults,
 )
-from fkref.readers.source import read_source
 
 if TYPE_CHECKING:
     from fkref.robot import Robot
 
-__all__ = ["parse_mjcf", "load_mjcf", "mjcf_features", "WORLD"]
+__all__ = ["parse_mjcf", "mjcf_features", "WORLD"]
 
 _MODEL_NAME = "MuJoCo Model"  # MuJoCo's name for a <mujoco> without model
 _TOP_LEVEL = frozenset({
@@ -271,18 +270,6 @@ def parse_mjcf(text: str | bytes, source: str = "<string>", base_dir: str | os.P
         return _parse(text, source, base_dir)
     except RecursionError:  # absurdly deep nesting
         raise MJCFError(f"{source}: bodies nested too deeply to read") from None
-
-
-def load_mjcf(path: str | os.PathLike[str]) -> Robot:
-    """Read (once; ``-`` is stdin) and parse an MJCF file; includes are relative to its
-    directory (from stdin: the working directory). Raises `MJCFError` naming the file
-    on any problem."""
-    try:
-        source = read_source(path, "mjcf")
-    except FkrefError as exc:  # read_source's errors are URDFError: the same line, as MJCF's
-        raise MJCFError(str(exc)) from None
-    base_dir = None if isinstance(path, str) and path == "-" else os.path.dirname(os.path.abspath(os.fspath(path)))
-    return parse_mjcf(source.data, source.name, base_dir)
 
 
 def mjcf_features(robot: Robot) -> dict[str, list[str]]:

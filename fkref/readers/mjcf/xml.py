@@ -31,7 +31,7 @@ from dataclasses import dataclass, field
 from fkref.errors import FkrefError, MJCFError, format_choices
 from fkref.readers.lint import LintCollector
 from fkref.readers.numbers import NumberError, parse_numbers
-from fkref.readers.source import decode_xml, printable_name
+from fkref.readers.xml import decode_xml, printable_name
 
 __all__ = ["Context", "Compiler", "DefaultClass", "read_compiler", "read_defaults",
            "expand_includes", "parse_xml", "label", "find_class", "JOINT_VALUE_ATTRIBUTES"]

@@ -125,7 +125,7 @@ from fkref.spatial import invert_transform
 if TYPE_CHECKING:
     from fkref.robot import Robot
 
-__all__ = ["parse_sdf", "load_sdf", "CLOSED_LOOP", "AUXILIARY_SUFFIXES"]
+__all__ = ["parse_sdf", "CLOSED_LOOP", "AUXILIARY_SUFFIXES"]
 
 CLOSED_LOOP = "closed_loop"  # the lint code of a joint left out of the spanning tree
 AUXILIARY_SUFFIXES = ("#frame", "#to_child")  # <joint>#frame (a link), <joint>#to_child (a fixed joint)
@@ -506,6 +506,7 @@ class _Reader:
         except URDFError as exc:  # the tree module speaks URDF's error class; the message names the file
             raise SDFError(str(exc)) from None
 
+
 def _named(element: ET.Element) -> ET.Element:
     """``<include><name>text</name>`` as an element with a ``name`` attribute, to check it as one."""
     named = ET.Element("model", {"name": (element.text or "").strip(" \t\r\n")})
@@ -538,15 +539,18 @@ def parse_sdf(
     source: str = "<string>",
     base_dir: str | os.PathLike[str] | None = None,
     search_paths: Iterable[str | os.PathLike[str]] = (),
+    *,
+    path: str | None = None,
 ) -> Robot:
     """Parse SDFormat text into a `Robot`; ``source`` names the text in messages.
 
     ``base_dir``: the directory relative ``<include><uri>`` paths start from (None: only
     the search paths); ``search_paths``: where ``model://`` (and relative) URIs are
-    looked up, in order. Raises `SDFError` (a `FkrefError`) for anything fkref cannot
-    read; what violates the specification yet leaves FK defined is in ``robot.warnings``.
+    looked up, in order; ``path``: the file's own absolute path, when it is a file.
+    Raises `SDFError` (a `FkrefError`) for anything fkref cannot read; what violates
+    the specification yet leaves FK defined is in ``robot.warnings``.
     """
-    return _parse(text, source, base_dir, search_paths)
+    return _parse(text, source, base_dir, search_paths, path)
 
 
 def _parse(text: str | bytes, source: str, base_dir: str | os.PathLike[str] | None,
@@ -567,18 +571,3 @@ def _parse(text: str | bytes, source: str, base_dir: str | os.PathLike[str] | No
         raise
     except FkrefError as exc:  # e.g. a model error from fkref.model: same message, SDFormat's class
         raise SDFError(str(exc)) from None
-
-
-def load_sdf(path: str | os.PathLike[str], search_paths: Iterable[str | os.PathLike[str]] = ()) -> Robot:
-    """Read (once; ``-`` is stdin) and parse an SDFormat file; its includes resolve from
-    its directory, then ``search_paths``. Raises `SDFError` naming the file."""
-    from fkref.readers.source import read_source
-
-    try:
-        source = read_source(path, format="sdf")
-    except URDFError as exc:  # fkref.readers.source's class for unreadable files
-        raise SDFError(str(exc)) from None
-    if isinstance(path, str) and path == "-":
-        return _parse(source.data, source.name, os.getcwd(), search_paths)
-    local = os.path.abspath(os.fsdecode(os.fspath(path)))
-    return _parse(source.data, source.name, os.path.dirname(local), search_paths, local)

@@ -19,7 +19,7 @@ from fkref.errors import SDFError, URDFError, format_choices
 from fkref.readers.lint import LintCollector
 from fkref.readers.numbers import INFINITE, NumberError, parse_numbers
 from fkref.readers.sdf.frames import pose_matrix
-from fkref.readers.source import decode_xml, printable_name
+from fkref.readers.xml import decode_xml, printable_name
 from fkref.spatial import make_transform, quat_wxyz_to_matrix
 
 __all__ = ["SDFFile", "open_file", "resolve_uri", "VERSIONS"]

@@ -1,1 +1,1 @@
-"""TODO"""
+"""The URDF reader (`reader`): strict, every error one line naming the element."""

@@ -22,7 +22,6 @@ leftover xacro. An error on a text that looks like xacro says so.
 from __future__ import annotations
 
 import math
-import os
 import xml.etree.ElementTree as ET
 from typing import TYPE_CHECKING
 
@@ -30,12 +29,12 @@ from fkref.errors import FkrefError, URDFError, URDFSyntaxError, format_choices
 from fkref.model.elements import Joint, JointType, Limits, Link, Mimic, Origin
 from fkref.readers.lint import XACRO_HINT, XACRO_NAMESPACES, LintCollector, value_marker, xacro_marker
 from fkref.readers.numbers import NumberError, parse_numbers
-from fkref.readers.source import decode_xml, read_source
+from fkref.readers.xml import decode_xml
 
 if TYPE_CHECKING:
     from fkref.robot import Robot
 
-__all__ = ["parse_urdf", "load_urdf", "URDF_JOINT_TYPES"]
+__all__ = ["parse_urdf", "URDF_JOINT_TYPES"]
 
 # [0-9], not \d: \d and float() also take Arabic-Indic or fullwidth digits.
 # The specification's six joint types, in `JointType`'s order. Not every `JointType`:
@@ -287,9 +286,3 @@ def _sniffable(data: str | bytes, source: str) -> str:
         return decode_xml(data, source).text
     except URDFError:
         return data.decode("latin-1") if isinstance(data, bytes) else data
-
-
-def load_urdf(path: str | os.PathLike[str]) -> Robot:
-    """Read (once; ``-`` is stdin) and parse a URDF file. Raises `URDFError` naming the
-    file on any problem."""
-    return read_source(path).load()

@@ -1,1 +1,1 @@
-"""TODO"""
+"""xacro files, expanded by the ROS xacro processor itself (`expand`)."""

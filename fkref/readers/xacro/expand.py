@@ -1,6 +1,6 @@
 """xacro files expanded by the real xacro processor (the ``xacro`` package from PyPI).
 
-- `expand_xacro` runs xacro on a file (or its bytes) and returns a `ModelSource` of the
+- `expand_xacro` runs xacro on a file (or its bytes) and returns the bytes of the
   expanded URDF, named after the xacro file: messages and lint warnings say
   ``robot.urdf.xacro: ...``. Line numbers in them are the expansion's, not the file's.
 - ``$(find pkg)`` (and ``find('pkg')`` in expressions) resolves through explicit
@@ -29,7 +29,7 @@ from typing import Any
 
 from fkref.errors import URDFError, XacroError
 from fkref.readers.lint import XACRO_NAMESPACES, xacro_marker
-from fkref.readers.source import ModelSource, decode_xml, printable_name
+from fkref.readers.xml import decode_xml, printable_name
 
 __all__ = ["expand_xacro", "is_xacro", "split_xacro_args", "parse_package_path", "find_package"]
 
@@ -231,8 +231,8 @@ def expand_xacro(
     package_paths: Mapping[str, str | os.PathLike] | None = None,
     *,
     filename: str | bytes | os.PathLike | None = None,
-) -> ModelSource:
-    """Expand a xacro file with the xacro processor into a URDF `ModelSource`.
+) -> bytes:
+    """Expand a xacro file with the xacro processor into URDF text (UTF-8 bytes).
 
     ``path_or_bytes``: a path (read here), or the file's bytes; then ``filename`` (its
     path, if any) is where relative includes resolve from (else the working directory).
@@ -285,7 +285,7 @@ def expand_xacro(
             try:
                 xacro.process_doc(doc, mappings=mappings, verbosity=0)
                 output = doc.toprettyxml(indent="  ", encoding="utf-8")
-            except Exception as exc:  # xacro raises XacroException, and whatever its evals raise
+            except Exception as exc:  # noqa: BLE001 - xacro raises XacroException, and whatever its evals raise
                 unknown = _cause(exc)
                 if unknown is not None:
                     raise XacroError(f"{name}: {_one_line(str(unknown))}{_where(xacro, base)}") from None
@@ -299,4 +299,4 @@ def expand_xacro(
                 substitution_args._eval_dict["find"] = find_before
             xacro.substitution_args_context["arg"] = {}
             xacro.init_stacks(None)
-    return ModelSource(output, name, "urdf")
+    return output

@@ -1,0 +1,422 @@
+"""The check pipeline as a library: models against every engine, each case in a worker.
+
+``fkref check`` and ``fkref corpus`` (`fkref.cli`) and `fkref.testing.assert_engines_agree`
+all run through here, so a verdict means the same wherever it is read:
+
+    from fkref.check import CheckOptions, check_model, verdict
+    options = CheckOptions.resolve(engines=["pinocchio", "mujoco"], poses=64)
+    checked = check_model(read_source("robot.urdf"), options)
+    print(verdict(checked.report, options)); failed(checked.report, options.strict)
+
+Bad options (an engine that is not installed, a tolerance for an engine not run) raise
+`OptionError`, one line, before any case runs.
+"""
+
+from __future__ import annotations
+
+import math
+import shlex
+import time
+from collections.abc import Callable, Mapping, Sequence
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import TYPE_CHECKING, Any
+
+from fkref.engines.tolerances import Tolerance
+from fkref.errors import FkrefError, LintError
+from fkref.harness.quantities import QUANTITIES, TITLES
+from fkref.model.config import value_text
+
+if TYPE_CHECKING:
+    from fkref.harness.pool import RunOutcome
+    from fkref.harness.runner import CaseResult
+    from fkref.harness.schema import Report
+    from fkref.harness.worker import CaseSpec
+    from fkref.readers.source import ModelSource
+    from fkref.robot import Robot
+
+__all__ = ["OptionError", "CheckOptions", "ModelCheck", "ModelsCheck", "preflight", "run_cases", "make_report",
+           "check_model", "model_paths", "check_models", "failed", "verdict", "worst_entries", "warnings_json",
+           "strict_lint"]
+
+OnResult = Callable[["CaseResult", int, int], None]  # (result, done, total): progress
+
+
+class OptionError(FkrefError):
+    """An option the run cannot use (one line; the command line exits 2 with it)."""
+
+
+@dataclass(frozen=True)
+class CheckOptions:
+    """What a run compares and how. Build it with `resolve`, which checks the engines and
+    tolerances and reads each engine's version.
+
+    Attributes:
+        engines: the engines to run, installed ones only.
+        engine_info: every engine asked for (default: every registered one) -> its
+            ``{"version": ...}`` or ``{"unavailable": why}``, for the report.
+        tolerances: each engine's tolerance (its adapter's, or an override).
+        poses, seed: random poses per case (on top of the edge cases) and their seed.
+        quantities: ``"fk"``, ``"jacobian"``, ``"com"``.
+        strict: known findings and lint warnings fail the run too.
+        jobs, timeout: worker processes; seconds before a case's worker is killed.
+        use_server: fork workers from a running engine server (``fkref serve``).
+        dask: a Dask scheduler address, or ``"local"``, to run the cases on.
+        command_line: recorded in the report.
+    """
+
+    engines: tuple[str, ...]
+    engine_info: Mapping[str, Mapping[str, str]]
+    tolerances: Mapping[str, Tolerance]
+    poses: int = 256
+    seed: int = 0
+    quantities: tuple[str, ...] = QUANTITIES
+    strict: bool = False
+    jobs: int = 1
+    timeout: float = 600.0
+    use_server: bool = True
+    dask: str | None = None
+    command_line: str = ""
+
+    @classmethod
+    def resolve(cls, engines: Sequence[str] | None = None,
+                tolerance_overrides: Sequence[tuple[str, float, float]] = (), **options: Any) -> CheckOptions:
+        """The options for ``engines`` (None: every installed engine; one named that is
+        not installed is an `OptionError`), with ``(engine, position, rotation)``
+        tolerance overrides; no engine is imported (versions come from package metadata)."""
+        from fkref.engines import base, registry
+
+        info: dict[str, dict[str, str]] = {}
+        for name in engines or list(registry.ENGINES):
+            try:
+                engine = registry.get_engine(name)
+                why = engine.why_unavailable()
+                info[name] = {"unavailable": why} if why else {"version": engine.version()}
+            except base.EngineUnavailable as exc:
+                info[name] = {"unavailable": str(exc)}
+            if engines and "unavailable" in info[name]:
+                raise OptionError(f"fkref: --engines: {info[name]['unavailable']}")
+        run = tuple(n for n, v in info.items() if "version" in v)
+        if not run:
+            raise OptionError("fkref: no engine is installed (pip install 'fkref[engines]')")
+        tols = {e: registry.tolerance_for(e) for e in run}
+        for overridden, pos, rot in tolerance_overrides:
+            if overridden not in tols:
+                raise OptionError(f"fkref: --tolerance for engine {overridden!r}, which is not in --engines")
+            tols[overridden] = Tolerance(pos, rot, "set on the command line")
+        if "jobs" not in options:
+            from fkref.kinematics.threads import usable_cores
+
+            options["jobs"] = usable_cores()
+        return cls(engines=run, engine_info=info, tolerances=tols, **options)
+
+
+@dataclass
+class ModelCheck:
+    """One model's check: its report, the robot as compared, the source it was read from."""
+
+    report: Report
+    robot: Robot
+    source: ModelSource
+    n_trajectory: int = 0  # poses of the user's own clip, compared after the edge and random ones
+    engine_server: int | None = None  # the pid of the engine server the workers came from, if one
+    notes: dict[str, list[str]] = field(default_factory=dict)  # engine -> what it does differently
+
+
+def preflight(robot: Robot, n_poses: int, seed: int, extra: dict[str, Any] | None = None) -> None:
+    """fkref's part before any engine runs: the poses sample and their reference FK is
+    finite (else `NonFiniteError` naming where it overflows)."""
+    from fkref.harness.runner import BATCH, poses_for, slice_poses
+    from fkref.kinematics.finite import check_finite
+
+    q, n = poses_for(robot, n_poses, seed, extra)
+    for start in range(0, n, BATCH):
+        stop = min(n, start + BATCH)
+        # NumPy's FK (held equal to the compiled one by the tests): the compiled kernels'
+        # first load costs this process half a second, and the workers have them loaded.
+        check_finite(robot, robot.fk(slice_poses(q, start, stop), batch_size=stop - start, method="numpy"))
+
+
+def run_cases(specs: list[CaseSpec], options: CheckOptions, on_result: OnResult | None = None) -> RunOutcome:
+    """Every case in a worker (or on the Dask cluster of ``options.dask``); SIGINT and
+    SIGTERM end the run with what was finished, marked incomplete."""
+    from fkref.harness.pool import interrupts_raise, run_isolated
+
+    with interrupts_raise():
+        if options.dask:
+            return _run_on_dask(specs, options, on_result)
+        return run_isolated(specs, jobs=options.jobs, timeout=options.timeout, on_result=on_result,
+                            use_server=options.use_server)
+
+
+def _run_on_dask(specs: list[CaseSpec], options: CheckOptions, on_result: OnResult | None) -> RunOutcome:
+    """The cases as tasks on a Dask cluster (`fkref.harness.executors`); a cluster that
+    cannot be reached or cannot isolate cases is an `OptionError`."""
+    from fkref.harness.executors import ExecutorError, dask_executor, run_on_executor
+
+    address = None if options.dask == "local" else options.dask
+    try:
+        with dask_executor(address, options.jobs) as executor:
+            return run_on_executor(specs, executor, timeout=options.timeout, on_result=on_result)
+    except ExecutorError as exc:  # no dask, daemonic workers, no scheduler at the address
+        raise OptionError(str(exc)) from None
+
+
+def reproducer_command(model_argv: list[str], floating_base: bool, configuration: dict[str, Any],
+                       quantity: str = "fk", entry: str = "") -> str:
+    """A command a user can paste: every argument shell-quoted (names are data);
+    ``model_argv`` is the model's own arguments (the file, xacro's ``name:=value``...);
+    for a Jacobian or the centre of mass, the option that prints the disagreeing entry."""
+    from fkref.harness.quantities import split_jacobian_entry
+
+    argv = ["fkref", "fk", *model_argv] + [f"{k}={value_text(v)}" for k, v in configuration.items()]
+    if quantity == "jacobian" and entry:
+        link, frame = split_jacobian_entry(entry)
+        argv += ["--link", link, "--jacobian", link, "--frame", frame]
+    elif quantity == "com":
+        argv += ["--com"]
+    return shlex.join(argv + (["--floating-base"] if floating_base else []))
+
+
+def make_report(results: list[CaseResult], outcome: RunOutcome, options: CheckOptions,
+                warnings: dict[str, list[dict[str, str]]], planned: int, started: float,
+                model_args: dict[str, list[str]]) -> Report:
+    """The run's report; each reproducer gets the command that names its model again."""
+    from fkref.reports.document import build_report
+
+    for r in results:
+        if r.reproducer is not None and r.robot in model_args:
+            r.reproducer["command"] = reproducer_command(model_args[r.robot], r.floating_base,
+                                                         r.reproducer["configuration"], r.quantity,
+                                                         r.reproducer.get("link", ""))
+    return build_report(
+        results,
+        engines={name: dict(info) for name, info in options.engine_info.items()},
+        tolerances={e: {"position": t.position, "position_relative": t.position_relative, "rotation": t.rotation,
+                        "reason": t.reason} for e, t in options.tolerances.items()},
+        seed=options.seed,
+        poses=options.poses,
+        complete=outcome.complete,
+        interrupted=outcome.interrupted,
+        strict=options.strict,
+        warnings=warnings,
+        planned=planned,
+        command=options.command_line,
+        wall_time_s=round(time.monotonic() - started, 2),
+        jobs=options.jobs,
+    )
+
+
+def warnings_json(robot: Robot) -> list[dict[str, str]]:
+    return [{"code": w.code, "message": w.message} for w in robot.warnings]
+
+
+def strict_lint(robot: Robot) -> None:
+    """Under ``--strict`` a lint warning is an error: `LintError` naming the first."""
+    if robot.warnings:
+        first = robot.warnings[0]
+        more = f" (and {len(robot.warnings) - 1} more)" if len(robot.warnings) > 1 else ""
+        raise LintError(f"{first.message} [{first.code}]{more}; --strict makes lint warnings errors")
+
+
+def check_model(source: ModelSource, options: CheckOptions, *, floating_base: bool = False,
+                trajectory: Path | None = None, model_argv: list[str] | None = None,
+                on_result: OnResult | None = None) -> ModelCheck:
+    """One model against every engine of ``options``, with no recorded finding applied
+    (a user's model is what they will run). ``trajectory``: a motion clip whose poses
+    are compared too; ``model_argv``: the arguments that name the model in a printed
+    reproducer (default: its path). Bad input raises `FkrefError` before any case runs."""
+    from fkref.harness.notes import engine_notes
+    from fkref.harness.worker import CaseSpec
+
+    robot = source.load()
+    if floating_base:
+        robot = robot.with_floating_base()
+    if options.strict:
+        strict_lint(robot)
+    extra = None
+    if trajectory is not None:
+        from fkref.readers.trajectory import read_trajectory
+
+        extra = read_trajectory(trajectory, robot).q  # a bad clip: one line
+    preflight(robot, options.poses, options.seed, extra)  # an overflowing reference: invalid
+    started = time.monotonic()
+    name = Path(source.name).stem if source.name != "<stdin>" else "stdin"
+    specs = [CaseSpec(source, name, e, floating_base, options.poses, options.seed, options.tolerances[e],
+                      use_findings=False, quantities=options.quantities, extra_poses=extra) for e in options.engines]
+    outcome = run_cases(specs, options, on_result)
+    argv = model_argv if model_argv is not None else ["-" if source.name == "<stdin>" else source.name]
+    report = make_report(outcome.results, outcome, options, {name: warnings_json(robot)},
+                         len(specs) * len(options.quantities), started, {name: argv})
+    n_trajectory = 0 if extra is None else len(next(iter(extra.values()), ()))
+    return ModelCheck(report, robot, source, n_trajectory, outcome.engine_server,
+                      engine_notes(robot, options.engines))
+
+
+@dataclass
+class ModelsCheck:
+    """Several models' check, in one run: one report with every model in it (each model's
+    results under its path), the models read, and those that could not be (path -> the
+    one-line reason)."""
+
+    report: Report
+    read: dict[str, tuple[Robot, ModelSource]]
+    unreadable: dict[str, str]
+    paths: list[str]
+    engine_server: int | None = None
+
+    def model_report(self, path: str) -> Report:
+        """The report of one model's results (the summary still the run's)."""
+        mine = self.report.copy()
+        mine["results"] = [r for r in self.report["results"] if r["robot"] == path]
+        return mine
+
+
+def model_paths(models: Sequence[str]) -> list[str]:
+    """The files named, each folder replaced by the model files in it (`fkref.readers.folder`);
+    a folder without any, or standard input among several, is an `OptionError`."""
+    from fkref.readers.folder import MODEL_SUFFIXES, model_files
+
+    paths: list[str] = []
+    for model in models:
+        if model == "-":
+            raise OptionError("fkref check: standard input (-) is one model: give it alone")
+        if Path(model).is_dir():
+            found = model_files(Path(model))
+            if not found:
+                raise OptionError(f"fkref check: {model}: no model files in it ({', '.join(MODEL_SUFFIXES)}; "
+                                  ".xml with a <mujoco> root)")
+            paths += [str(p) for p in found]
+        else:
+            paths.append(model)
+    return list(dict.fromkeys(paths))  # a file named twice is checked once
+
+
+Reader = Callable[[str], "tuple[ModelSource, list[str]]"]  # path -> (source, its arguments in a reproducer)
+
+
+def _read(path: str) -> tuple[ModelSource, list[str]]:
+    from fkref.readers.source import read_source
+
+    return read_source(path), [path]
+
+
+def check_models(paths: Sequence[str], options: CheckOptions, *, floating_base: bool = False,
+                 read: Reader = _read, on_error: Callable[[str], None] | None = None,
+                 on_result: OnResult | None = None) -> ModelsCheck:
+    """Several model files x every engine in one run. A model that cannot be read (``read``
+    raises an `FkrefError`, or its reference overflows) is recorded in ``unreadable`` (and
+    passed to ``on_error``) and the others are still checked."""
+    from fkref.harness.worker import CaseSpec
+
+    specs: list[CaseSpec] = []
+    loaded: dict[str, tuple[Robot, ModelSource]] = {}
+    unreadable: dict[str, str] = {}
+    model_args: dict[str, list[str]] = {}
+    warnings: dict[str, list[dict[str, str]]] = {}
+    for path in paths:
+        try:
+            source, model_args[path] = read(path)
+            robot = source.load()
+            if floating_base:
+                robot = robot.with_floating_base()
+            if options.strict:
+                strict_lint(robot)
+            preflight(robot, options.poses, options.seed)
+        except FkrefError as exc:
+            unreadable[path] = str(exc).splitlines()[0] if str(exc) else type(exc).__name__
+            if on_error is not None:
+                on_error(unreadable[path])
+            continue
+        loaded[path] = (robot, source)
+        warnings[path] = warnings_json(robot)
+        specs += [CaseSpec(source, path, e, floating_base, options.poses, options.seed, options.tolerances[e],
+                           use_findings=False, quantities=options.quantities) for e in options.engines]
+    started = time.monotonic()
+    outcome = run_cases(specs, options, on_result)
+    report = make_report(outcome.results, outcome, options, warnings, len(specs) * len(options.quantities), started,
+                         model_args)
+    return ModelsCheck(report, loaded, unreadable, list(paths), outcome.engine_server)
+
+
+def failed(report: Report, strict: bool = False) -> bool:
+    """Whether the run fails: a result that fails (`fkref.harness.verdict.is_failure`),
+    or a run cut short."""
+    from fkref.harness.verdict import is_failure
+
+    return not report["complete"] or any(is_failure(r, strict) for r in report["results"])
+
+
+def verdict(report: Report, options: CheckOptions) -> str:
+    """One sentence: what fails (engine and quantity), and what was not compared."""
+    from fkref.harness.verdict import is_failure
+
+    results = report["results"]
+    if not report["complete"]:
+        return (f"interrupted ({report['interrupted']}) after {len(results)} of "
+                f"{len(options.engines) * len(options.quantities)} results; no verdict")
+    by_engine: dict[str, list[Any]] = {}
+    for r in results:
+        by_engine.setdefault(r["engine"], []).append(r)
+    words = {"disagree": "disagrees with the reference", "load_failed": "fails to load it",
+             "crashed": "crashed", "fkref_error": "could not be checked (an fkref error)"}
+    failing, unsupported_engines = [], []
+    none_from: dict[str, list[str]] = {}  # quantity -> engines that compute none of it
+    undefined: dict[str, list[str]] = {}  # quantity -> why it is not compared (the model, or one engine)
+    for engine, rs in by_engine.items():
+        bad = [r for r in rs if is_failure(r, options.strict)]
+        if bad and {r["status"] for r in bad} - {"disagree"}:  # a failure of the whole case: said once
+            failing.append(f"{engine} {words.get(bad[0]['status'], bad[0]['status'])}")
+        elif bad:
+            failing.append(f"{engine} {words['disagree']} on "
+                           + " and ".join(TITLES[r.get("quantity", "fk")] for r in bad))
+        unsupported = [r for r in rs if r["status"] == "unsupported"]
+        if any(r.get("quantity", "fk") == "fk" for r in unsupported):
+            unsupported_engines.append(engine)
+            continue
+        for r in unsupported:
+            quantity = TITLES[r.get("quantity", "fk")]
+            if r["reason"].startswith(f"{engine} computes no"):
+                none_from.setdefault(quantity, []).append(engine)
+            elif r["reason"] not in undefined.setdefault(quantity, []):
+                undefined[quantity].append(r["reason"])
+    if failing:
+        text = "; ".join(failing) + " on this model: act on it before trusting these engines"
+    else:
+        text = "every engine that loads this model agrees with the reference within its tolerance"
+    if unsupported_engines:
+        verb = "does" if len(unsupported_engines) == 1 else "do"
+        text += f" (not checked: {' and '.join(unsupported_engines)} {verb} not support this model)"
+    skipped = [f"{q}: {why}" for q, whys in undefined.items() for why in whys]
+    skipped += [f"no {q} from {', '.join(engines)}" for q, engines in none_from.items()]
+    if skipped:
+        text += f" (not compared: {'; '.join(skipped)})"
+    return text
+
+
+def error_text(x: float | None) -> str:
+    return "-" if x is None else f"{x:.1e}"
+
+
+def _magnitude(x: float | None) -> float:
+    """An error for ranking: a missing or NaN one ranks first (it never agrees)."""
+    return math.inf if x is None or math.isnan(x) else x
+
+
+def worst_entries(report: Report) -> list[str]:
+    """For each result that does not agree: its three worst links, and its minimal
+    reproducer (lines indented for a terminal)."""
+    lines = []
+    for r in report["results"]:
+        worst = sorted(r["links"].items(), key=lambda kv: -max(_magnitude(kv[1]["max_position_error"]),
+                                                               _magnitude(kv[1]["max_rotation_error"])))[:3]
+        label = f"{r['engine']} {TITLES[r.get('quantity', 'fk')]}"
+        if worst and r["status"] != "agree":
+            text = ", ".join(f"{link} ({error_text(s['max_position_error'])}, {error_text(s['max_rotation_error'])})"
+                             for link, s in worst)
+            lines.append(f"  {label}: {text}")
+        rep = r.get("reproducer")
+        if rep:
+            lines.append(f"    minimal reproducer ({label}): {rep.get('command', '')}  -> {rep['link']} off by "
+                         f"{rep['position_error']:.3g}, {rep['rotation_error']:.3g}")
+    return lines

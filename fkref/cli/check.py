@@ -1,0 +1,147 @@
+"""``fkref check``: one model file, several, or a folder of them, against every engine
+(the pipeline: `fkref.check`); what it prints."""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+from typing import TYPE_CHECKING
+
+from fkref.check import (
+    CheckOptions,
+    ModelCheck,
+    OptionError,
+    check_model,
+    check_models,
+    error_text,
+    model_paths,
+    verdict,
+    worst_entries,
+)
+from fkref.cli.options import EXIT_FOUND, EXIT_OK, EXIT_USAGE, UsageError, report_targets
+from fkref.cli.run import (
+    Progress,
+    check_options,
+    exit_code,
+    read_model,
+    say_how_it_ran,
+    write_run_reports,
+)
+
+if TYPE_CHECKING:
+    from fkref.readers.source import ModelSource
+
+
+def print_check(checked: ModelCheck, options: CheckOptions, trajectory: Path | None = None) -> None:
+    """One model's check on standard output: every result, the worst entries, the lint
+    warnings, what each engine does differently, the verdict."""
+    from fkref.harness.quantities import TITLES
+    from fkref.readers.formats import get_format
+
+    report, robot, source = checked.report, checked.robot, checked.source
+    clip = f" + {checked.n_trajectory} from {trajectory}" if checked.n_trajectory else ""
+    print(f"fkref check {source.name} ({get_format(source.format).title}): robot {robot.name!r}, "
+          f"{len(robot.named_links)} links, {len(robot.joints)} joints, "
+          f"nq = {robot.nq}; {report['random_poses']} random + 5 edge-case poses{clip} per engine")
+    print()
+    print(f"{'engine':<20} {'version':<10} {'quantity':<9} {'status':<12} {'max error':>9} {'':>9}  note")
+    for r in report["results"]:
+        version = report["engines"].get(r["engine"], {}).get("version", "-")
+        note = r["reason"] if r["status"] != "agree" else ""
+        rotation = error_text(r["max_rotation_error"]) if r.get("quantity") != "com" else ""
+        print(f"{r['engine']:<20} {version:<10} {TITLES[r.get('quantity', 'fk')]:<9} {r['status']:<12} "
+              f"{error_text(r['max_position_error']):>9} {rotation:>9}  {note}")
+    print("  max error: FK position [m] and rotation [rad]; Jacobian linear [m/s] and angular [rad/s] per unit "
+          "rate, worst column; COM [m] (and its Jacobian, per unit rate)")
+    lines = worst_entries(report)
+    if lines:
+        print()
+        print("Worst entries of what disagrees:")
+        print("\n".join(lines))
+    if robot.warnings:
+        print()
+        title = get_format(robot.format).title
+        print(f"Lint warnings (the {title} specification's rules that leave FK defined; errors under --strict):")
+        for w in robot.warnings:
+            print(f"  [{w.code}] {w.message}")
+    print()
+    if any(checked.notes.values()):
+        print("What each engine does differently with this file:")
+        for engine, notes in checked.notes.items():
+            for note in notes:
+                print(f"  {engine}: {note}")
+        print()
+    print(f"Verdict: {verdict(report, options)}.")
+
+
+def cmd_check(args: argparse.Namespace) -> int:
+    from fkref.readers.xacro.expand import split_xacro_args
+
+    xacro_args, more = split_xacro_args(args.xacro_args)
+    models = [args.urdf, *more]
+    if len(models) > 1 or Path(args.urdf).is_dir():
+        if args.trajectory is not None:
+            raise UsageError("fkref check: --trajectory is one robot's motion: give one model with it")
+        return _check_many(args, models, [f"{k}:={v}" for k, v in xacro_args.items()])
+    return _check_one(args)
+
+
+def _check_one(args: argparse.Namespace) -> int:
+    source, model_argv = read_model(args, args.xacro_args)  # bad input stops here, exit 2
+    source.load()  # a model that cannot be read: exit 2 before anything else is checked
+    options = check_options(args)
+    targets = report_targets(args)
+    checked = check_model(source, options, floating_base=args.floating_base, trajectory=args.trajectory,
+                          model_argv=model_argv, on_result=Progress())
+    say_how_it_ran(checked.engine_server, checked.report["complete"], checked.report["interrupted"])
+    write_run_reports(checked.report, targets, args.strict)
+    print_check(checked, options, args.trajectory)
+    return exit_code(checked.report, args.strict)
+
+
+def _check_many(args: argparse.Namespace, models: list[str], xacro_items: list[str]) -> int:
+    """``check`` over several files or folders: every model x every engine in one run,
+    one summary line per model. A model that cannot be read is reported and the others
+    are still checked; the exit status is then 2."""
+    import copy
+
+    from fkref.readers.formats import get_format
+
+    try:
+        paths = model_paths(models)
+    except OptionError as exc:
+        raise UsageError(str(exc)) from None
+    options = check_options(args)
+    targets = report_targets(args)
+
+    def read(path: str) -> tuple[ModelSource, list[str]]:
+        one = copy.copy(args)
+        one.urdf = path
+        try:
+            return read_model(one, xacro_items)
+        except UsageError as exc:  # a bad --package-path or xacro argument: this model cannot be read
+            raise OptionError(str(exc)) from None
+
+    checked = check_models(paths, options, floating_base=args.floating_base, read=read,
+                           on_error=lambda line: print(line, file=sys.stderr), on_result=Progress())
+    say_how_it_ran(checked.engine_server, checked.report["complete"], checked.report["interrupted"])
+    report = checked.report
+    write_run_reports(report, targets, args.strict)
+    width = max(len(p) for p in paths)
+    print(f"fkref check: {len(paths)} models x {len(options.engines)} engines; {report['random_poses']} random + 5 "
+          "edge-case poses per engine")
+    print()
+    print(f"{'model':<{width}}  {'format':<8}  {'links':>5}  verdict")
+    for path in paths:
+        if path in checked.unreadable:
+            print(f"{path:<{width}}  {'-':<8}  {'-':>5}  cannot be read: {checked.unreadable[path]}")
+            continue
+        robot, source = checked.read[path]
+        print(f"{path:<{width}}  {get_format(source.format).title:<8}  {len(robot.named_links):>5}  "
+              f"{verdict(checked.model_report(path), options)}")
+    print()
+    print("fkref check FILE shows one model's engines, errors and reproducers; --html/--json/--markdown/--junit "
+          "write every model's.")
+    code = exit_code(report, args.strict)
+    return EXIT_USAGE if checked.unreadable and code in (EXIT_OK, EXIT_FOUND) else code  # bad input, as for one file

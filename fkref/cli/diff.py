@@ -1,0 +1,86 @@
+"""``fkref diff OLD NEW``: two revisions (or two files) of one robot, compared by their
+kinematics (`fkref.diff`). Exit status: 0 equivalent within ``--tolerance``, 1 they
+differ, 2 bad input (one line)."""
+
+from __future__ import annotations
+
+import argparse
+import re
+import sys
+from pathlib import Path
+from typing import Any
+
+from fkref.errors import FkrefError
+
+__all__ = ["add_parser", "run"]
+
+from fkref.cli.options import EXIT_USAGE, MAX_SEED, UsageError, int_in, position_rotation
+from fkref.diff.compare import DEFAULT_POSES, DEFAULT_TOLERANCE, diff
+from fkref.diff.render import render_html, render_json, render_markdown, render_text
+
+_MAP = re.compile(r"([^=]+)=([^=]+)")
+
+
+def _map_item(text: str) -> tuple[str, str]:
+    m = _MAP.fullmatch(text)
+    if not m or not m.group(1).strip() or not m.group(2).strip():
+        raise argparse.ArgumentTypeError(f"{text!r}: expected OLD_JOINT=NEW_JOINT")
+    return m.group(1), m.group(2)
+
+
+def add_parser(subparsers: Any) -> argparse.ArgumentParser:
+    """Register ``diff`` on ``subparsers`` (of `fkref.cli.main.build_parser`)."""
+    from fkref.harness.runner import MAX_POSES
+
+    p = subparsers.add_parser("diff", help="two revisions of one robot, compared by their kinematics")
+    p.add_argument("old", help="the old URDF file, or - for standard input")
+    p.add_argument("new", help="the new URDF file, or - for standard input")
+    p.add_argument("--map", type=_map_item, action="append", default=[], metavar="OLD=NEW",
+                   help="joint OLD in the old model is joint NEW in the new one (repeatable)")
+    p.add_argument("--tolerance", type=position_rotation, default=DEFAULT_TOLERANCE, metavar="POS,ROT",
+                   help="equivalent within POS [m] and ROT [rad] (default 1e-9,1e-9)")
+    p.add_argument("--poses", type=int_in(1, MAX_POSES), default=DEFAULT_POSES,
+                   help=f"random poses, on top of 5 edge cases (default {DEFAULT_POSES}, at most {MAX_POSES})")
+    p.add_argument("--seed", type=int_in(0, MAX_SEED), default=0, help="seed of the random poses (default 0)")
+    p.add_argument("--strict", action="store_true",
+                   help="any listed difference fails (limits, links and fixed joints in only one model)")
+    p.add_argument("--json", type=Path, help="write the JSON report here")
+    p.add_argument("--markdown", type=Path, help="write the Markdown report here")
+    p.add_argument("--html", type=Path, help="write the HTML report here")
+    p.set_defaults(func=run)
+    return p
+
+
+def run(args: argparse.Namespace) -> int:
+    """``fkref diff``: 0 equivalent, 1 different, 2 bad input (one line on stderr)."""
+    try:
+        return _run(args)
+    except (UsageError, FkrefError) as exc:
+        print(str(exc).splitlines()[0] if str(exc) else type(exc).__name__, file=sys.stderr)
+        return EXIT_USAGE
+
+
+def _run(args: argparse.Namespace) -> int:
+    from fkref.readers.source import read_source
+    from fkref.reports.write import ReportWriteError, check_targets, write_text
+
+    if args.old == "-" and args.new == "-":
+        raise UsageError("fkref diff: OLD and NEW cannot both be standard input")
+    targets = {k: v for k, v in (("json", args.json), ("markdown", args.markdown), ("html", args.html)) if v}
+    try:
+        check_targets(targets)
+    except ReportWriteError as exc:
+        raise UsageError(f"fkref diff: {exc}") from None
+    old_src, new_src = read_source(args.old), read_source(args.new)
+    old, new = old_src.load(), new_src.load()
+    result = diff(old, new, joint_map=args.map, tolerance=(float(args.tolerance[0]), float(args.tolerance[1])), poses=args.poses, seed=args.seed,
+                  strict=args.strict, old_name=old_src.name, new_name=new_src.name)
+    renderers = {"json": render_json, "markdown": render_markdown, "html": render_html}
+    try:
+        for kind, path in targets.items():
+            write_text(path, renderers[kind](result))
+            print(f"fkref: wrote {path}", file=sys.stderr)
+    except ReportWriteError as exc:
+        raise UsageError(f"fkref diff: {exc}") from None
+    sys.stdout.write(render_text(result))
+    return result.exit_status  # 0 equivalent, 1 different
