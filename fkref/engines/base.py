@@ -48,6 +48,8 @@ __all__ = [
     "EngineUnavailable",
     "LoadFailed",
     "Unsupported",
+    "Support",
+    "RANDOM_JOINT_TYPES",
     "one_line",
     "names",
     "mimic_chains",
@@ -150,6 +152,69 @@ def require_joint_types(robot: Robot, engine: str, lacking: tuple[JointType, ...
     found = sorted({j.type.value for j in robot.joints if j.type in lacking})
     if found:
         raise Unsupported(f"{' and '.join(found)} joints are not supported by {engine}" + (f" ({why})" if why else ""))
+
+
+# The joint types of random models, in the order they are drawn from: URDF's.
+RANDOM_JOINT_TYPES = (JointType.REVOLUTE, JointType.FIXED, JointType.PRISMATIC, JointType.CONTINUOUS,
+                      JointType.PLANAR, JointType.FLOATING)
+# Which of the types an engine may lack each format can hold (a URDF has no ball joint,
+# MJCF and SDFormat no planar one): a note names only those its formats can bring.
+_HELD_BY = {"urdf": {JointType.PLANAR, JointType.FLOATING}, "mjcf": {JointType.FLOATING, JointType.BALL},
+            "sdf": {JointType.BALL}}
+
+
+@dataclass(frozen=True)
+class Support:
+    """What an engine models, declared once (`Engine.support`); its load-time check
+    (`check`), its note on a model that uses what it lacks (`notes`) and the options of
+    the random models it is compared on (`random_models`) all follow from it.
+
+    Attributes:
+        lacks: joint types it does not model: a model with one is `Unsupported`.
+        checked: whether fkref refuses them before the engine loads (`check`), or the
+            engine's own loader does (its message, matched by a finding).
+        why: appended to the `Unsupported` message (``"its loader makes them fixed"``).
+        then: appended to the note, what the engine does with such joints.
+        misreads: joint types it reads but gets wrong (each a recorded finding): left
+            out of its random models, which test only what it reads right.
+        missing_axes, non_unit_axes, mimic, mimic_chains, mimic_of_continuous: whether
+            it reads these right (`fkref.testing.strategies.urdf_models`' options).
+    """
+
+    lacks: tuple[JointType, ...] = ()
+    checked: bool = True
+    why: str = ""
+    then: str = ""
+    misreads: tuple[JointType, ...] = ()
+    missing_axes: bool = True
+    non_unit_axes: bool = True
+    mimic: bool = True
+    mimic_chains: bool = True
+    mimic_of_continuous: bool = True
+
+    def random_models(self) -> dict[str, Any]:
+        """`fkref.testing.strategies.urdf_models` options: only what it reads right."""
+        options: dict[str, Any] = {
+            "joint_types": tuple(t for t in RANDOM_JOINT_TYPES if t not in self.lacks and t not in self.misreads)}
+        for flag in ("missing_axes", "non_unit_axes", "mimic", "mimic_chains", "mimic_of_continuous"):
+            if not getattr(self, flag):
+                options[flag] = False
+        return options
+
+    def check(self, robot: Robot, engine: str) -> None:
+        """`Unsupported` when ``robot`` has a joint type it lacks (and fkref checks them)."""
+        if self.checked:
+            require_joint_types(robot, engine, self.lacks, self.why)
+
+    def notes(self, robot: Robot, formats: tuple[str, ...]) -> list[str]:
+        """The note on a model with joints of a type it lacks, naming the types its
+        ``formats`` can hold."""
+        lacking = [j.name for j in robot.joints if j.type in self.lacks]
+        if not lacking:
+            return []
+        kinds = [t.value for t in self.lacks if any(t in _HELD_BY.get(f, set()) for f in formats)]
+        listed = kinds[0] if len(kinds) == 1 else ", ".join(kinds[:-1]) + " or " + kinds[-1]
+        return [f"does not support {listed} joints ({names(lacking)}){self.then}"]
 
 
 def ignored_mimics(robot: Robot) -> list[str]:
@@ -291,8 +356,8 @@ class Engine(abc.ABC):
         findings: what it does differently from the specification, each with a model.
         findings_outside_corpus: the same, found and reproduced outside a corpus run
             (status "outside_corpus"; a test reproduces each).
-        random_models: `fkref.testing.strategies.urdf_models` options for its random models:
-            what they leave out, each a finding or a feature it lacks.
+        support: what it models (`Support`): its load-time check, its note on what it
+            lacks and its random models follow from it.
         driven: how it is driven, one line for the README's engine table.
         adapts: its adaptations in short, one line for the same table.
         jacobians: which link Jacobians it computes (frames, API) and how its velocity
@@ -310,11 +375,16 @@ class Engine(abc.ABC):
     tolerance: ClassVar[Tolerance] = FLOAT64
     findings: ClassVar[tuple[Finding, ...]] = ()
     findings_outside_corpus: ClassVar[tuple[Finding, ...]] = ()
-    random_models: ClassVar[dict[str, Any]] = {}
+    support: ClassVar[Support] = Support()
     driven: ClassVar[str] = ""
     adapts: ClassVar[str] = ""
     jacobians: ClassVar[str] = ""
     center_of_mass: ClassVar[str] = ""
+
+    @property
+    def random_models(self) -> dict[str, Any]:
+        """`fkref.testing.strategies.urdf_models` options for its random models (`support`)."""
+        return self.support.random_models()
 
     def engine_imports(self) -> tuple[str, ...]:
         """The modules that starting this engine imports (`imports`, else `module`)."""
@@ -339,8 +409,9 @@ class Engine(abc.ABC):
 
     def notes(self, robot: Robot) -> list[str]:
         """What this engine does differently with ``robot``, in plain words (read off
-        the parsed model, no engine runs), for ``fkref check``."""
-        return []
+        the parsed model, no engine runs), for ``fkref check``: by default what its
+        `support` lacks."""
+        return self.support.notes(robot, self.formats)
 
     @abc.abstractmethod
     def load(self, robot: Robot, source: ModelSource) -> EngineModel:

@@ -57,10 +57,10 @@ from fkref.engines.base import (
     Engine,
     EngineModel,
     LoadFailed,
+    Support,
     Unsupported,
     column_map,
     ignored_mimics,
-    names,
     one_line,
 )
 from fkref.engines.findings import load_findings
@@ -72,7 +72,6 @@ from fkref.spatial import normalize_quaternion, quat_wxyz_to_matrix
 
 __all__ = ["IdyntreeEngine"]
 
-_UNSUPPORTED = PLANAR_AND_FLOATING
 FINDINGS = load_findings(Path(__file__).with_suffix(".findings.toml"), "idyntree")
 _NOT_SUPPORTED = FINDINGS["NOT_SUPPORTED"].message  # its parser's message for a joint type it lacks
 # fkref's Jacobian frames as iDynTree's frame velocity representations.
@@ -233,10 +232,9 @@ class IdyntreeEngine(Engine):
     findings = FINDINGS.corpus
     findings_outside_corpus = FINDINGS.outside_corpus
     # Double precision throughout (FLOAT64, the default tolerance).
-    # Its random models leave out planar and floating joints (its parser rejects them).
-    random_models = dict(
-        joint_types=(JointType.REVOLUTE, JointType.FIXED, JointType.PRISMATIC, JointType.CONTINUOUS),
-    )
+    # Its parser rejects planar and floating joints itself (with its own message, a finding).
+    support = Support(lacks=PLANAR_AND_FLOATING, checked=False, then="; its loader then reports success with an empty "
+                      "model")
     driven = ("`ModelLoader.loadModelFromString`, `KinDynComputations`: `setFloatingBase(root)`, `setRobotState`, "
               "`getWorldTransform` per link frame; `getFrameFreeFloatingJacobian` in MIXED / BODY_FIXED / "
               "INERTIAL_FIXED, `getCenterOfMassPosition`, `getCenterOfMassJacobian`")
@@ -247,11 +245,7 @@ class IdyntreeEngine(Engine):
     center_of_mass = "`getCenterOfMassPosition`, `getCenterOfMassJacobian` (MIXED)"
 
     def notes(self, robot: Robot) -> list[str]:
-        lacking = [j.name for j in robot.joints if j.type in _UNSUPPORTED]
-        notes = []
-        if lacking:
-            notes.append(f"does not support planar or floating joints ({names(lacking)}); its loader then "
-                         "reports success with an empty model")
+        notes = self.support.notes(robot, self.formats)
         notes += ignored_mimics(robot)
         return notes
 

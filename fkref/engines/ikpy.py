@@ -41,11 +41,11 @@ from fkref.engines.base import (
     Engine,
     EngineModel,
     LoadFailed,
+    Support,
     compose_floating_base,
     ignored_mimics,
     names,
     one_line,
-    require_joint_types,
 )
 from fkref.engines.findings import load_findings
 from fkref.model.elements import JointType
@@ -54,7 +54,6 @@ from fkref.robot import Robot
 
 __all__ = ["IkpyEngine"]
 
-_UNSUPPORTED = PLANAR_AND_FLOATING
 
 FINDINGS = load_findings(Path(__file__).with_suffix(".findings.toml"), "ikpy")
 
@@ -110,15 +109,12 @@ class IkpyEngine(Engine):
     findings_outside_corpus = FINDINGS.outside_corpus
     # Its random models leave out planar and floating joints (unsupported) and non-unit
     # axes (used as written: edge/axes).
-    random_models = dict(
-        joint_types=(JointType.REVOLUTE, JointType.FIXED, JointType.PRISMATIC, JointType.CONTINUOUS),
-        non_unit_axes=False,
-    )
+    support = Support(lacks=PLANAR_AND_FLOATING, why="a serial chain of revolute, continuous, prismatic and fixed joints",
+                      non_unit_axes=False)
     driven = "`Chain.from_urdf_file(base_elements=path)` per root-to-leaf path, `forward_kinematics(full_kinematics=True)` per pose"
     adapts = "one chain per root-to-leaf path, mimic joints driven by the adapter, floating base composed"
 
     def notes(self, robot: Robot) -> list[str]:
-        lacking = [j.name for j in robot.joints if j.type in _UNSUPPORTED]
         non_unit = [
             f"{j.name} (|axis| = {math.sqrt(sum(v * v for v in j.axis_written)):.3g})"
             for j in robot.joints
@@ -129,14 +125,12 @@ class IkpyEngine(Engine):
         if non_unit:
             notes.append(f"uses axes as written, not normalized: {names(non_unit)}")
         notes += ignored_mimics(robot)
-        if lacking:
-            notes.append(f"does not support planar or floating joints ({names(lacking)})")
+        notes += self.support.notes(robot, self.formats)
         notes.append(f"a serial-chain engine: {len(root_to_leaf_paths(robot))} chains, one per root-to-leaf path")
         return notes
 
     def load(self, robot: Robot, source: ModelSource) -> IkpyModel:
-        require_joint_types(robot, self.name, _UNSUPPORTED,
-                            "a serial chain of revolute, continuous, prismatic and fixed joints")
+        self.support.check(robot, self.name)
         import ikpy.chain
         import ikpy.logs
 

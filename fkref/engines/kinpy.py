@@ -75,13 +75,13 @@ from fkref.engines.base import (
     Engine,
     EngineModel,
     LoadFailed,
+    Support,
     column_map,
     compose_floating_base,
     compose_floating_base_jacobians,
     ignored_mimics,
     names,
     one_line,
-    require_joint_types,
 )
 from fkref.engines.urdf_parser_py_sdf import load_findings_with_sdf, sdf_notes
 from fkref.model.elements import JointType
@@ -91,7 +91,6 @@ from fkref.robot import Robot
 
 __all__ = ["KinpyEngine"]
 
-_UNSUPPORTED = PLANAR_AND_FLOATING
 
 # MJCF: kinpy names a body's frame ``<body>_frame``, whose link ``<body>`` is the body's
 # pose before its joints move it; each joint adds a frame whose link is ``<body>_child``
@@ -259,10 +258,7 @@ class KinpyEngine(Engine):
     findings_outside_corpus = FINDINGS.outside_corpus
     # Its random models leave out planar and floating joints (unsupported), missing axes
     # (+z there) and non-unit axes (prismatic not normalized): edge/axes.
-    random_models = dict(
-        joint_types=(JointType.REVOLUTE, JointType.FIXED, JointType.PRISMATIC, JointType.CONTINUOUS),
-        missing_axes=False, non_unit_axes=False,
-    )
+    support = Support(lacks=PLANAR_AND_FLOATING, missing_axes=False, non_unit_axes=False)
     driven = (
         "`build_chain_from_urdf`, `build_chain_from_mjcf(model_dir=...)`, `build_chain_from_sdf`, "
         "`Chain.forward_kinematics` per pose; Jacobians: a `SerialChain` per link, `SerialChain.jacobian` per pose"
@@ -283,7 +279,6 @@ class KinpyEngine(Engine):
             if j.type is JointType.PRISMATIC and j.axis_written is not None
             and abs(math.sqrt(sum(v * v for v in j.axis_written)) - 1) > 1e-9
         ]
-        lacking = [j.name for j in robot.joints if j.type in _UNSUPPORTED]
         notes = []
         if robot.format == "urdf":
             missing_axis = [j.name for j in robot.joints if j.type.has_axis and j.axis_written is None]
@@ -312,12 +307,11 @@ class KinpyEngine(Engine):
             notes.append("reads no <default> classes, no orientation but quat, no <frame>, no joint without type=")
         elif robot.format == "sdf":
             notes += sdf_notes(robot)
-        if lacking:
-            notes.append(f"does not support planar, floating or ball joints ({names(lacking)})")
+        notes += self.support.notes(robot, self.formats)
         return notes
 
     def load(self, robot: Robot, source: ModelSource) -> KinpyModel:
-        require_joint_types(robot, self.name, _UNSUPPORTED)
+        self.support.check(robot, self.name)
         import kinpy
 
         try:

@@ -55,6 +55,7 @@ from fkref.engines.base import (
     Engine,
     EngineModel,
     LoadFailed,
+    Support,
     Unsupported,
     column_map,
     names,
@@ -419,9 +420,7 @@ class MujocoEngine(Engine):
     findings_outside_corpus = FINDINGS.outside_corpus
     # Its random models leave out floating joints: free joints only at the top of the
     # tree (edge/floating_inside).
-    random_models = dict(
-        joint_types=(JointType.REVOLUTE, JointType.FIXED, JointType.PRISMATIC, JointType.CONTINUOUS, JointType.PLANAR),
-    )
+    support = Support(misreads=(JointType.FLOATING,))
     driven = "URDF importer through `MjSpec`, `mj_kinematics`, `xpos`/`xmat`; `mj_jacBody`; `subtree_com`, `mj_jacSubtreeCom`"
     adapts = ("geometry stripped, inertias MuJoCo rejects made valid (masses and COM kept), fusestatic disabled, mimic "
               "joints driven by the adapter (Jacobian columns folded), floating base as a free joint (its velocity mapped)")

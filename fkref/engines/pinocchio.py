@@ -38,6 +38,7 @@ from fkref.engines.base import (
     Engine,
     EngineModel,
     LoadFailed,
+    Support,
     column_map,
     mimic_chains,
     names,
@@ -192,10 +193,7 @@ class PinocchioEngine(Engine):
     findings_outside_corpus = FINDINGS.outside_corpus
     # Its random models leave out planar joints (JointModelPlanar ignores the axis:
     # edge/planar_tilted) and mimics of continuous joints (edge/mimic_continuous).
-    random_models = dict(
-        joint_types=(JointType.REVOLUTE, JointType.FIXED, JointType.PRISMATIC, JointType.CONTINUOUS, JointType.FLOATING),
-        mimic_of_continuous=False,
-    )
+    support = Support(misreads=(JointType.PLANAR,), mimic_of_continuous=False)
     driven = ("`buildModelFromXML`, `framesForwardKinematics`, BODY frames; continuous as (cos, sin), free flyer "
               "quaternion (x, y, z, w)")
     adapts = "`mimic=True`; where it fails, mimic joints driven by the adapter"

@@ -46,7 +46,7 @@ roll and yaw swapped in every ``<pose>``; ``@relative_to``, joint poses,
 ``@expressed_in``, ``<use_parent_model_frame>`` and 1.4's model-frame axes ignored; its
 parser requires ``<inertial>`` and ``<axis>`` everywhere and fails on continuous
 joints, nested models, joints to the world and ``<world>``. Unsupported: planar, free
-and ball joints (`require_joint_types`, before loading), several joints in one MJCF
+and ball joints (`Support.check`, before loading), several joints in one MJCF
 body (its reader raises; the adapter says so).
 The engine (and torch) is imported by `PytorchKinematicsEngine.load` and the model it returns only.
 """
@@ -74,6 +74,7 @@ from fkref.engines.base import (
     Engine,
     EngineModel,
     LoadFailed,
+    Support,
     Unsupported,
     column_map,
     compose_floating_base,
@@ -81,18 +82,15 @@ from fkref.engines.base import (
     ignored_mimics,
     names,
     one_line,
-    require_joint_types,
 )
 from fkref.engines.tolerances import Tolerance
 from fkref.engines.urdf_parser_py_sdf import load_findings_with_sdf, sdf_notes
-from fkref.model.elements import JointType
 from fkref.readers.mjcf.reader import mjcf_features
 from fkref.readers.source import ModelSource
 from fkref.robot import Robot
 
 __all__ = ["PytorchKinematicsEngine"]
 
-_UNSUPPORTED = PLANAR_AND_FLOATING
 
 # SerialChain deep-copies each ancestor frame with its whole subtree, recursively (6
 # Python frames per level), once per link: past ~160 frames deep that is a RecursionError
@@ -384,10 +382,7 @@ class PytorchKinematicsEngine(Engine):
     )
     # Its random models leave out planar and floating joints (unsupported) and missing
     # axes (+z there: edge/axes).
-    random_models = dict(
-        joint_types=(JointType.REVOLUTE, JointType.FIXED, JointType.PRISMATIC, JointType.CONTINUOUS),
-        missing_axes=False,
-    )
+    support = Support(lacks=PLANAR_AND_FLOATING, missing_axes=False)
     driven = (
         "`build_chain_from_urdf` (URDF), `build_chain_from_sdf` (SDFormat), `build_chain_from_mjcf`'s steps on MuJoCo's "
         "`MjModel.from_xml_path` (MJCF), `.to(float64)`, batched `forward_kinematics`; Jacobians: a float64 "
@@ -403,7 +398,6 @@ class PytorchKinematicsEngine(Engine):
     )
 
     def notes(self, robot: Robot) -> list[str]:
-        lacking = [j.name for j in robot.joints if j.type in _UNSUPPORTED]
         notes = []
         if robot.format == "urdf":
             missing_axis = [j.name for j in robot.joints if j.type.has_axis and j.axis_written is None]
@@ -428,8 +422,7 @@ class PytorchKinematicsEngine(Engine):
             notes += sdf_notes(robot)
             if any(j.origin.rpy[0] != j.origin.rpy[2] for j in robot.joints):
                 notes.append("builds a <pose>'s rotation Rz(roll) Ry(pitch) Rx(yaw): roll and yaw swapped")
-        if lacking:
-            notes.append(f"does not support planar, floating or ball joints ({names(lacking)})")
+        notes += self.support.notes(robot, self.formats)
         notes.append("builds joint origins in float32: expect errors around 1e-7 m")
         parent = {j.child: j.parent for j in robot.joints}
         depth = max((len(_path(parent, link)) for link in robot.link_names), default=0)
@@ -438,7 +431,7 @@ class PytorchKinematicsEngine(Engine):
         return notes
 
     def load(self, robot: Robot, source: ModelSource) -> PytorchKinematicsModel:
-        require_joint_types(robot, self.name, _UNSUPPORTED)
+        self.support.check(robot, self.name)
         if source.format == "mjcf":
             return _load_mjcf(robot, source)
         if source.format == "sdf":

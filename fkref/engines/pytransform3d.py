@@ -41,11 +41,11 @@ from fkref.engines.base import (
     Engine,
     EngineModel,
     LoadFailed,
+    Support,
     compose_floating_base,
     ignored_mimics,
     names,
     one_line,
-    require_joint_types,
 )
 from fkref.engines.findings import load_findings
 from fkref.model.elements import JointType
@@ -54,7 +54,6 @@ from fkref.robot import Robot
 
 __all__ = ["Pytransform3dEngine"]
 
-_UNSUPPORTED = PLANAR_AND_FLOATING
 
 FINDINGS = load_findings(Path(__file__).with_suffix(".findings.toml"), "pytransform3d")
 
@@ -112,21 +111,15 @@ class Pytransform3dEngine(Engine):
     # mimic joints: a generated mimic's multiplier and offset often take it past its own
     # limits, where set_joint clips it (edge/pytransform3d_mimic_limits). Generated
     # continuous joints carry no <limit> (edge/pytransform3d_continuous_limits has one).
-    random_models = dict(
-        joint_types=(JointType.REVOLUTE, JointType.FIXED, JointType.PRISMATIC, JointType.CONTINUOUS),
-        mimic=False,
-    )
+    support = Support(lacks=PLANAR_AND_FLOATING, mimic=False)
     driven = "`UrdfTransformManager(check=False).load_urdf`, `set_joint` per joint and `get_transform(link, root)` per link"
     adapts = "matrix checks off (speed), mimic joints driven by the adapter, floating base composed"
 
     def notes(self, robot: Robot) -> list[str]:
-        lacking = [j.name for j in robot.joints if j.type in _UNSUPPORTED]
         continuous = [j.name for j in robot.joints if j.type is JointType.CONTINUOUS]
         clipped_mimics = [j.name for j in robot.joints if _mimic_leaves_limits(robot, j)]
         first = robot.links[0].name if robot.links else None
-        notes = []
-        if lacking:
-            notes.append(f"does not support planar or floating joints ({names(lacking)})")
+        notes = self.support.notes(robot, self.formats)
         notes += ignored_mimics(robot)
         if clipped_mimics:
             notes.append(f"clips the mimic joints {names(clipped_mimics)} to their own limits, which their "
@@ -140,7 +133,7 @@ class Pytransform3dEngine(Engine):
         return notes
 
     def load(self, robot: Robot, source: ModelSource) -> Pytransform3dModel:
-        require_joint_types(robot, self.name, _UNSUPPORTED)
+        self.support.check(robot, self.name)
         from pytransform3d.urdf import UrdfTransformManager
 
         tm = UrdfTransformManager(check=False)

@@ -58,22 +58,20 @@ from fkref.engines.base import (
     Engine,
     EngineModel,
     LoadFailed,
+    Support,
     column_map,
     compose_floating_base,
     ignored_mimics,
     names,
     one_line,
-    require_joint_types,
     strip_geometry,
 )
 from fkref.engines.findings import load_findings
-from fkref.model.elements import JointType
 from fkref.readers.source import ModelSource
 from fkref.robot import Robot
 
 __all__ = ["RoboticstoolboxEngine"]
 
-_UNSUPPORTED = PLANAR_AND_FLOATING
 
 
 
@@ -161,10 +159,8 @@ class RoboticstoolboxEngine(Engine):
     # Its random models leave out planar and floating joints (unsupported) and axes off
     # x, y, z (edge/roboticstoolbox_oblique_axis; the option also drops scaled axes along
     # x, y, z, which it normalizes correctly: edge/axes's long_axis_revolute agrees).
-    random_models = dict(
-        joint_types=(JointType.REVOLUTE, JointType.FIXED, JointType.PRISMATIC, JointType.CONTINUOUS),
-        non_unit_axes=False,
-    )
+    support = Support(lacks=PLANAR_AND_FLOATING, why="its loader makes them fixed", then=": it loads them as fixed",
+                      non_unit_axes=False)
     driven = "`URDF_file` (xacro first) into `Robot`, `fkine_all(q)` per pose; each link's ETS `jacob0(q)` / `jacobe(q)`"
     adapts = ("geometry stripped, mimic joints driven by the adapter, floating base composed; Jacobian columns "
               "mapped from `jindices`, mimic columns folded (no Jacobian with a floating base)")
@@ -172,7 +168,6 @@ class RoboticstoolboxEngine(Engine):
                  "folded; none with a floating base (it has none)")
 
     def notes(self, robot: Robot) -> list[str]:
-        lacking = [j.name for j in robot.joints if j.type in _UNSUPPORTED]
         oblique = [j.name for j in robot.joints if j.axis_written is not None
                    and sum(1 for v in j.axis_written if v != 0) >= 2]
         notes = []
@@ -180,12 +175,11 @@ class RoboticstoolboxEngine(Engine):
             notes.append(f"turns the child of {names(oblique)} by 1 rad and moves it about the wrong axis "
                          "(an axis off x, y and z)")
         notes += ignored_mimics(robot)
-        if lacking:
-            notes.append(f"does not support planar or floating joints ({names(lacking)}): it loads them as fixed")
+        notes += self.support.notes(robot, self.formats)
         return notes
 
     def load(self, robot: Robot, source: ModelSource) -> RoboticstoolboxModel:
-        require_joint_types(robot, self.name, _UNSUPPORTED, "its loader makes them fixed")
+        self.support.check(robot, self.name)
         with warnings.catch_warnings(), contextlib.redirect_stdout(io.StringIO()):
             warnings.simplefilter("ignore")
             import roboticstoolbox as rtb

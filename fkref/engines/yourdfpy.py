@@ -36,6 +36,7 @@ from fkref.engines.base import (
     Engine,
     EngineModel,
     LoadFailed,
+    Support,
     compose_floating_base,
     mimic_chains,
     names,
@@ -104,10 +105,7 @@ class YourdfpyEngine(Engine):
     # Its random models leave out floating and planar joints (values ignored), non-unit
     # axes (not normalized) and mimic chains (not followed): edge/floating_inside,
     # edge/planar_tilted, edge/axes, edge/mimic_chain.
-    random_models = dict(
-        joint_types=(JointType.REVOLUTE, JointType.FIXED, JointType.PRISMATIC, JointType.CONTINUOUS),
-        non_unit_axes=False, mimic_chains=False,
-    )
+    support = Support(misreads=(JointType.PLANAR, JointType.FLOATING), non_unit_axes=False, mimic_chains=False)
     driven = ("`load_meshes=False`; its own `_forward_kinematics_joint` per joint, as `update_cfg` computes, "
               "composed once per pose")
     adapts = "scene graph bypassed, floating base composed"

@@ -4,7 +4,7 @@ driven is told in `fkref.engines.drake`."""
 
 from __future__ import annotations
 
-from fkref.engines.base import Engine, Unsupported, names
+from fkref.engines.base import Engine, Support, Unsupported, names
 from fkref.engines.drake.common import WORLD, DrakeModel
 from fkref.engines.drake.findings import FINDINGS
 from fkref.engines.drake.mjcf import load_mjcf
@@ -28,9 +28,8 @@ class DrakeEngine(Engine):
     findings_outside_corpus = FINDINGS.outside_corpus
     # Its random models leave out floating joints: its URDF parser drops them
     # (edge/floating_inside).
-    random_models = dict(
-        joint_types=(JointType.REVOLUTE, JointType.FIXED, JointType.PRISMATIC, JointType.CONTINUOUS, JointType.PLANAR),
-    )
+    # Its URDF parser drops floating joints (a finding): left out of its random models.
+    support = Support(misreads=(JointType.FLOATING,))
     driven = ("`Parser(plant).AddModelsFromString` (URDF) or `AddModels` (MJCF, SDFormat: from the file, so includes "
               "resolve) into `MultibodyPlant(time_step=0)`, `SetPositions`, body poses output; free-flyer positions "
               "(qw, qx, qy, qz, x, y, z), ball joints roll-pitch-yaw; `CalcJacobianSpatialVelocity`, "

@@ -8,7 +8,7 @@ from __future__ import annotations
 import weakref
 from typing import Any
 
-from fkref.engines.base import Engine, Unsupported, ignored_mimics, names
+from fkref.engines.base import Engine, Support, Unsupported, ignored_mimics, names
 from fkref.engines.pybullet.common import KINDS, MAX_LINKS, PybulletModel, captured_output
 from fkref.engines.pybullet.findings import FINDINGS
 from fkref.engines.pybullet.mjcf import load_mjcf
@@ -41,10 +41,7 @@ class PybulletEngine(Engine):
     # Its random models leave out floating joints (made fixed: edge/floating_inside),
     # planar joints (cannot be set: edge/planar_tilted) and non-unit axes (prismatic
     # motion not normalized: edge/axes). They have at most 8 links, far below 128.
-    random_models = dict(
-        joint_types=(JointType.REVOLUTE, JointType.FIXED, JointType.PRISMATIC, JointType.CONTINUOUS),
-        non_unit_axes=False,
-    )
+    support = Support(misreads=(JointType.PLANAR, JointType.FLOATING), non_unit_axes=False)
     driven = (
         "`loadURDF` (geometry stripped), `loadMJCF`, `loadSDF` (each file first loaded by a throw-away subprocess) "
         "into a private `BulletClient(DIRECT)`, `resetJointState`, `getLinkStates(computeForwardKinematics=True)` "
