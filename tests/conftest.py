@@ -30,37 +30,29 @@ import pytest
 from hypothesis import HealthCheck, settings
 
 # A fast-tier test's call phase (not its fixtures) above this fails unless marked
-# ``slow``: a few seconds is what one unit of a 5-minute suite on 2 cores can take, with
-# room for a busy machine. Engine imports happen in fixtures or the first call (torch:
-# about 3 s), which this leaves room for.
+# ``slow`` ("every test is small unless it says otherwise"): a few seconds is what one
+# test of a 5-minute suite on 2 cores may take; the slowest unmarked ones take under 2.7 s
+# here, room for a busy machine. Engines are imported when their test modules are
+# collected, and numba's kernels compile in a session fixture: neither counts.
 FAST_LIMIT_S = 5.0
 
-settings.register_profile(
-    "ci",
-    max_examples=40,
-    derandomize=True,
-    deadline=None,  # first calls import engines and build models: no per-example deadline
-    print_blob=True,
-    suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large],
-)
-settings.register_profile(
-    "thorough",
-    max_examples=1000,
-    derandomize=False,
-    deadline=None,
-    print_blob=True,
-    suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large],
-)
+
+def _profile(name: str, max_examples: int, derandomize: bool) -> None:
+    settings.register_profile(
+        name,
+        max_examples=max_examples,
+        derandomize=derandomize,  # then re-running the same test reproduces a failure
+        deadline=None,  # first calls import engines and build models: no per-example deadline
+        print_blob=True,
+        suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large],
+    )
+
+
+_profile("ci", 40, derandomize=True)  # the fast tier's
 # The full tier's: five times the ci profile's examples, randomized, over every robot x
 # engine case (thorough's 1 000 would make that sweep take days on 2 cores).
-settings.register_profile(
-    "full",
-    max_examples=200,
-    derandomize=False,
-    deadline=None,
-    print_blob=True,
-    suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large],
-)
+_profile("full", 200, derandomize=False)
+_profile("thorough", 1000, derandomize=False)
 settings.register_profile("dev", max_examples=10, deadline=None, print_blob=True)
 
 

@@ -69,6 +69,7 @@ def test_a_pool_gives_the_results_of_run_isolated(specs, reference, kind):
     assert arrived == [(i, 3 * len(specs)) for i in range(1, 3 * len(specs) + 1)]
 
 
+@pytest.mark.slow(reason="a Dask cluster")
 def test_a_dask_cluster_gives_the_results_of_run_isolated(cluster, specs, reference):
     outcome = run_on_executor(specs, cluster)
     assert outcome.complete
@@ -125,6 +126,7 @@ def _alive(pid: int) -> bool:
         return False
 
 
+@pytest.mark.slow(reason="an executor's worker killed")
 def test_a_task_whose_executor_worker_dies_is_recorded_as_crashed(tmp_path, monkeypatch, test_engines):
     if not os.path.exists("/proc/self/stat"):
         pytest.skip("finds the pool's worker through /proc")
