@@ -91,7 +91,7 @@ def _check_one(args: argparse.Namespace) -> int:
     source, model_argv = read_model(args, args.xacro_args)  # bad input stops here, exit 2
     source.load()  # a model that cannot be read: exit 2 before anything else is checked
     options = check_options(args)
-    targets = report_targets(args)
+    targets = report_targets(args, {"the model": args.urdf, "the clip": args.trajectory})
     checked = check_model(source, options, floating_base=args.floating_base, trajectory=args.trajectory,
                           model_argv=model_argv, on_result=Progress())
     say_how_it_ran(checked.engine_server, checked.report["complete"], checked.report["interrupted"])
@@ -113,7 +113,7 @@ def _check_many(args: argparse.Namespace, models: list[str], xacro_items: list[s
     except OptionError as exc:
         raise UsageError(str(exc)) from None
     options = check_options(args)
-    targets = report_targets(args)
+    targets = report_targets(args, {f"the model {path}": path for path in paths})
 
     def read(path: str) -> tuple[ModelSource, list[str]]:
         one = copy.copy(args)

@@ -5,6 +5,7 @@ from __future__ import annotations
 import argparse
 import time
 from collections.abc import Sequence
+from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
 from fkref.check import CheckOptions, make_report, preflight, warnings_json
@@ -84,7 +85,8 @@ def cmd_corpus(args: argparse.Namespace) -> int:
         raise UsageError(f"fkref corpus: no robot matches {args.filter!r} "
                          f"({format_choices(args.filter or '', [m.name for m in corpus.registry()])})")
     options = check_options(args)
-    targets = report_targets(args)
+    inputs: dict[str, Path | str | None] = {f"the model of {m.name}": m.path for m in models}
+    targets = report_targets(args, {**inputs, "the baseline": args.baseline})
     started = time.monotonic()
     specs, fkref_results, warnings, model_args = corpus_cases(options, models, not args.no_floating_base)
     outcome = run_specs(specs, options)

@@ -68,7 +68,7 @@ def _run(args: argparse.Namespace) -> int:
         raise UsageError("fkref diff: OLD and NEW cannot both be standard input")
     targets = {k: v for k, v in (("json", args.json), ("markdown", args.markdown), ("html", args.html)) if v}
     try:
-        check_targets(targets)
+        check_targets(targets, {"OLD": args.old, "NEW": args.new})
     except ReportWriteError as exc:
         raise UsageError(f"fkref diff: {exc}") from None
     old_src, new_src = read_source(args.old), read_source(args.new)

@@ -102,6 +102,12 @@ def _fk_trajectory(robot: Robot, args: argparse.Namespace) -> int:
         raise UsageError(f"fkref fk: --out {args.out}: no such folder {str(args.out.parent)!r}")
     if args.out is not None and args.out.suffix.lower() not in (".csv", ".npz"):
         raise UsageError(f"fkref fk: --out {args.out}: write .csv or .npz")
+    if args.out is not None:
+        from fkref.reports.write import is_input
+
+        what = is_input(args.out, {"the model": args.urdf, "the clip": args.trajectory})
+        if what is not None:
+            raise UsageError(f"fkref fk: --out {args.out}: it is {what}, an input of this command")
     links = args.link or list(robot.named_links)
     unknown = [link for link in links if link not in robot.link_names]
     if unknown:

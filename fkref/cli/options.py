@@ -6,6 +6,7 @@ from __future__ import annotations
 import argparse
 import math
 import re
+from collections.abc import Mapping
 from pathlib import Path
 from typing import TYPE_CHECKING, Any, NoReturn
 
@@ -137,8 +138,10 @@ def add_run_options(p: argparse.ArgumentParser) -> None:
                    help="start the engines here even when an engine server (fkref serve) runs")
 
 
-def report_targets(args: argparse.Namespace) -> dict[str, Path]:
-    """Report files by kind, checked up front (exit 2 before any case runs)."""
+def report_targets(args: argparse.Namespace, inputs: Mapping[str, Path | str | None] | None = None
+                   ) -> dict[str, Path]:
+    """Report files by kind, checked up front (exit 2 before any case runs); none may be
+    one of the run's ``inputs`` (description -> file)."""
     from fkref.reports.write import ReportWriteError, check_out_dir, check_targets
 
     targets = {"json": args.json, "markdown": args.markdown, "html": args.html, "junit": args.junit}
@@ -149,7 +152,7 @@ def report_targets(args: argparse.Namespace) -> dict[str, Path]:
                         "junit": "junit.xml", "timings": "timings.json"}
             targets = {k: targets.get(k) or args.out / name for k, name in defaults.items()}
         targets = {k: v for k, v in targets.items() if v is not None}
-        check_targets(targets)
+        check_targets(targets, inputs)
     except ReportWriteError as exc:
         raise UsageError(f"fkref: {exc}") from None
     return targets

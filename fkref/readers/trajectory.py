@@ -132,7 +132,11 @@ def read_trajectory(path: str | Path, robot: Robot) -> Trajectory:
             if array.shape[1] != coord.nq:
                 raise TrajectoryError(f"{path}: {name!r}: {array.shape[1]} values per pose, a {coord.type.value} "
                                       f"joint takes {coord.nq} ({', '.join(coord.kind.position_names(name))})")
-            parts.setdefault(name, {}).update({i: array[:, i] for i in range(coord.nq)})
+            given = parts.setdefault(name, {})
+            if given:  # a per-coordinate array came first
+                raise TrajectoryError(f"{path}: joint {name!r} is given twice: as a whole and as the coordinate "
+                                      f"{coord.kind.position_names(name)[min(given)]!r}")
+            given.update({i: array[:, i] for i in range(coord.nq)})
             continue
         if array.ndim != 1:
             raise TrajectoryError(f"{path}: {name!r}: an array of shape {array.shape}, expected one value per pose")
@@ -140,7 +144,10 @@ def read_trajectory(path: str | Path, robot: Robot) -> Trajectory:
             raise TrajectoryError(f"{path}: column {name!r} is not a coordinate of {robot.name!r} "
                                   f"({format_choices(name, columns)}; fixed and mimic joints take no value)")
         joint, i = columns[name]
-        parts.setdefault(joint, {})[i] = array
+        given = parts.setdefault(joint, {})
+        if i in given:  # the joint's whole (T, nq) array came first (a CSV header is checked when read)
+            raise TrajectoryError(f"{path}: joint {joint!r} is given twice: as a whole and as the coordinate {name!r}")
+        given[i] = array
     q: dict[str, np.ndarray] = {}
     for joint, given in parts.items():
         coord = by_joint[joint]

@@ -20,7 +20,7 @@ from fkref.harness.schema import Report
 from fkref.reports import html, junit, markdown
 from fkref.reports.document import DEFAULT_FILE_NAMES, REPORT_KINDS, render_json, render_timings
 
-__all__ = ["ReportWriteError", "oserror_text", "write_text", "write_json", "write_timings", "write_reports", "check_targets",
+__all__ = ["ReportWriteError", "oserror_text", "is_input", "write_text", "write_json", "write_timings", "write_reports", "check_targets",
            "check_out_dir", "targets_for"]
 
 
@@ -227,16 +227,42 @@ def _check_one(path: Path) -> None:
     _probe_folder(ancestor, path, create_dir=ancestor != path.parent)
 
 
-def check_targets(targets: Mapping[str, Path | None]) -> None:
+def is_input(path: Path, inputs: Mapping[str, Path | str | None]) -> str | None:
+    """What ``path`` is among a run's ``inputs`` (description -> file; None and ``-``,
+    standard input, are no file), compared as files (a symbolic or hard link to an input
+    is that input), or None."""
+    try:
+        if not stat.S_ISREG(os.stat(path).st_mode):
+            return None  # /dev/null, /dev/stdout: writing one destroys nothing
+    except OSError:
+        return None  # missing: it is no input
+    for what, given in inputs.items():
+        if given is None or str(given) == "-":
+            continue
+        try:
+            if os.path.samefile(path, given):
+                return what
+        except OSError:
+            continue
+    return None
+
+
+def check_targets(targets: Mapping[str, Path | None],
+                  inputs: Mapping[str, Path | str | None] | None = None) -> None:
     """Before any case runs: raise `ReportWriteError` (one line) for a target that could
     not be written: an existing directory, a parent that is not a directory, a folder
-    where no file can be created, or two reports sent to the same file. Creates nothing
-    (missing folders are made when writing)."""
+    where no file can be created, two reports sent to the same file, or one of the run's
+    ``inputs`` (description -> file: the model, a folder's models, a clip, a baseline),
+    which a report must never overwrite. Creates nothing (missing folders are made when
+    writing)."""
     seen: dict[str, str] = {}
     for kind, path in targets.items():
         if path is None:
             continue
         path = Path(path)
+        what = is_input(path, inputs or {})
+        if what is not None:
+            raise _cannot(path, f"it is {what}, an input of this run")
         _check_one(path)
         st = _stat(path)
         if st is not None and not stat.S_ISREG(st.st_mode):

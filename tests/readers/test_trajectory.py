@@ -127,6 +127,20 @@ def test_npz_arrays_of_different_lengths_are_refused(tmp_path: Path) -> None:
         read_trajectory(tmp_path / "c.npz", fkref.load_urdf(PLANAR))
 
 
+@pytest.mark.parametrize("order", ["whole first", "coordinate first"])
+@pytest.mark.parametrize("coordinate", ["plane_joint:x", "plane_joint:theta"])
+def test_an_npz_joint_given_twice_is_refused_like_a_repeated_csv_column(tmp_path: Path, order: str,
+                                                                          coordinate: str) -> None:
+    # A whole-joint (T, nq) array and one of its coordinates' arrays: which one holds?
+    arrays: dict[str, Any] = {"plane_joint": np.zeros((2, 3)), coordinate: np.ones(2), "arm_joint": np.zeros(2)}
+    if order == "coordinate first":
+        arrays = {coordinate: arrays.pop(coordinate), **arrays}
+    np.savez(tmp_path / "c.npz", **arrays)
+    with pytest.raises(fkref.FkrefError, match=rf"c.npz: joint 'plane_joint' is given twice: as a whole and as "
+                                               rf"the coordinate '{coordinate}'"):
+        read_trajectory(tmp_path / "c.npz", fkref.load_urdf(PLANAR))
+
+
 def test_fk_options_that_need_one_pose_are_refused_with_a_clip(tmp_path: Path, capsys) -> None:
     clip = _clip([[0.0]], ["arm_joint"], tmp_path / "c.csv")
     for extra in (["arm_joint=0.1"], ["--com"], ["--jacobian", "arm"]):
