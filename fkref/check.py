@@ -36,8 +36,8 @@ if TYPE_CHECKING:
     from fkref.robot import Robot
 
 __all__ = ["OptionError", "CheckOptions", "ModelCheck", "ModelsCheck", "preflight", "run_cases", "make_report",
-           "check_model", "model_paths", "check_models", "failed", "verdict", "worst_entries", "warnings_json",
-           "strict_lint"]
+           "check_model", "model_paths", "check_models", "compared", "failed", "verdict", "worst_entries",
+           "warnings_json", "strict_lint"]
 
 OnResult = Callable[["CaseResult", int, int], None]  # (result, done, total): progress
 
@@ -339,12 +339,23 @@ def check_models(paths: Sequence[str], options: CheckOptions, *, floating_base: 
     return ModelsCheck(report, loaded, unreadable, list(paths), outcome.engine_server)
 
 
+# The statuses of a result in which an engine's numbers were compared with the reference.
+COMPARED = frozenset({"agree", "disagree"})
+
+
+def compared(report: Report) -> bool:
+    """Whether any number was compared: a run whose every result is unsupported (no
+    selected engine reads the model, or computes what was asked) compared nothing."""
+    return any(r["status"] in COMPARED for r in report["results"])
+
+
 def failed(report: Report, strict: bool = False) -> bool:
     """Whether the run fails: a result that fails (`fkref.harness.verdict.is_failure`),
-    or a run cut short."""
+    a run cut short, or a run in which nothing was compared (it never passes)."""
     from fkref.harness.verdict import is_failure
 
-    return not report["complete"] or any(is_failure(r, strict) for r in report["results"])
+    return (not report["complete"] or not compared(report)
+            or any(is_failure(r, strict) for r in report["results"]))
 
 
 def verdict(report: Report, options: CheckOptions) -> str:
@@ -382,6 +393,8 @@ def verdict(report: Report, options: CheckOptions) -> str:
                 undefined[quantity].append(r["reason"])
     if failing:
         text = "; ".join(failing) + " on this model: act on it before trusting these engines"
+    elif not compared(report):
+        text = "nothing was compared, so nothing is known of this model: it fails"
     else:
         text = "every engine that loads this model agrees with the reference within its tolerance"
     if unsupported_engines:

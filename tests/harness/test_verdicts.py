@@ -123,6 +123,37 @@ def test_check_exits_1_when_an_engine_crashes(test_engines, capsys):
     assert "self-killing crashed" in out and "SIGKILL" in out
 
 
+@pytest.mark.parametrize("extra", [[], ["--strict"]])
+def test_a_check_that_compared_nothing_never_passes(test_engines, capsys, extra):
+    # Only an engine that supports nothing: every result unsupported, no number compared.
+    code, out, _ = run_cli(capsys, "check", str(EDGE / "joint_types.urdf"), "--engines", "unsupporting",
+                           "--poses", "2", *extra)
+    assert code == 1, out
+    assert "Verdict: nothing was compared, so nothing is known of this model: it fails" in out
+
+
+def test_no_selected_engine_reads_the_format_so_nothing_is_compared(capsys):
+    # An SDFormat file, and two engines that read URDF only.
+    code, out, _ = run_cli(capsys, "check", str(EDGE / "kinpy_sdf_nested.sdf"), "--engines", "ikpy,pinocchio",
+                           "--poses", "2")
+    assert code == 1, out
+    assert "nothing was compared" in out and "agrees with the reference" not in out
+
+
+def test_only_a_quantity_the_model_does_not_define_compares_nothing(capsys):
+    # axes.urdf has no mass: its centre of mass is undefined, so --quantities com compares nothing.
+    code, out, _ = run_cli(capsys, "check", str(EDGE / "axes.urdf"), "--engines", "pinocchio", "--quantities", "com",
+                           "--poses", "2")
+    assert code == 1 and "nothing was compared" in out, out
+
+
+def test_assert_engines_agree_fails_when_nothing_was_compared():
+    from fkref.testing import assert_engines_agree
+
+    with pytest.raises(AssertionError, match="nothing was compared"):
+        assert_engines_agree(EDGE / "kinpy_sdf_nested.sdf", engines=["ikpy"], poses=2)
+
+
 def test_check_says_unsupported_plainly_and_exits_0(test_engines, capsys):
     code, out, _ = run_cli(capsys, "check", str(EDGE / "joint_types.urdf"), "--engines", "mujoco,unsupporting",
                            "--poses", "2")
@@ -366,8 +397,8 @@ def test_no_log_file_in_the_working_directory_and_no_leaked_semaphores(tmp_path)
     # MuJoCo writes MUJOCO_LOG.TXT into the working directory when it rejects a model.
     process = launch("check", str(EDGE / "floating_inside.urdf"), "--engines", "mujoco", "--poses", "2", cwd=tmp_path)
     out, err = process.communicate(timeout=120)
-    assert process.returncode == 0, (out, err)
-    assert "unsupported" in out
+    assert process.returncode == 1, (out, err)  # MuJoCo refuses the model: nothing compared, which fails
+    assert "unsupported" in out and "nothing was compared" in out
     assert list(tmp_path.iterdir()) == []
     assert "leaked" not in err, err
 
