@@ -14,6 +14,7 @@ from fkref.check import (
     OptionError,
     check_model,
     check_models,
+    compared,
     error_text,
     model_paths,
     verdict,
@@ -143,5 +144,7 @@ def _check_many(args: argparse.Namespace, models: list[str], xacro_items: list[s
     print()
     print("fkref check FILE shows one model's engines, errors and reproducers; --html/--json/--markdown/--junit "
           "write every model's.")
-    code = exit_code(report, args.strict)
+    # A model in which nothing was compared fails, as it does checked alone.
+    nothing = any(not compared(checked.model_report(path)) for path in checked.read)
+    code = exit_code(report, args.strict, extra_failure=nothing)
     return EXIT_USAGE if checked.unreadable and code in (EXIT_OK, EXIT_FOUND) else code  # bad input, as for one file

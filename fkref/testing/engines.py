@@ -60,8 +60,8 @@ def assert_engines_agree(
         models = check_models(model_paths([where]), options, floating_base=floating_base)
     except FkrefError as exc:  # bad input: the one line ``fkref check`` would print
         raise AssertionError(f"fkref check {where} failed: {str(exc).splitlines()[0] if str(exc) else exc!r}") from None
-    if models.unreadable or failed(models.report, strict):
+    failing = [p for p in models.read if failed(models.model_report(p), strict)]  # each model as if alone
+    if models.unreadable or failing or failed(models.report, strict):
         lines = [f"{p}: cannot be read: {why}" for p, why in models.unreadable.items()]
-        lines += [f"{p}: {verdict(models.model_report(p), options)}" for p in models.read
-                  if failed(models.model_report(p), strict)]
+        lines += [f"{p}: {verdict(models.model_report(p), options)}" for p in failing]
         raise AssertionError("\n".join([f"fkref check {where} failed", *lines]))

@@ -147,6 +147,16 @@ def test_only_a_quantity_the_model_does_not_define_compares_nothing(capsys):
     assert code == 1 and "nothing was compared" in out, out
 
 
+def test_a_folder_check_fails_when_one_of_its_models_compared_nothing(capsys, tmp_path):
+    import shutil
+
+    shutil.copy(EDGE / "axes.urdf", tmp_path / "axes.urdf")  # pinocchio compares it
+    shutil.copy(EDGE / "kinpy_sdf_nested.sdf", tmp_path / "nested.sdf")  # pinocchio reads no SDFormat
+    code, out, _ = run_cli(capsys, "check", str(tmp_path), "--engines", "pinocchio", "--poses", "2")
+    assert code == 1, out
+    assert "nothing was compared" in next(line for line in out.splitlines() if "nested.sdf" in line)
+
+
 def test_assert_engines_agree_fails_when_nothing_was_compared():
     from fkref.testing import assert_engines_agree
 
