@@ -34,7 +34,7 @@ from hypothesis import HealthCheck, settings
 # test of a 5-minute suite on 2 cores may take; the slowest unmarked ones take under 2.7 s
 # here, room for a busy machine. Engines are imported when their test modules are
 # collected, and numba's kernels compile in a session fixture: neither counts.
-FAST_LIMIT_S = 5.0
+FAST_LIMIT_S = float(os.environ.get("FKREF_FAST_LIMIT_S", "5"))  # the variable: tests/test_tiers.py's own
 
 
 def _profile(name: str, max_examples: int, derandomize: bool) -> None:

@@ -33,7 +33,7 @@ LAYERS: tuple[tuple[str, ...], ...] = (
 )
 READER_DISPATCH = ("fkref.readers.formats", "fkref.readers.source", "fkref.readers.folder", "fkref.readers.trajectory")
 # Regenerates committed corpus files through MuJoCo's own converter: a tool, run by hand.
-LAYER_EXCEPTIONS = {("fkref.corpus.mjcf_conversion", "fkref.engines.mujoco")}
+LAYER_EXCEPTIONS = {("fkref.corpus.mjcf_conversion", "fkref.engines.mujoco.urdf")}
 
 
 @dataclass(frozen=True)

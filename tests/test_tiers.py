@@ -33,22 +33,20 @@ def _pytest(folder: Path, *args: str, env: dict[str, str] | None = None) -> subp
                             cwd=REPO, env=environ, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
 
 
-@pytest.mark.slow(reason="pytest in a subprocess, with a test that sleeps past the limit")
+@pytest.mark.slow(reason="pytest in a subprocess")
 def test_an_unmarked_slow_test_fails_the_fast_tier_and_a_marked_one_passes(tmp_path: Path) -> None:
-    from tests.conftest import FAST_LIMIT_S
-
-    folder = _suite(tmp_path, f"""
+    folder = _suite(tmp_path, """
 import time
 import pytest
 
 def test_unmarked():
-    time.sleep({FAST_LIMIT_S + 0.5})
+    time.sleep(0.8)
 
 @pytest.mark.slow(reason="it says so")
 def test_marked():
-    time.sleep({FAST_LIMIT_S + 0.5})
+    time.sleep(0.8)
 """)
-    out, _ = _pytest(folder).communicate(timeout=120)
+    out, _ = _pytest(folder, env={"FKREF_FAST_LIMIT_S": "0.5"}).communicate(timeout=120)  # the limit, scaled down
     assert "1 failed, 1 passed" in out, out
     assert "test_unmarked took" in out and "mark it pytest.mark.slow" in out, out
 

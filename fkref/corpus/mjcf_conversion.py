@@ -25,7 +25,7 @@ def convert(urdf_text: str) -> str:
     """The MJCF MuJoCo saves after compiling ``urdf_text`` (raises what MuJoCo raises)."""
     import mujoco
 
-    from fkref.engines.mujoco import prepare_urdf
+    from fkref.engines.mujoco.urdf import prepare_urdf
 
     model = mujoco.MjModel.from_xml_string(prepare_urdf(urdf_text))
     with tempfile.TemporaryDirectory() as folder:

@@ -19,9 +19,11 @@ import numpy as np
 import pytest
 
 from fkref import corpus
-from fkref.engines import kinpy as kinpy_adapter
 from fkref.engines.base import LoadFailed
 from fkref.engines.compare import compare_jacobians
+from fkref.engines.kinpy import findings as kinpy_findings
+from fkref.engines.kinpy import mjcf as kinpy_mjcf
+from fkref.engines.kinpy.common import KinpyModel
 from fkref.engines.registry import finding_for, get_engine
 from fkref.harness.runner import run_case
 from fkref.readers.source import ModelSource
@@ -125,7 +127,7 @@ def test_mjcf_it_reads_right_agrees(tmp_path: Path) -> None:
     source = ModelSource(path.read_bytes(), str(path), "mjcf", str(path))
     robot = source.load()
     model = ENGINE.load(robot, source)
-    assert isinstance(model, kinpy_adapter.KinpyModel)
+    assert isinstance(model, KinpyModel)
     assert {a.name for a in model.adaptations} == {"mjcf_body_after_its_joints", "mjcf_world_identity"}
     assert model.links["arm"] == ("arm_child", "pitch_joint_frame") and model.links["world"] is None
     _assert_agrees(robot, source, "readable")
@@ -139,7 +141,7 @@ def test_the_link_named_after_a_body_is_the_body_before_its_joints_move_it() -> 
     # The frame its serial chains resolve the body to: the adapter's.
     for body in ("base", "arm", "fixed_plate", "slider"):
         serial = kinpy.build_serial_chain_from_mjcf(_READABLE_MJCF, body)
-        assert serial._serial_frames[-1].name == kinpy_adapter._mjcf_frame(chain, body).name
+        assert serial._serial_frames[-1].name == kinpy_mjcf._mjcf_frame(chain, body).name
 
 
 def test_mjcf_includes_resolve_from_the_files_directory() -> None:
@@ -182,7 +184,7 @@ def test_each_mjcf_and_sdf_finding_reproduces_on_its_minimal_model(name: str) ->
 
 def test_every_mjcf_and_sdf_finding_names_a_registered_model() -> None:
     registered = {m.name for m in corpus.registry()}
-    missing = sorted({f.robot for f in kinpy_adapter._MJCF_FINDINGS + kinpy_adapter._SDF_FINDINGS} - registered)
+    missing = sorted({f.robot for f in kinpy_findings.MJCF_FINDINGS + kinpy_findings.SDF_FINDINGS} - registered)
     assert not missing, missing
 
 

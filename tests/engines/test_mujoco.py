@@ -20,17 +20,18 @@ from fkref.engines.compare import compare_com, compare_jacobians, disagreeing_li
 from fkref.readers.source import ModelSource
 
 mujoco = pytest.importorskip("mujoco")
-from fkref.engines import mujoco as adapter  # needs MuJoCo installed
+from fkref.engines.mujoco.common import MujocoModel  # needs MuJoCo installed
+from fkref.engines.mujoco.urdf import prepare_urdf
 
 ENGINE = registry.get_engine("mujoco")
 TOL = ENGINE.tolerance
 
 
-def _load(name: str, floating: bool = False) -> tuple[fkref.Robot, adapter.MujocoModel]:
+def _load(name: str, floating: bool = False) -> tuple[fkref.Robot, MujocoModel]:
     m = corpus.get(name)
     robot = m.load().with_floating_base() if floating else m.load()
     model = ENGINE.load(robot, m.model_source)
-    assert isinstance(model, adapter.MujocoModel)
+    assert isinstance(model, MujocoModel)
     return robot, model
 
 
@@ -121,11 +122,11 @@ def _joint(name: str, parent: str, child: str, kind: str = "revolute") -> str:
             f'<origin xyz="0 0 0.2"/><axis xyz="0 1 0"/>{limit}</joint>')
 
 
-def _robot(*parts: str) -> tuple[fkref.Robot, adapter.MujocoModel]:
+def _robot(*parts: str) -> tuple[fkref.Robot, MujocoModel]:
     text = '<robot name="t">' + "".join(parts) + "</robot>"
     robot = fkref.parse_urdf(text)
     model = ENGINE.load(robot, ModelSource(text.encode(), "t.urdf"))
-    assert isinstance(model, adapter.MujocoModel)
+    assert isinstance(model, MujocoModel)
     return robot, model
 
 
@@ -163,7 +164,7 @@ def test_a_world_link_inertial_is_counted_at_the_origin():
     # (2 kg at x = 1) becomes the world body with its inertial, whose mass subtree_com
     # weighs at xipos[0], which mj_kinematics sets to 0.
     m = corpus.get("edge/mujoco_world_link_mass")
-    mj = mujoco.MjSpec.from_string(adapter.prepare_urdf(m.urdf)).compile()
+    mj = mujoco.MjSpec.from_string(prepare_urdf(m.urdf)).compile()
     d = mujoco.MjData(mj)
     mujoco.mj_kinematics(mj, d)
     mujoco.mj_comPos(mj, d)

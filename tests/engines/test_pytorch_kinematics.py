@@ -22,8 +22,9 @@ import pytest
 
 from fkref import corpus
 from fkref.corpus import EDGE_CASES_DIR
-from fkref.engines import pytorch_kinematics as pk_adapter
 from fkref.engines.compare import compare_jacobians
+from fkref.engines.pytorch_kinematics import findings as pk_findings
+from fkref.engines.pytorch_kinematics.common import PytorchKinematicsModel
 from fkref.engines.registry import finding_for, get_engine
 from fkref.harness.runner import run_case
 from fkref.readers.source import ModelSource
@@ -167,7 +168,7 @@ def test_its_mjcf_build_is_build_chain_from_mjcf_with_the_joint_types_keyed_by_i
     path = EDGE_CASES_DIR / "kinpy_mjcf_orientations.xml"
     m = corpus.get("edge/kinpy_mjcf_orientations")
     loaded = ENGINE.load(m.load(), m.model_source)
-    assert isinstance(loaded, pk_adapter.PytorchKinematicsModel)
+    assert isinstance(loaded, PytorchKinematicsModel)
     ours = loaded.chain
     monkeypatch.setattr(pk_mjcf, "JOINT_TYPE_MAP", {int(k): v for k, v in pk_mjcf.JOINT_TYPE_MAP.items()})
     own = pk.build_chain_from_mjcf(path.read_text()).to(dtype=torch.float64)
@@ -194,7 +195,7 @@ def test_path_serial_chain_is_the_engines_own_on_mjcf_and_sdf(name: str, link: s
     # each frame of the path by name (unnamed MJCF bodies: the first frame named "").
     m = corpus.get(name)
     model = ENGINE.load(m.load(), m.model_source)
-    assert isinstance(model, pk_adapter.PytorchKinematicsModel)
+    assert isinstance(model, PytorchKinematicsModel)
     own = pk.SerialChain(model.chain, link, dtype=torch.float64)
     ours = model._serial_chain(link)
     n = len(own.get_joint_parameter_names())
@@ -241,5 +242,5 @@ def test_each_mjcf_and_sdf_finding_reproduces_on_its_minimal_model(name: str) ->
 
 def test_every_mjcf_and_sdf_finding_names_a_registered_model() -> None:
     registered = {m.name for m in corpus.registry()}
-    missing = sorted({f.robot for f in pk_adapter._MJCF_FINDINGS + pk_adapter._SDF_FINDINGS} - registered)
+    missing = sorted({f.robot for f in pk_findings.MJCF_FINDINGS + pk_findings.SDF_FINDINGS} - registered)
     assert not missing, missing

@@ -14,7 +14,7 @@ from hypothesis import strategies as st
 
 import fkref
 from fkref.corpus.registry import EDGE_CASES_DIR
-from fkref.engines.mujoco import FINDINGS as MUJOCO_FINDINGS
+from fkref.engines.mujoco.findings import FINDINGS as MUJOCO_FINDINGS
 from fkref.errors import MJCFError
 from fkref.model.elements import JointType
 from fkref.readers.mjcf.reader import parse_mjcf
@@ -139,7 +139,7 @@ def test_masses_and_centres_of_mass_match_mujoco(path: Path):
         np.testing.assert_allclose(com[name], data.xipos[i], rtol=0, atol=TOLERANCE, err_msg=name)
 
 
-# MuJoCo's findings (fkref/engines/mujoco.findings.toml): edge/floating_inside, edge/mujoco_saved_inertia
+# MuJoCo's findings (fkref/engines/mujoco/findings.toml): edge/floating_inside, edge/mujoco_saved_inertia
 FREE_JOINT_INSIDE = MUJOCO_FINDINGS["FREE_JOINT_INSIDE"].message
 SAVED_INERTIA = MUJOCO_FINDINGS["SAVED_INERTIA"].message
 
@@ -159,7 +159,7 @@ def _mujoco_model(path: Path) -> mujoco.MjModel:
 
 def _converted(urdf_text: str, tmp_path: Path) -> Path | None:
     """The MJCF MuJoCo saves for a URDF; None when MuJoCo rejects the URDF (its recorded finding)."""
-    from fkref.engines.mujoco import prepare_urdf
+    from fkref.engines.mujoco.urdf import prepare_urdf
 
     try:
         model = mujoco.MjModel.from_xml_string(prepare_urdf(urdf_text))

@@ -54,7 +54,7 @@ def test_models_shrink_to_one_link():
     assert len(find(urdf_models(), lambda m: True).robot.links) == 1
 
 
-@pytest.mark.slow(reason="a Hypothesis search")
+@pytest.mark.full  # a Hypothesis search that shrinks for about 10 s
 def test_a_two_joint_tree_is_reachable():
     found = find(urdf_models(max_links=4), lambda m: len(m.robot.joint_names) >= 2)
     assert len(found.robot.links) == 3  # shrunk to the smallest tree with two joints
@@ -86,7 +86,7 @@ def test_large_mode_drives_continuous_joints_beyond_pi():
     assert abs(find(large, lambda v: abs(v) > 10 * math.pi)) > 10 * math.pi
 
 
-@pytest.mark.slow(reason="a Hypothesis search")
+@pytest.mark.full  # a Hypothesis search that shrinks for about 10 s
 def test_default_configurations_shrink_to_zero():
     robot = find(urdf_models(max_links=3, joint_types=_MOVING), lambda m: len(m.robot.joint_names) == 2).robot
     q = find(configurations(robot), lambda q: True)
