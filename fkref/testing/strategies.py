@@ -91,6 +91,7 @@ def urdf_models(
     mimic_chains: bool = True,
     mimic_of_continuous: bool = True,
     inertials: bool = False,
+    tiny_com_offsets: bool = True,
 ) -> GeneratedModel:
     """Valid URDF trees of random shape.
 
@@ -106,13 +107,18 @@ def urdf_models(
         mimic_of_continuous: whether a mimic joint may follow a continuous joint.
         inertials: whether links may carry an ``<inertial>`` (mass, offset centre of
             mass, a physically valid diagonal inertia), for the centre of mass.
+        tiny_com_offsets: whether a centre of mass may lie closer than 1e-5 m to its
+            link's origin without being at it (MuJoCo takes such a frame for the link's).
     """
     n_links = draw(st.integers(1, max_links))
     lines = ['<robot name="generated">']
     for i in range(n_links):
         if inertials and draw(st.booleans()):
             mass = draw(st.floats(0.01, 10.0))
-            com = draw(st.tuples(*[st.floats(-0.5, 0.5)] * 3))
+            coms = st.tuples(*[st.floats(-0.5, 0.5)] * 3)
+            if not tiny_com_offsets:
+                coms = coms.filter(lambda c: not any(c) or max(abs(v) for v in c) >= 1e-5)
+            com = draw(coms)
             # Equal principal moments: the triangle inequality holds, every engine accepts it.
             moment = draw(st.floats(1e-3, 1.0))
             lines.append(f'  <link name="link{i}"><inertial><origin xyz="{_fmt(com)}"/><mass value="{mass!r}"/>'

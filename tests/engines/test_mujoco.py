@@ -175,3 +175,24 @@ def test_a_world_link_inertial_is_counted_at_the_origin():
     assert np.allclose(robot.center_of_mass(), [2.5 / 3, 0, 0.1 / 3])  # the reference: 2 kg at x = 1 too
     finding = registry.finding_for("mujoco", "edge/mujoco_world_link_mass", "com")
     assert finding is not None and finding.links == ("com",)
+
+
+@pytest.mark.parametrize("offset, dropped", [(1e-10, True), (1e-7, True), (1e-6, False), (1e-3, False)])
+def test_a_centre_of_mass_near_its_links_origin_is_moved_onto_it(offset: float, dropped: bool) -> None:
+    # The finding COM_SAMEFRAME (outside the corpus: the full tier's random models found it),
+    # through MuJoCo's API: the compiler's body_sameframe puts xipos at xpos.
+    from fkref.engines.mujoco.findings import FINDINGS as MUJOCO_FINDINGS
+    from fkref.engines.mujoco.urdf import prepare_urdf
+
+    assert MUJOCO_FINDINGS["COM_SAMEFRAME"].quantity == "com"
+    urdf = (f'<robot name="r"><link name="base"/><joint name="j" type="revolute"><parent link="base"/>'
+            f'<child link="arm"/><axis xyz="0 0 1"/><limit lower="-1" upper="1" effort="1" velocity="1"/></joint>'
+            f'<link name="arm"><inertial><origin xyz="0 0 {offset!r}"/><mass value="1"/>'
+            f'<inertia ixx="1" iyy="1" izz="1" ixy="0" ixz="0" iyz="0"/></inertial></link></robot>')
+    model = mujoco.MjSpec.from_string(prepare_urdf(urdf)).compile()
+    data = mujoco.MjData(model)
+    mujoco.mj_kinematics(model, data)
+    arm = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, "arm")
+    assert model.body_ipos[arm][2] == offset  # compiled as written...
+    assert data.xipos[arm][2] == (0.0 if dropped else pytest.approx(offset, rel=1e-12))  # ...and dropped below ~1e-6
+    assert ENGINE.random_models.get("tiny_com_offsets") is False  # its random models leave such offsets out

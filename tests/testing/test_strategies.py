@@ -99,3 +99,12 @@ def test_as_batch_stacks_in_order():
     np.testing.assert_array_equal(batch["a"], [1.0, 2.0])
     assert batch["b"].shape == (2, 3)
     assert as_batch([]) == {}
+
+
+@given(data=st.data())
+def test_without_tiny_com_offsets_a_centre_of_mass_is_at_its_origin_or_clear_of_it(data):
+    model = data.draw(urdf_models(max_links=4, inertials=True, tiny_com_offsets=False))
+    for link in model.robot.links:
+        if link.inertial_origin is not None:
+            offset = max(abs(v) for v in link.inertial_origin.xyz)
+            assert offset == 0.0 or offset >= 1e-5, offset

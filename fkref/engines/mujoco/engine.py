@@ -26,7 +26,8 @@ class MujocoEngine(Engine):
     findings_outside_corpus = FINDINGS.outside_corpus
     # Its random models leave out floating joints: free joints only at the top of the
     # tree (edge/floating_inside).
-    support = Support(misreads=(JointType.FLOATING,))
+    # ... and centres of mass within 1e-6 m of their link's origin (COM_SAMEFRAME, findings.toml).
+    support = Support(misreads=(JointType.FLOATING,), tiny_com_offsets=False)
     driven = "URDF importer through `MjSpec`, `mj_kinematics`, `xpos`/`xmat`; `mj_jacBody`; `subtree_com`, `mj_jacSubtreeCom`"
     adapts = ("geometry stripped, inertias MuJoCo rejects made valid (masses and COM kept), fusestatic disabled, mimic "
               "joints driven by the adapter (Jacobian columns folded), floating base as a free joint (its velocity mapped)")
