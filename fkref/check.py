@@ -219,17 +219,18 @@ def strict_lint(robot: Robot) -> None:
         raise LintError(f"{first.message} [{first.code}]{more}; --strict makes lint warnings errors")
 
 
-def check_model(source: ModelSource, options: CheckOptions, *, floating_base: bool = False,
-                trajectory: Path | None = None, model_argv: list[str] | None = None,
+def check_model(source: ModelSource, options: CheckOptions, *, robot: Robot | None = None,
+                floating_base: bool = False, trajectory: Path | None = None, model_argv: list[str] | None = None,
                 on_result: OnResult | None = None) -> ModelCheck:
     """One model against every engine of ``options``, with no recorded finding applied
-    (a user's model is what they will run). ``trajectory``: a motion clip whose poses
-    are compared too; ``model_argv``: the arguments that name the model in a printed
-    reproducer (default: its path). Bad input raises `FkrefError` before any case runs."""
+    (a user's model is what they will run). ``robot``: ``source`` already parsed (else it
+    is parsed here); ``trajectory``: a motion clip whose poses are compared too;
+    ``model_argv``: the arguments that name the model in a printed reproducer (default:
+    its path). Bad input raises `FkrefError` before any case runs."""
     from fkref.harness.notes import engine_notes
     from fkref.harness.worker import CaseSpec
 
-    robot = source.load()
+    robot = source.load() if robot is None else robot
     if floating_base:
         robot = robot.with_floating_base()
     if options.strict:

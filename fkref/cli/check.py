@@ -90,10 +90,10 @@ def cmd_check(args: argparse.Namespace) -> int:
 
 def _check_one(args: argparse.Namespace) -> int:
     source, model_argv = read_model(args, args.xacro_args)  # bad input stops here, exit 2
-    source.load()  # a model that cannot be read: exit 2 before anything else is checked
+    robot = source.load()  # a model that cannot be read: exit 2 before anything else is checked
     options = check_options(args)
     targets = report_targets(args, {"the model": args.urdf, "the clip": args.trajectory})
-    checked = check_model(source, options, floating_base=args.floating_base, trajectory=args.trajectory,
+    checked = check_model(source, options, robot=robot, floating_base=args.floating_base, trajectory=args.trajectory,
                           model_argv=model_argv, on_result=Progress())
     say_how_it_ran(checked.engine_server, checked.report["complete"], checked.report["interrupted"])
     write_run_reports(checked.report, targets, args.strict)

@@ -140,7 +140,7 @@ def load_findings(path: str | Path, engine: str, seen_with: str | None = None) -
     corpus: list[Finding] = []
     outside: list[Finding] = []
     named: dict[str, tuple[Finding, ...]] = {}
-    groups: dict[str, str] = {}
+    groups: set[str] = set()  # the names in `named` that are groups
     for i, entry in enumerate(data.get("finding", [])):
         where = f"{path}: finding {i + 1}" + (f" ({entry['name']})" if "name" in entry else "")
         unknown = set(entry) - _FIELDS
@@ -160,9 +160,9 @@ def load_findings(path: str | Path, engine: str, seen_with: str | None = None) -
                 raise FindingsError(f"{where}: a second finding named {entry['name']!r}")
             named[entry["name"]] = made
         if "group" in entry:
-            if entry["group"] in named and "group" not in groups.get(entry["group"], ""):
+            if entry["group"] in named and entry["group"] not in groups:
                 raise FindingsError(f"{where}: group {entry['group']!r} is also a finding's name")
-            groups[entry["group"]] = "group"
+            groups.add(entry["group"])
             named[entry["group"]] = named.get(entry["group"], ()) + made
     return Findings(tuple(corpus), tuple(outside), named, default_seen_with)
 
