@@ -178,7 +178,7 @@ class Support:
         misreads: joint types it reads but gets wrong (each a recorded finding): left
             out of its random models, which test only what it reads right.
         missing_axes, non_unit_axes, mimic, mimic_chains, mimic_of_continuous,
-        tiny_com_offsets: whether it reads these right (`fkref.testing.strategies.urdf_models`'
+        tiny_com_offsets, far_links: whether it reads these right (`fkref.testing.strategies.urdf_models`'
             options).
     """
 
@@ -193,13 +193,14 @@ class Support:
     mimic_chains: bool = True
     mimic_of_continuous: bool = True
     tiny_com_offsets: bool = True
+    far_links: bool = True
 
     def random_models(self) -> dict[str, Any]:
         """`fkref.testing.strategies.urdf_models` options: only what it reads right."""
         options: dict[str, Any] = {
             "joint_types": tuple(t for t in RANDOM_JOINT_TYPES if t not in self.lacks and t not in self.misreads)}
         for flag in ("missing_axes", "non_unit_axes", "mimic", "mimic_chains", "mimic_of_continuous",
-                     "tiny_com_offsets"):
+                     "tiny_com_offsets", "far_links"):
             if not getattr(self, flag):
                 options[flag] = False
         return options

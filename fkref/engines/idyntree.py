@@ -233,8 +233,10 @@ class IdyntreeEngine(Engine):
     findings_outside_corpus = FINDINGS.outside_corpus
     # Double precision throughout (FLOAT64, the default tolerance).
     # Its parser rejects planar and floating joints itself (with its own message, a finding).
+    # Its random models keep links within metres of the base: its centre-of-mass Jacobian
+    # loses digits far out (COM_JACOBIAN_FAR_FROM_BASE, findings.toml).
     support = Support(lacks=PLANAR_AND_FLOATING, checked=False, then="; its loader then reports success with an empty "
-                      "model")
+                      "model", far_links=False)
     driven = ("`ModelLoader.loadModelFromString`, `KinDynComputations`: `setFloatingBase(root)`, `setRobotState`, "
               "`getWorldTransform` per link frame; `getFrameFreeFloatingJacobian` in MIXED / BODY_FIXED / "
               "INERTIAL_FIXED, `getCenterOfMassPosition`, `getCenterOfMassJacobian`")

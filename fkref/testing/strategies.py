@@ -92,6 +92,7 @@ def urdf_models(
     mimic_of_continuous: bool = True,
     inertials: bool = False,
     tiny_com_offsets: bool = True,
+    far_links: bool = True,
 ) -> GeneratedModel:
     """Valid URDF trees of random shape.
 
@@ -109,6 +110,8 @@ def urdf_models(
             mass, a physically valid diagonal inertia), for the centre of mass.
         tiny_com_offsets: whether a centre of mass may lie closer than 1e-5 m to its
             link's origin without being at it (MuJoCo takes such a frame for the link's).
+        far_links: whether a prismatic joint may follow a continuous joint (directly
+            or through mimics), which at large angles puts its link tens of metres out.
     """
     n_links = draw(st.integers(1, max_links))
     lines = ['<robot name="generated">']
@@ -128,6 +131,7 @@ def urdf_models(
             lines.append(f'  <link name="link{i}"/>')
     scalar_joints: list[str] = []
     masters: list[str] = []  # scalar joints that are not mimics
+    unbounded: set[str] = set()  # continuous joints and the mimics that follow them
     for i in range(1, n_links):
         parent = draw(st.integers(0, i - 1))
         joint_type = draw(st.sampled_from(list(joint_types)))
@@ -149,13 +153,19 @@ def urdf_models(
             lines.append(f'    <limit lower="{lower!r}" upper="{upper!r}" effort="10" velocity="1"/>')
         if kind.mimic:
             candidates = scalar_joints if mimic_chains else masters
+            if not far_links and joint_type is JointType.PRISMATIC:
+                candidates = [c for c in candidates if c not in unbounded]
             if mimic and candidates and draw(st.booleans()):
                 master = draw(st.sampled_from(candidates))
+                if master in unbounded:
+                    unbounded.add(name)
                 multiplier = draw(st.one_of(st.just(1.0), _finite(-2.0, 2.0)))
                 offset = draw(st.one_of(st.just(0.0), _finite(-1.0, 1.0)))
                 lines.append(f'    <mimic joint="{master}" multiplier="{multiplier!r}" offset="{offset!r}"/>')
             elif joint_type is not JointType.CONTINUOUS or mimic_of_continuous:
                 masters.append(name)
+            if joint_type is JointType.CONTINUOUS:
+                unbounded.add(name)
             if joint_type is not JointType.CONTINUOUS or mimic_of_continuous:
                 scalar_joints.append(name)
         lines.append("  </joint>")

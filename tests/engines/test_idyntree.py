@@ -85,3 +85,46 @@ def test_mixed_base_velocity_is_the_references():
     skew = np.array([[0.0, -d[2], d[1]], [d[2], 0.0, -d[0]], [-d[1], d[0], 0.0]])
     expected = np.block([[np.eye(3), -skew], [np.zeros((3, 3)), np.eye(3)]])
     assert np.allclose(J.toNumPy()[:, :6], expected, atol=1e-12)
+
+
+# A 1 kg point with 1e-3 kg m^2 of inertia, turned about z and slid out along x by `slide`:
+# its centre of mass is Rz(turn) (slide, 0, 0), so its COM Jacobian is known exactly.
+_FAR = """<robot name="far"><link name="base"/>
+  <joint name="turn" type="continuous"><parent link="base"/><child link="arm"/><axis xyz="0 0 1"/></joint>
+  <link name="arm"/>
+  <joint name="slide" type="prismatic"><parent link="arm"/><child link="tip"/><axis xyz="1 0 0"/>
+    <limit lower="-1000" upper="1000" effort="1" velocity="1"/></joint>
+  <link name="tip"><inertial><mass value="1"/>
+    <inertia ixx="1e-3" iyy="1e-3" izz="1e-3" ixy="0" ixz="0" iyz="0"/></inertial></link>
+</robot>"""
+
+
+@pytest.mark.parametrize("base_x", [0.0, 1e4])
+def test_com_jacobian_loses_digits_far_from_the_base(base_x: float) -> None:
+    # The finding COM_JACOBIAN_FAR_FROM_BASE (outside the corpus: the full tier's random
+    # models found it), through iDynTree's API: getCenterOfMassJacobian inverts the locked
+    # inertia about the base, so its error grows with the distance from the base (not from
+    # the world's origin), while the reference stays at float64 rounding.
+    import idyntree.bindings as idt
+
+    from fkref.engines.idyntree import FINDINGS as IDYNTREE_FINDINGS
+
+    assert IDYNTREE_FINDINGS["COM_JACOBIAN_FAR_FROM_BASE"].quantity == "com"
+    loader = idt.ModelLoader()
+    assert loader.loadModelFromString(_FAR)
+    kd = idt.KinDynComputations()
+    assert kd.loadRobotModel(loader.model()) and kd.setFloatingBase("base")
+    assert kd.setFrameVelocityRepresentation(idt.MIXED_REPRESENTATION)
+    robot, turn, errors = fkref.parse_urdf(_FAR), 0.3, {}
+    for slide in (1.0, 10.0, 100.0):
+        world_H_base = idt.Transform(idt.Rotation.Identity(), idt.Position(base_x, 0.0, 0.0))
+        kd.setRobotState(world_H_base, np.array([turn, slide]), np.zeros(6), np.zeros(2), np.array([0.0, 0.0, -9.81]))
+        J = idt.MatrixDynSize(3, 8)
+        assert kd.getCenterOfMassJacobian(J)
+        exact = np.array([[-slide * np.sin(turn), np.cos(turn)], [slide * np.cos(turn), np.sin(turn)], [0.0, 0.0]])
+        errors[slide] = np.abs(J.toNumPy()[:, 6:] - exact).max()
+        ref = robot.center_of_mass_jacobian({"turn": turn, "slide": slide})
+        assert np.abs(ref - exact).max() <= 4 * slide * np.finfo(float).eps  # the reference: rounding
+    assert errors[1.0] < 1e-11  # ...close to the base it is fine,
+    assert errors[10.0] > 1e-10 and errors[100.0] > 1e3 * errors[10.0] / 10  # ...far out it is not
+    assert registry.get_engine("idyntree").random_models.get("far_links") is False  # its random models stay near

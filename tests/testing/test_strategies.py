@@ -8,7 +8,7 @@ from typing import cast
 
 import numpy as np
 import pytest
-from hypothesis import find, given
+from hypothesis import Phase, find, given, settings
 from hypothesis import strategies as st
 
 from fkref.model.elements import JointType
@@ -108,3 +108,30 @@ def test_without_tiny_com_offsets_a_centre_of_mass_is_at_its_origin_or_clear_of_
         if link.inertial_origin is not None:
             offset = max(abs(v) for v in link.inertial_origin.xyz)
             assert offset == 0.0 or offset >= 1e-5, offset
+
+
+@given(data=st.data())
+def test_without_far_links_no_prismatic_joint_follows_a_continuous_one(data):
+    model = data.draw(urdf_models(max_links=6, far_links=False))
+    joints = {j.name: j for j in model.robot.joints}
+
+    def follows_continuous(name: str) -> bool:
+        joint = joints[name]
+        if joint.mimic is None:
+            return joint.type is JointType.CONTINUOUS
+        return joint.type is JointType.CONTINUOUS or follows_continuous(joint.mimic.joint)
+
+    for joint in joints.values():
+        if joint.type is JointType.PRISMATIC and joint.mimic is not None:
+            assert not follows_continuous(joint.mimic.joint), model.urdf
+
+
+def test_with_far_links_a_prismatic_joint_may_follow_a_continuous_one():
+    def prismatic_after_continuous(m) -> bool:
+        joints = {j.name: j for j in m.robot.joints}
+        return any(j.type is JointType.PRISMATIC and j.mimic is not None
+                   and joints[j.mimic.joint].type is JointType.CONTINUOUS for j in joints.values())
+
+    found = find(urdf_models(max_links=3, joint_types=(JointType.CONTINUOUS, JointType.PRISMATIC)),
+                 prismatic_after_continuous, settings=settings(phases=[Phase.generate], database=None, max_examples=2000))
+    assert "mimic" in found.urdf
