@@ -28,6 +28,7 @@ from fkref.harness.quantities import QUANTITIES, TITLES
 from fkref.model.config import value_text
 
 if TYPE_CHECKING:
+    from fkref.harness.coverage import Unexercised
     from fkref.harness.pool import RunOutcome
     from fkref.harness.runner import CaseResult
     from fkref.harness.schema import Report
@@ -123,9 +124,11 @@ class ModelCheck:
     notes: dict[str, list[str]] = field(default_factory=dict)  # engine -> what it does differently
 
 
-def preflight(robot: Robot, n_poses: int, seed: int, extra: dict[str, Any] | None = None) -> None:
+def preflight(robot: Robot, n_poses: int, seed: int, extra: dict[str, Any] | None = None) -> Unexercised:
     """fkref's part before any engine runs: the poses sample and their reference FK is
-    finite (else `NonFiniteError` naming where it overflows)."""
+    finite (else `NonFiniteError` naming where it overflows). Returns what the sample
+    never moves (`fkref.harness.coverage`), for the verdict."""
+    from fkref.harness.coverage import unexercised
     from fkref.harness.runner import BATCH, poses_for, slice_poses
     from fkref.kinematics.finite import check_finite
 
@@ -135,6 +138,7 @@ def preflight(robot: Robot, n_poses: int, seed: int, extra: dict[str, Any] | Non
         # NumPy's FK (held equal to the compiled one by the tests): the compiled kernels'
         # first load costs this process half a second, and the workers have them loaded.
         check_finite(robot, robot.fk(slice_poses(q, start, stop), batch_size=stop - start, method="numpy"))
+    return unexercised(robot, q, n)
 
 
 def run_cases(specs: list[CaseSpec], options: CheckOptions, on_result: OnResult | None = None) -> RunOutcome:
@@ -180,7 +184,7 @@ def reproducer_command(model_argv: list[str], floating_base: bool, configuration
 
 def make_report(results: list[CaseResult], outcome: RunOutcome, options: CheckOptions,
                 warnings: dict[str, list[dict[str, str]]], planned: int, started: float,
-                model_args: dict[str, list[str]]) -> Report:
+                model_args: dict[str, list[str]], unexercised: Mapping[str, Unexercised] | None = None) -> Report:
     """The run's report; each reproducer gets the command that names its model again."""
     from fkref.reports.document import build_report
 
@@ -204,6 +208,7 @@ def make_report(results: list[CaseResult], outcome: RunOutcome, options: CheckOp
         command=options.command_line,
         wall_time_s=round(time.monotonic() - started, 2),
         jobs=options.jobs,
+        unexercised={name: u.to_json() for name, u in (unexercised or {}).items() if u},
     )
 
 
@@ -240,7 +245,7 @@ def check_model(source: ModelSource, options: CheckOptions, *, robot: Robot | No
         from fkref.readers.trajectory import read_trajectory
 
         extra = read_trajectory(trajectory, robot).q  # a bad clip: one line
-    preflight(robot, options.poses, options.seed, extra)  # an overflowing reference: invalid
+    still = preflight(robot, options.poses, options.seed, extra)  # an overflowing reference: invalid
     started = time.monotonic()
     name = Path(source.name).stem if source.name != "<stdin>" else "stdin"
     specs = [CaseSpec(source, name, e, floating_base, options.poses, options.seed, options.tolerances[e],
@@ -248,7 +253,7 @@ def check_model(source: ModelSource, options: CheckOptions, *, robot: Robot | No
     outcome = run_cases(specs, options, on_result)
     argv = model_argv if model_argv is not None else ["-" if source.name == "<stdin>" else source.name]
     report = make_report(outcome.results, outcome, options, {name: warnings_json(robot)},
-                         len(specs) * len(options.quantities), started, {name: argv})
+                         len(specs) * len(options.quantities), started, {name: argv}, {name: still})
     n_trajectory = 0 if extra is None else len(next(iter(extra.values()), ()))
     return ModelCheck(report, robot, source, n_trajectory, outcome.engine_server,
                       engine_notes(robot, options.engines))
@@ -270,6 +275,7 @@ class ModelsCheck:
         """The report of one model's results (the summary still the run's)."""
         mine = self.report.copy()
         mine["results"] = [r for r in self.report["results"] if r["robot"] == path]
+        mine["unexercised"] = {k: v for k, v in self.report.get("unexercised", {}).items() if k == path}
         return mine
 
 
@@ -315,6 +321,7 @@ def check_models(paths: Sequence[str], options: CheckOptions, *, floating_base: 
     unreadable: dict[str, str] = {}
     model_args: dict[str, list[str]] = {}
     warnings: dict[str, list[dict[str, str]]] = {}
+    still: dict[str, Unexercised] = {}
     for path in paths:
         try:
             source, model_args[path] = read(path)
@@ -323,7 +330,7 @@ def check_models(paths: Sequence[str], options: CheckOptions, *, floating_base: 
                 robot = robot.with_floating_base()
             if options.strict:
                 strict_lint(robot)
-            preflight(robot, options.poses, options.seed)
+            still[path] = preflight(robot, options.poses, options.seed)
         except FkrefError as exc:
             unreadable[path] = str(exc).splitlines()[0] if str(exc) else type(exc).__name__
             if on_error is not None:
@@ -336,7 +343,7 @@ def check_models(paths: Sequence[str], options: CheckOptions, *, floating_base: 
     started = time.monotonic()
     outcome = run_cases(specs, options, on_result)
     report = make_report(outcome.results, outcome, options, warnings, len(specs) * len(options.quantities), started,
-                         model_args)
+                         model_args, still)
     return ModelsCheck(report, loaded, unreadable, list(paths), outcome.engine_server)
 
 
@@ -352,11 +359,13 @@ def compared(report: Report) -> bool:
 
 def failed(report: Report, strict: bool = False) -> bool:
     """Whether the run fails: a result that fails (`fkref.harness.verdict.is_failure`),
-    a run cut short, or a run in which nothing was compared (it never passes)."""
+    a run cut short, a run in which nothing was compared (it never passes), or, under
+    ``strict``, a joint that no pose moved (`fkref.harness.coverage`)."""
     from fkref.harness.verdict import is_failure
 
     return (not report["complete"] or not compared(report)
-            or any(is_failure(r, strict) for r in report["results"]))
+            or any(is_failure(r, strict) for r in report["results"])
+            or (strict and any(u.get("joints") for u in report.get("unexercised", {}).values())))
 
 
 def verdict(report: Report, options: CheckOptions) -> str:
@@ -405,7 +414,19 @@ def verdict(report: Report, options: CheckOptions) -> str:
     skipped += [f"no {q} from {', '.join(engines)}" for q, engines in none_from.items()]
     if skipped:
         text += f" (not compared: {'; '.join(skipped)})"
-    return text
+    return text + _unexercised_text(report, options.strict)
+
+
+def _unexercised_text(report: Report, strict: bool) -> str:
+    """The joints and links no pose moved: agreement says nothing of them."""
+    from fkref.harness.coverage import Unexercised
+
+    robots = {r["robot"] for r in report["results"]}
+    still = {k: Unexercised.from_json(v) for k, v in report.get("unexercised", {}).items() if k in robots and v}
+    if not still:
+        return ""
+    said = "; ".join(u.sentence() if len(still) == 1 else f"{k}: {u.sentence()}" for k, u in sorted(still.items()))
+    return f" (never exercised: {said}, so nothing is known of their motion{': it fails under --strict' if strict else ''})"
 
 
 def error_text(x: float | None) -> str:

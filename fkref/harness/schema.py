@@ -111,6 +111,12 @@ class WarningJSON(TypedDict):
     message: str
 
 
+class UnexercisedJSON(TypedDict):
+    joints: list[str]
+    links: list[str]
+    poses: int
+
+
 class Report(TypedDict, total=False):
     schema: str
     schema_version: int
@@ -125,5 +131,6 @@ class Report(TypedDict, total=False):
     engines: dict[str, dict[str, str]]
     tolerances: dict[str, ToleranceJSON]
     warnings: dict[str, list[WarningJSON]]
+    unexercised: dict[str, UnexercisedJSON]  # robot -> joints no pose moved (fkref.harness.coverage)
     summary: SummaryJSON
     results: list[ResultJSON]

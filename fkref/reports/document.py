@@ -63,6 +63,7 @@ def build_report(
     strict: bool = False,
     warnings: Mapping[str, Sequence[Any]] | None = None,
     planned: int | None = None,
+    unexercised: Mapping[str, Mapping[str, Any]] | None = None,
 ) -> Report:
     """The report dict (schema version 4). ``results`` are `CaseResult` or their JSON
     dicts, in a deterministic order (the specs' order); ``planned`` is the number of
@@ -92,6 +93,7 @@ def build_report(
         "engines": {name: dict(info) for name, info in engines.items()},
         "tolerances": {name: dict(t) for name, t in tolerances.items()},
         "warnings": lint,
+        "unexercised": {str(name): dict(u) for name, u in sorted((unexercised or {}).items())},
         "summary": {
             "cases": len(entries),
             "planned": len(entries) if planned is None else planned,
@@ -129,6 +131,14 @@ def number(d: Mapping[str, Any] | None, key: str) -> float | None:
     if isinstance(value, bool) or not isinstance(value, numbers.Real):
         return None
     return float(value)
+
+
+def unexercised_lines(report: Report) -> list[tuple[str, str]]:
+    """(robot, sentence) for each robot with joints no pose moved (`fkref.harness.coverage`)."""
+    from fkref.harness.coverage import Unexercised
+
+    return [(name, Unexercised.from_json(u).sentence()) for name, u in sorted((report.get("unexercised") or {}).items())
+            if u.get("joints")]
 
 
 def warnings_for(report: Report, case: str) -> list[WarningJSON]:

@@ -16,7 +16,7 @@ from fkref.harness.quantities import NOUNS, UNITS
 from fkref.harness.schema import FigureJSON, Report, ResultJSON
 from fkref.harness.verdict import failure_reason, is_failure
 from fkref.model.config import N_EDGE_CASES
-from fkref.reports.document import NONFINITE_SUFFIX, number
+from fkref.reports.document import NONFINITE_SUFFIX, number, unexercised_lines
 from fkref.reports.figures import ENGINE_COLOUR, MISSING_COLOUR, stick_figure_svg, tree_svg
 from fkref.reports.markdown import (
     QUANTITY_TITLES,
@@ -324,6 +324,10 @@ def render(report: Report) -> str:
         ) + "</ul>"
     else:
         lint = "<p>None.</p>"
+    still = unexercised_lines(report)
+    if still:  # only when there are any: most runs move every joint
+        lint += ("<h2>Never exercised</h2><p>Joints that no sampled pose moved: agreement says nothing of their "
+                 "motion.</p><ul>" + "".join(f"<li>{_code(name)}: {esc(text)}</li>" for name, text in still) + "</ul>")
 
     adapted = sorted({(str(r["engine"]), str(a.get("description", ""))) for r in results for a in r.get("adaptations") or []})
     adaptations = ("<ul>" + "".join(f"<li>{esc(e)}: {esc(t)}</li>" for e, t in adapted) + "</ul>") if adapted else "<p>None.</p>"

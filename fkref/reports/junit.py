@@ -18,7 +18,7 @@ from typing import Any
 from fkref.engines.status import Status
 from fkref.harness.schema import Report, ResultJSON
 from fkref.harness.verdict import failure_reason, is_failure
-from fkref.reports.document import number, warnings_for
+from fkref.reports.document import number, unexercised_lines, warnings_for
 from fkref.reports.markdown import cell_text, incomplete_line
 
 __all__ = ["is_failure", "xml_text", "render"]  # is_failure: re-exported from verdict, for compatibility
@@ -71,6 +71,7 @@ def render(report: Report, strict: bool = False) -> str:
     for name, value in props.items():
         _element(properties, "property", name=name, value=value)
     failures = skipped = errors = 0
+    still = unexercised_lines(report)
     for r in results:
         quantity = str(r.get("quantity") or "fk")
         # One test per robot, engine and quantity; FK keeps the robot's name alone.
@@ -88,9 +89,12 @@ def render(report: Report, strict: bool = False) -> str:
             why = r.get("known_finding") or (finding["summary"] if finding else "") or r.get("reason") or ""
             _element(case, "skipped", message=f"{r['status']}" + (f" ({why})" if why else ""))
         lint = warnings_for(report, str(r["robot"]))
+        out = [f"never exercised: {text}" for name, text in still if name == r["robot"]]
         if lint:
-            _element(case, "system-out", "lint warnings (specification violations that leave FK defined):\n"
-                     + "\n".join(f"{w.get('code', '')}: {w.get('message', '')}" for w in lint))
+            out.insert(0, "lint warnings (specification violations that leave FK defined):\n"
+                       + "\n".join(f"{w.get('code', '')}: {w.get('message', '')}" for w in lint))
+        if out:
+            _element(case, "system-out", "\n".join(out))
     tests = len(results)
     if not complete:
         tests += 1

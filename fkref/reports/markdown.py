@@ -19,7 +19,7 @@ from fkref.harness.quantities import NOUNS, SHORT_TITLES, UNITS
 from fkref.harness.schema import Report, ResultJSON
 from fkref.harness.verdict import failure_reason, is_failure
 from fkref.model.config import N_EDGE_CASES
-from fkref.reports.document import NONFINITE_SUFFIX, number
+from fkref.reports.document import NONFINITE_SUFFIX, number, unexercised_lines
 
 __all__ = ["STATUS_LABELS", "QUANTITY_TITLES", "one_line", "escape", "code", "fmt", "failing", "quantity_of", "cell_text",
            "cell_parts", "cell", "match_note", "verdict_line", "incomplete_line", "matrix_engines", "render"]
@@ -333,6 +333,11 @@ def render(report: Report) -> str:
                 lines += [f"  - {code(w.get('code', ''))}: {escape(w.get('message', ''))}" for w in warnings[name]]
     else:
         lines.append("None.")
+    still = unexercised_lines(report)
+    if still:
+        lines += ["", "## Never exercised", "", "Joints that no sampled pose moved: agreement says nothing of their "
+                  "motion.", ""]
+        lines += [f"- {code(name)}: {escape(text)}" for name, text in still]
     adapted = sorted({(str(r["engine"]), str(a.get("description", ""))) for r in results for a in r.get("adaptations") or []})
     lines += ["", "## Adaptations applied", ""]
     lines += [f"- {escape(engine)}: {escape(text)}" for engine, text in adapted] or ["None."]

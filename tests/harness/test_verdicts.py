@@ -438,3 +438,39 @@ def test_an_internal_error_is_one_line_and_fails(monkeypatch, capsys):
     code, _, err = run_cli(capsys, "engines")
     assert code == 1 and "internal error: RuntimeError: boom second line" in err
     assert err.count("\n") == 1 and "Traceback" not in err
+
+
+# -- a joint no pose moves: named by the verdict, in every report, a failure under --strict
+_LOCKED = """<robot name="locked"><link name="base"/><link name="arm"/><link name="hand"/>
+  <joint name="lock" type="revolute"><parent link="base"/><child link="arm"/><axis xyz="0 0 1"/>
+    <limit lower="0.5" upper="0.5" effort="1" velocity="1"/></joint>
+  <joint name="wrist" type="revolute"><parent link="arm"/><child link="hand"/><axis xyz="0 1 0"/>
+    <limit lower="-1" upper="1" effort="1" velocity="1"/></joint></robot>"""
+
+
+def test_a_joint_no_pose_moves_is_named_by_the_verdict_and_fails_under_strict(capsys, tmp_path):
+    model = tmp_path / "locked.urdf"
+    model.write_text(_LOCKED)
+    code, out, _ = run_cli(capsys, "check", str(model), "--engines", "pinocchio", "--poses", "4",
+                           "--json", str(tmp_path / "r.json"), "--markdown", str(tmp_path / "r.md"),
+                           "--junit", str(tmp_path / "r.xml"), "--html", str(tmp_path / "r.html"))
+    verdict_line = next(line for line in out.splitlines() if line.startswith("Verdict:"))
+    assert code == 0 and "never exercised: joint 'lock' never moved within its range" in verdict_line, out
+    assert "link 'arm'" in verdict_line and "'hand'" not in verdict_line  # the wrist moves the hand
+    report = json.loads((tmp_path / "r.json").read_text())
+    assert report["unexercised"] == {"locked": {"joints": ["lock"], "links": ["arm"], "poses": 9}}
+    for name in ("r.md", "r.xml", "r.html"):
+        assert "joint &#x27;lock&#x27;" in (text := (tmp_path / name).read_text()) or "joint 'lock'" in text, name
+    code, out, _ = run_cli(capsys, "check", str(model), "--engines", "pinocchio", "--poses", "4", "--strict")
+    assert code == 1 and "it fails under --strict" in out, out
+
+
+def test_a_folder_check_and_assert_engines_agree_name_a_joint_no_pose_moves(capsys, tmp_path):
+    from fkref.testing import assert_engines_agree
+
+    (tmp_path / "locked.urdf").write_text(_LOCKED)
+    code, out, _ = run_cli(capsys, "check", str(tmp_path), "--engines", "pinocchio", "--poses", "2")
+    assert code == 0 and "joint 'lock' never moved" in out, out
+    assert_engines_agree(tmp_path / "locked.urdf", engines=["pinocchio"], poses=2)  # agrees: not strict
+    with pytest.raises(AssertionError, match="joint 'lock' never moved"):
+        assert_engines_agree(tmp_path / "locked.urdf", engines=["pinocchio"], poses=2, strict=True)
