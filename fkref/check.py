@@ -37,7 +37,7 @@ if TYPE_CHECKING:
     from fkref.robot import Robot
 
 __all__ = ["OptionError", "CheckOptions", "ModelCheck", "ModelsCheck", "preflight", "run_cases", "make_report",
-           "check_model", "model_paths", "check_models", "compared", "failed", "verdict", "worst_entries",
+           "check_model", "ModelPaths", "model_paths", "check_models", "compared", "failed", "verdict", "worst_entries",
            "warnings_json", "strict_lint"]
 
 OnResult = Callable[["CaseResult", int, int], None]  # (result, done, total): progress
@@ -262,14 +262,16 @@ def check_model(source: ModelSource, options: CheckOptions, *, robot: Robot | No
 @dataclass
 class ModelsCheck:
     """Several models' check, in one run: one report with every model in it (each model's
-    results under its path), the models read, and those that could not be (path -> the
-    one-line reason)."""
+    results under its path), the models read, those that could not be (path -> the
+    one-line reason), and the files found but left out (`ModelPaths.left_out`); the
+    report's ``not_checked`` holds both."""
 
     report: Report
     read: dict[str, tuple[Robot, ModelSource]]
     unreadable: dict[str, str]
     paths: list[str]
     engine_server: int | None = None
+    left_out: dict[str, str] = field(default_factory=dict)
 
     def model_report(self, path: str) -> Report:
         """The report of one model's results (the summary still the run's)."""
@@ -279,24 +281,41 @@ class ModelsCheck:
         return mine
 
 
-def model_paths(models: Sequence[str]) -> list[str]:
-    """The files named, each folder replaced by the model files in it (`fkref.readers.folder`);
-    a folder without any, or standard input among several, is an `OptionError`."""
-    from fkref.readers.folder import MODEL_SUFFIXES, model_files
+@dataclass
+class ModelPaths:
+    """The model files to check, and the files of a model suffix found in the folders
+    but left out (path -> the reason: a part another model includes, an ``.xml`` file
+    that is not MJCF, ``--exclude``)."""
+
+    paths: list[str]
+    left_out: dict[str, str] = field(default_factory=dict)
+
+
+def model_paths(models: Sequence[str], exclude: Sequence[str] = ()) -> ModelPaths:
+    """The files named, each folder replaced by the model files in it (`fkref.readers.folder`;
+    ``exclude``: globs); a folder without any, or standard input among several, is an
+    `OptionError`."""
+    from fkref.readers.folder import MODEL_SUFFIXES, scan_folder
 
     paths: list[str] = []
+    left_out: dict[str, str] = {}
     for model in models:
         if model == "-":
             raise OptionError("fkref check: standard input (-) is one model: give it alone")
         if Path(model).is_dir():
-            found = model_files(Path(model))
-            if not found:
+            scan = scan_folder(Path(model), exclude)
+            left_out.update({str(p): why for p, why in scan.left_out.items()})
+            if not scan.models:
+                shown = "; ".join(f"{p}: {why}" for p, why in list(scan.left_out.items())[:3])
+                more = f" and {len(scan.left_out) - 3} more" if len(scan.left_out) > 3 else ""
+                found = f"; left out: {shown}{more}" if shown else ""
                 raise OptionError(f"fkref check: {model}: no model files in it ({', '.join(MODEL_SUFFIXES)}; "
-                                  ".xml with a <mujoco> root)")
-            paths += [str(p) for p in found]
+                                  f".xml with a <mujoco> root){found}")
+            paths += [str(p) for p in scan.models]
         else:
             paths.append(model)
-    return list(dict.fromkeys(paths))  # a file named twice is checked once
+    paths = list(dict.fromkeys(paths))  # a file named twice is checked once
+    return ModelPaths(paths, {p: why for p, why in left_out.items() if p not in paths})
 
 
 Reader = Callable[[str], "tuple[ModelSource, list[str]]"]  # path -> (source, its arguments in a reproducer)
@@ -310,7 +329,7 @@ def _read(path: str) -> tuple[ModelSource, list[str]]:
 
 def check_models(paths: Sequence[str], options: CheckOptions, *, floating_base: bool = False,
                  read: Reader = _read, on_error: Callable[[str], None] | None = None,
-                 on_result: OnResult | None = None) -> ModelsCheck:
+                 on_result: OnResult | None = None, left_out: Mapping[str, str] | None = None) -> ModelsCheck:
     """Several model files x every engine in one run. A model that cannot be read (``read``
     raises an `FkrefError`, or its reference overflows) is recorded in ``unreadable`` (and
     passed to ``on_error``) and the others are still checked."""
@@ -344,7 +363,10 @@ def check_models(paths: Sequence[str], options: CheckOptions, *, floating_base: 
     outcome = run_cases(specs, options, on_result)
     report = make_report(outcome.results, outcome, options, warnings, len(specs) * len(options.quantities), started,
                          model_args, still)
-    return ModelsCheck(report, loaded, unreadable, list(paths), outcome.engine_server)
+    report["not_checked"] = {
+        **{p: {"status": "unreadable", "reason": why} for p, why in unreadable.items()},
+        **{p: {"status": "left_out", "reason": why} for p, why in (left_out or {}).items()}}
+    return ModelsCheck(report, loaded, unreadable, list(paths), outcome.engine_server, dict(left_out or {}))
 
 
 # The statuses of a result in which an engine's numbers were compared with the reference.

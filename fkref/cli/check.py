@@ -85,6 +85,8 @@ def cmd_check(args: argparse.Namespace) -> int:
         if args.trajectory is not None:
             raise UsageError("fkref check: --trajectory is one robot's motion: give one model with it")
         return _check_many(args, models, [f"{k}:={v}" for k, v in xacro_args.items()])
+    if args.exclude:
+        raise UsageError("fkref check: --exclude leaves files of a folder out: give a folder with it")
     return _check_one(args)
 
 
@@ -110,11 +112,13 @@ def _check_many(args: argparse.Namespace, models: list[str], xacro_items: list[s
     from fkref.readers.formats import get_format
 
     try:
-        paths = model_paths(models)
+        found = model_paths(models, args.exclude)
     except OptionError as exc:
         raise UsageError(str(exc)) from None
+    paths = found.paths
     options = check_options(args)
-    targets = report_targets(args, {f"the model {path}": path for path in paths})
+    targets = report_targets(args, {**{f"the model {path}": path for path in paths},
+                                    **{f"the file {path}": path for path in found.left_out}})
 
     def read(path: str) -> tuple[ModelSource, list[str]]:
         one = copy.copy(args)
@@ -125,7 +129,8 @@ def _check_many(args: argparse.Namespace, models: list[str], xacro_items: list[s
             raise OptionError(str(exc)) from None
 
     checked = check_models(paths, options, floating_base=args.floating_base, read=read,
-                           on_error=lambda line: print(line, file=sys.stderr), on_result=Progress())
+                           on_error=lambda line: print(line, file=sys.stderr), on_result=Progress(),
+                           left_out=found.left_out)
     say_how_it_ran(checked.engine_server, checked.report["complete"], checked.report["interrupted"])
     report = checked.report
     write_run_reports(report, targets, args.strict)
@@ -141,6 +146,12 @@ def _check_many(args: argparse.Namespace, models: list[str], xacro_items: list[s
         robot, source = checked.read[path]
         print(f"{path:<{width}}  {get_format(source.format).title:<8}  {len(robot.named_links):>5}  "
               f"{verdict(checked.model_report(path), options)}")
+    if found.left_out:
+        print()
+        print(f"Not checked ({len(found.left_out)} file{'s' if len(found.left_out) > 1 else ''} found in the folders; "
+              "--exclude GLOB leaves out more):")
+        for path, why in found.left_out.items():
+            print(f"  {path}: {why}")
     print()
     print("fkref check FILE shows one model's engines, errors and reproducers; --html/--json/--markdown/--junit "
           "write every model's.")

@@ -55,6 +55,9 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--trajectory", type=Path, metavar="CLIP",
                    help="also compare on every pose of this clip (CSV: a header of joint names, a pose per row; "
                         "or .npz), after the edge and random poses")
+    p.add_argument("--exclude", action="append", default=[], metavar="GLOB",
+                   help="in a folder, leave out the files whose path (relative to the folder) or name matches GLOB "
+                        "(repeatable); each is named as left out")
     add_run_options(p)
     p.set_defaults(func=cmd_check)
 

@@ -117,6 +117,11 @@ class UnexercisedJSON(TypedDict):
     poses: int
 
 
+class NotCheckedJSON(TypedDict):
+    status: str  # "unreadable" (a model that could not be read: the run fails) or "left_out"
+    reason: str
+
+
 class Report(TypedDict, total=False):
     schema: str
     schema_version: int
@@ -132,5 +137,6 @@ class Report(TypedDict, total=False):
     tolerances: dict[str, ToleranceJSON]
     warnings: dict[str, list[WarningJSON]]
     unexercised: dict[str, UnexercisedJSON]  # robot -> joints no pose moved (fkref.harness.coverage)
+    not_checked: dict[str, NotCheckedJSON]  # check DIR: files found and not checked, with why
     summary: SummaryJSON
     results: list[ResultJSON]

@@ -324,6 +324,12 @@ def render(report: Report) -> str:
         ) + "</ul>"
     else:
         lint = "<p>None.</p>"
+    not_checked = report.get("not_checked") or {}
+    if not_checked:  # check over folders: every file found and not checked, named
+        lint += ("<h2>Files not checked</h2><p>Every file of a model suffix found in the folders and not checked, "
+                 "with why (a file that cannot be read fails the run).</p><ul>" + "".join(
+                     f"<li>{_code(path)}: {esc(str(e.get('status', '')))}: {esc(str(e.get('reason', '')))}</li>"
+                     for path, e in not_checked.items()) + "</ul>")
     still = unexercised_lines(report)
     if still:  # only when there are any: most runs move every joint
         lint += ("<h2>Never exercised</h2><p>Joints that no sampled pose moved: agreement says nothing of their "

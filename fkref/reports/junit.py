@@ -96,6 +96,18 @@ def render(report: Report, strict: bool = False) -> str:
         if out:
             _element(case, "system-out", "\n".join(out))
     tests = len(results)
+    not_checked = report.get("not_checked") or {}
+    for path, entry in not_checked.items():
+        if entry.get("status") == "unreadable":  # fails the run (exit 2): a test in error, where CI shows it
+            tests += 1
+            errors += 1
+            case = _element(suite, "testcase", classname="fkref.files", name=path, file=path)
+            _element(case, "error", entry.get("reason", ""), message=f"cannot be read: {entry.get('reason', '')}",
+                     type="unreadable")
+    left_out = [f"{path}: {entry.get('reason', '')}" for path, entry in not_checked.items()
+                if entry.get("status") != "unreadable"]
+    if left_out:
+        _element(suite, "system-out", "files found and not checked:\n" + "\n".join(left_out))
     if not complete:
         tests += 1
         errors += 1

@@ -333,6 +333,12 @@ def render(report: Report) -> str:
                 lines += [f"  - {code(w.get('code', ''))}: {escape(w.get('message', ''))}" for w in warnings[name]]
     else:
         lines.append("None.")
+    not_checked = report.get("not_checked") or {}
+    if not_checked:
+        lines += ["", "## Files not checked", "", "Every file of a model suffix found in the folders and not checked, "
+                  "with why (a file that cannot be read fails the run).", ""]
+        lines += [f"- {code(path)}: {escape(str(e.get('status', '')))}: {escape(str(e.get('reason', '')))}"
+                  for path, e in not_checked.items()]
     still = unexercised_lines(report)
     if still:
         lines += ["", "## Never exercised", "", "Joints that no sampled pose moved: agreement says nothing of their "

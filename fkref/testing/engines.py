@@ -33,6 +33,7 @@ def assert_engines_agree(
     quantities: Sequence[str] | None = None,
     floating_base: bool = False,
     strict: bool = False,
+    exclude: Sequence[str] = (),
 ) -> None:
     """Every engine (``engines``: names as ``fkref engines`` lists them; default every
     installed one) agrees with the reference on the model at ``path`` (a URDF, xacro,
@@ -42,7 +43,9 @@ def assert_engines_agree(
     Passes exactly when ``fkref check`` exits 0: an engine that disagrees, fails to load
     the model or crashes, a model that cannot be read, and (``strict``) lint warnings
     raise `AssertionError` with the check's verdict as its message. An engine that does
-    not support the model is not a failure, as in ``fkref check``.
+    not support the model is not a failure, as in ``fkref check``. In a folder, the files
+    left out (parts other models include, ``.xml`` files that are not MJCF, ``exclude``
+    globs, as ``fkref check DIR --exclude``) are named in the failure's message.
     """
     from fkref.harness.quantities import QUANTITIES
     from fkref.readers.source import read_source
@@ -57,11 +60,13 @@ def assert_engines_agree(
                 raise AssertionError("\n".join([f"fkref check {where}: {verdict(checked.report, options)}",
                                                  *worst_entries(checked.report)]))
             return
-        models = check_models(model_paths([where]), options, floating_base=floating_base)
+        found = model_paths([where], exclude)
+        models = check_models(found.paths, options, floating_base=floating_base, left_out=found.left_out)
     except FkrefError as exc:  # bad input: the one line ``fkref check`` would print
         raise AssertionError(f"fkref check {where} failed: {str(exc).splitlines()[0] if str(exc) else exc!r}") from None
     failing = [p for p in models.read if failed(models.model_report(p), strict)]  # each model as if alone
     if models.unreadable or failing or failed(models.report, strict):
         lines = [f"{p}: cannot be read: {why}" for p, why in models.unreadable.items()]
         lines += [f"{p}: {verdict(models.model_report(p), options)}" for p in failing]
+        lines += [f"{p}: not checked: {why}" for p, why in models.left_out.items()]
         raise AssertionError("\n".join([f"fkref check {where} failed", *lines]))

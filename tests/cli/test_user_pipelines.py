@@ -6,6 +6,7 @@ together: a block may live in either) on a folder of real models, with real engi
 
 from __future__ import annotations
 
+import json
 import re
 import shlex
 import shutil
@@ -107,6 +108,47 @@ def test_check_a_folder_with_an_unreadable_model_reports_it_and_exits_2(repo: Pa
     assert code == 2
     assert "broken.urdf: <joint name='j'>: a revolute joint needs a <limit> element" in err
     assert sum("every engine that loads this model agrees" in line for line in out.splitlines()) == 2  # the others still checked
+
+
+def test_check_a_folder_names_every_file_it_leaves_out_on_screen_and_in_every_report(repo: Path, tmp_path: Path,
+                                                                                     capsys) -> None:
+    out_dir = tmp_path / "out"
+    out_dir.mkdir()
+    code, out, _ = run_cli(capsys, "check", str(repo), "--engines", "pinocchio", "--poses", "2", "--exclude",
+                           "continuous_*", "--json", str(out_dir / "r.json"), "--markdown", str(out_dir / "r.md"),
+                           "--junit", str(out_dir / "r.xml"), "--html", str(out_dir / "r.html"))
+    left = {str(repo / "mjcf" / "mjcf_include_arm.xml"): f"included by {repo / 'mjcf' / 'robot.xml'}",
+            str(repo / "urdf" / "continuous_spin.urdf"): "excluded by --exclude continuous_*",
+            str(repo / "launch.xml"): "root element is <launch>", str(repo / "package.xml"): "root element is <package>"}
+    screen = out.split("Not checked (", 1)[1]
+    for path, why in left.items():
+        assert any(path in line and why in line for line in screen.splitlines()), (path, out)
+    report = json.loads((out_dir / "r.json").read_text())
+    assert set(report["not_checked"]) == set(left) and all(e["status"] == "left_out"
+                                                           for e in report["not_checked"].values())
+    for name in ("r.md", "r.xml", "r.html"):
+        text = (out_dir / name).read_text()
+        assert all(path in text for path in left), name
+
+
+def test_check_a_folder_with_a_dangling_symlink_names_it_and_exits_2(repo: Path, tmp_path: Path, capsys) -> None:
+    (repo / "urdf" / "gone.urdf").symlink_to(tmp_path / "nowhere.urdf")
+    code, out, err = run_cli(capsys, "check", str(repo / "urdf"), "--engines", "pinocchio", "--poses", "2",
+                             "--junit", str(tmp_path / "r.xml"))
+    assert code == 2 and "gone.urdf: cannot read" in err, (out, err)
+    junit = ET.parse(tmp_path / "r.xml").getroot()
+    (case,) = [c for c in junit.iter("testcase") if c.get("classname") == "fkref.files"]
+    assert case.get("name") == str(repo / "urdf" / "gone.urdf") and case.find("error") is not None
+    with pytest.raises(AssertionError, match="gone.urdf: cannot be read"):
+        assert_engines_agree(repo / "urdf", engines=["pinocchio"], poses=2)
+
+
+def test_exclude_is_for_folders_and_a_folder_of_left_out_files_says_what_it_left_out(tmp_path: Path, capsys) -> None:
+    (tmp_path / "arm.urdf").write_text((MODELS / GOOD[0]).read_text())
+    code, _, err = run_cli(capsys, "check", str(tmp_path / "arm.urdf"), "--exclude", "x*", "--engines", "pinocchio")
+    assert code == 2 and "--exclude leaves files of a folder out" in err
+    code, _, err = run_cli(capsys, "check", str(tmp_path), "--exclude", "*.urdf", "--engines", "pinocchio")
+    assert code == 2 and "no model files in it" in err and "arm.urdf: excluded by --exclude *.urdf" in err
 
 
 def test_check_an_empty_folder_is_bad_input(tmp_path: Path, capsys) -> None:
