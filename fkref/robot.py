@@ -47,6 +47,8 @@ class Robot:
         link_names: every link, canonical order (depth-first from the root).
         joint_names: the independent joints (not fixed, not mimic), canonical order;
             the floating base first when there is one.
+        loop_joints: joints the file has that close a kinematic loop (SDFormat allows
+            them), left out of the tree: FK does not see them, `fkref.diff` does.
     """
 
     def __init__(
@@ -60,6 +62,7 @@ class Robot:
         floating_base: str | None = None,
         warnings: tuple[LintWarning, ...] = (),
         format: str = "urdf",
+        loop_joints: tuple[Joint, ...] = (),
     ) -> None:
         self.name = name
         self.source = source
@@ -68,6 +71,7 @@ class Robot:
         self.warnings: tuple[LintWarning, ...] = tuple(warnings)
         self.links = tuple(links)
         self.joints = tuple(joints)
+        self.loop_joints = tuple(loop_joints)
         self._tree = build_tree(self.links, self.joints, source, root)
         self.mimics: dict[str, MimicSource] = resolve_mimics(self.joints, source)
         self.root_link = self._tree.root
@@ -174,7 +178,8 @@ class Robot:
         The joint's value is ``(x, y, z, qw, qx, qy, qz)``, the root's pose in the world.
         """
         return Robot(self.name, self.links, self.joints, source=self.source, root=self.root_link,
-                     floating_base=joint_name, warnings=self.warnings, format=self.format)
+                     floating_base=joint_name, warnings=self.warnings, format=self.format,
+                     loop_joints=self.loop_joints)
 
     def reroot(self, link: str) -> Robot:
         """The same robot with ``link`` as the root of the tree.
@@ -184,7 +189,8 @@ class Robot:
         """
         self.link(link)
         return Robot(self.name, self.links, self.joints, source=self.source, root=link,
-                     floating_base=self.floating_base, warnings=self.warnings, format=self.format)
+                     floating_base=self.floating_base, warnings=self.warnings, format=self.format,
+                     loop_joints=self.loop_joints)
 
     # -- configurations -------------------------------------------------------------
     def neutral_configuration(self, batch_size: int | None = None) -> dict[str, np.ndarray]:

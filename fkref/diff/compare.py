@@ -11,7 +11,12 @@ Joints are matched by name (``--map old=new`` for renames), links by name. The r
   ranges; a joint in only one model stays neutral), FK of both, and per common link the
   largest position [m] and rotation [rad] error and the pose where it is largest.
   Poses are in each model's root frame; when the roots differ, relative to the
-  root-most common link.
+  root-most common link, so that the poses cannot see a change of the joints above it:
+  those are judged by the joint table (an origin change there is a ``motion`` one).
+- loops: a joint that closes a kinematic loop (SDFormat; `fkref.Robot.loop_joints`) is
+  left out of the tree, so no pose sees it: one in only one model, a joint that closes
+  the loop in one model and is part of the tree in the other, and any change of one are
+  ``motion`` changes.
 
 Each change is of one of three kinds:
 
@@ -108,8 +113,15 @@ class DiffResult:
         return 5 + self.n_random
 
     def moving_only(self, side: str) -> list[str]:
+        """The joints only in that model that change the mechanism: moving ones of the
+        tree, and any that closes a loop (a weld too: it makes the loop rigid)."""
         robot, names = (self.old, self.only_old_joints) if side == "old" else (self.new, self.only_new_joints)
-        return [n for n in names if robot.joint(n).type.nq > 0 and robot.joint(n).mimic is None]
+        loops = {j.name for j in robot.loop_joints}
+        return [n for n in names if n in loops or (robot.joint(n).type.nq > 0 and robot.joint(n).mimic is None)]
+
+    def loops_only(self, side: str) -> list[str]:
+        robot, names = (self.old, self.only_old_joints) if side == "old" else (self.new, self.only_new_joints)
+        return [n for n in names if n in {j.name for j in robot.loop_joints}]
 
     def reasons(self) -> list[str]:
         """Why the models differ (empty: equivalent)."""
@@ -119,11 +131,15 @@ class DiffResult:
             out.append(f"{len(moved)} common link(s) move (largest: {moved[0].link})")
         motion = [c for c in self.changes if c.kind == MOTION]
         if motion:
-            out.append(f"{len(motion)} change(s) of joint motion")
+            out.append(f"{len(motion)} change(s) of joint motion, or that no pose sees")
         for side in ("old", "new"):
-            moving = self.moving_only(side)
+            loops = self.loops_only(side)
+            moving = [n for n in self.moving_only(side) if n not in loops]
             if moving:
                 out.append(f"moving joint(s) only in {side.upper()}: {', '.join(moving)}")
+            if loops:
+                out.append(f"joint(s) closing a kinematic loop only in {side.upper()}: {', '.join(loops)} "
+                           "(no pose sees them)")
         if not self.effects:
             out.append("no link in common")
         if self.strict:
@@ -349,28 +365,59 @@ def diff(old: Robot, new: Robot, *, joint_map: list[tuple[str, str]] | None = No
     import numpy as np
 
     explicit = _check_map(list(joint_map or []), old, new)
-    new_names = {j.name for j in new.joints}
+    old_joints = {j.name: j for j in (*old.joints, *old.loop_joints)}
+    new_joints = {j.name: j for j in (*new.joints, *new.loop_joints)}
     taken = set(explicit.values())
     pairs = dict(explicit)
-    for j in old.joints:
-        if j.name not in pairs and j.name in new_names and j.name not in taken:
-            pairs[j.name] = j.name
-            taken.add(j.name)
+    for name in old_joints:
+        if name not in pairs and name in new_joints and name not in taken:
+            pairs[name] = name
+            taken.add(name)
     result = DiffResult(old_name, new_name, old, new, pairs, tolerance, poses, seed, strict)
-    for j in old.joints:
-        if j.name in pairs:
-            result.changes += _compare_joint(j, new.joint(pairs[j.name]), pairs, tolerance)
-    result.only_old_joints = [j.name for j in old.joints if j.name not in pairs]
-    result.only_new_joints = [j.name for j in new.joints if j.name not in taken]
+    old_loops, new_loops = {j.name for j in old.loop_joints}, {j.name for j in new.loop_joints}
+    for name, j in old_joints.items():
+        if name not in pairs:
+            continue
+        changes = _compare_joint(j, new_joints[pairs[name]], pairs, tolerance)
+        if (name in old_loops) != (pairs[name] in new_loops):
+            changes.append(Change(name, pairs[name], "loop", name in old_loops, pairs[name] in new_loops, MOTION,
+                                  "closes a kinematic loop in one model and is part of the tree in the other"))
+        elif name in old_loops:  # a loop-closing joint in both: no pose sees any change of it
+            for c in changes:
+                c.kind, c.note = MOTION, "; ".join(filter(None, [c.note, "of a joint that closes a loop: no pose "
+                                                                          "sees it"]))
+        result.changes += changes
+    result.only_old_joints = [name for name in old_joints if name not in pairs]
+    result.only_new_joints = [name for name in new_joints if name not in taken]
     old_links, new_links = set(old.named_links), set(new.named_links)
     result.only_old_links = [link for link in old.named_links if link not in new_links]
     result.only_new_links = [link for link in new.named_links if link not in old_links]
     for a in result.only_old_joints:  # same child link, same type: probably renamed
-        ja = old.joint(a)
+        ja = old_joints[a]
         for b in result.only_new_joints:
-            jb = new.joint(b)
+            jb = new_joints[b]
             if ja.child == jb.child and ja.type == jb.type:
                 result.rename_hints.append((a, b))
     _poses(result, np.random.default_rng(seed))
     _effects(result)
+    if result.relative_to is not None:
+        _judge_above(result)
     return result
+
+
+def _judge_above(result: DiffResult) -> None:
+    """With the poses relative to the common link ``result.relative_to``, a change of
+    placement of a joint between a root and that link is one the poses cannot see: the
+    joint table judges it (a moved mounting joint under a renamed root is a difference)."""
+    above = set()
+    for robot, side in ((result.old, "old"), (result.new, "new")):
+        parent = {j.child: j for j in robot.joints}
+        joint = parent.get(str(result.relative_to))
+        while joint is not None:
+            above.add((side, joint.name))
+            joint = parent.get(joint.parent)
+    for c in result.changes:
+        if c.kind == PLACEMENT and c.field == "origin" and (("old", c.joint) in above or ("new", c.new_joint) in above):
+            c.kind = MOTION
+            c.note += (f"; above the common link {result.relative_to!r}, which the poses are compared relative to "
+                       "(the roots differ): no pose sees it")

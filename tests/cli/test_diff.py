@@ -232,6 +232,87 @@ def test_different_roots_compare_relative_to_the_common_root_most_link(capsys, t
     assert "relative to the common link 'base' (the roots differ" in out
 
 
+@pytest.mark.parametrize("moved", [True, False], ids=["mount_moved", "root_renamed_only"])
+def test_a_renamed_root_with_a_moved_mounting_joint_is_a_difference(capsys, tmp_path, moved):
+    # The poses are relative to the common link l1, so they cannot see the mounting joint
+    # j1 move: the joint table judges it. Renaming the root alone changes no mechanism.
+    new = _arm(j1={"parent": "root", "xyz": "1 0.5 0.1" if moved else "0 0 0.1"}, side_joint=None)
+    code, out, data = run_json(capsys, tmp_path, _urdf(_arm(side_joint=None), links=["base", "l1", "l2", "tool", "tip"]),
+                               _urdf(new, links=["root", "l1", "l2", "tool", "tip"]))
+    assert data["relative_to"] == "l1" and not _links(data)  # no pose sees it...
+    if moved:
+        assert code == EXIT_FOUND, out
+        (origin,) = [c for c in data["changes"] if c["joint"] == "j1" and c["field"] == "origin"]
+        assert origin["affects_fk"] == "motion" and "no pose sees it" in origin["note"]
+        assert "the models differ" in out
+    else:
+        assert code == EXIT_OK, out
+
+
+def test_a_moved_joint_below_the_common_link_is_still_judged_by_the_poses(capsys, tmp_path):
+    # j2 is below the common link l1: the poses see where it moves l2, so it is a placement.
+    new = _arm(j1={"parent": "root"}, side_joint={"parent": "root"}, j2={"xyz": "0 0 0.31"})
+    code, out, data = run_json(capsys, tmp_path, _urdf(_arm()), _urdf(new, links=["root", "l1", "l2", "tool", "tip",
+                                                                                 "side"]))
+    assert code == EXIT_FOUND and "l2" in _links(data)
+    (origin,) = [c for c in data["changes"] if c["field"] == "origin"]
+    assert origin["affects_fk"] == "placement"
+
+
+_LOOP = """<?xml version="1.0"?>
+<sdf version="1.7"><model name="four_bar">
+  <link name="ground"/><link name="crank"/><link name="coupler"><pose>0 0 0.2 0 0 0</pose></link>
+  <link name="rocker"><pose>0.5 0 0 0 0 0</pose></link>
+  <joint name="ground_crank" type="revolute"><parent>ground</parent><child>crank</child>
+    <axis><xyz>0 1 0</xyz></axis></joint>
+  <joint name="ground_rocker" type="revolute"><parent>ground</parent><child>rocker</child>
+    <axis><xyz>0 1 0</xyz></axis></joint>
+  <joint name="crank_coupler" type="revolute"><parent>crank</parent><child>coupler</child>
+    <axis><xyz>0 1 0</xyz></axis></joint>
+  {loop}
+</model></sdf>"""
+_CLOSE = """<joint name="coupler_rocker" type="{type}"><parent>coupler</parent><child>rocker</child>
+    <pose>0 0 {z} 0 0 0</pose><axis><xyz>0 1 0</xyz></axis></joint>"""
+
+
+@pytest.mark.parametrize("old_loop, new_loop, differs", [
+    ("", _CLOSE.format(type="revolute", z=0.4), True),  # NEW closes the loop
+    (_CLOSE.format(type="revolute", z=0.4), "", True),  # NEW opens it
+    (_CLOSE.format(type="revolute", z=0.4), _CLOSE.format(type="revolute", z=0.5), True),  # the loop joint moved
+    (_CLOSE.format(type="revolute", z=0.4), _CLOSE.format(type="ball", z=0.4), True),  # ...changed type
+    ("", _CLOSE.format(type="fixed", z=0.4), True),  # a weld that closes it: a rigid mechanism
+    (_CLOSE.format(type="revolute", z=0.4), _CLOSE.format(type="revolute", z=0.4), False),
+], ids=["added", "removed", "moved", "retyped", "welded", "same"])
+def test_a_joint_that_closes_a_loop_is_compared_though_no_pose_sees_it(capsys, tmp_path, old_loop, new_loop,
+                                                                       differs):
+    old, new = tmp_path / "old.sdf", tmp_path / "new.sdf"
+    old.write_text(_LOOP.replace("{loop}", old_loop))
+    new.write_text(_LOOP.replace("{loop}", new_loop))
+    path = tmp_path / "d.json"
+    code, out, _ = run_args(capsys, str(old), str(new), "--json", str(path))
+    data = json.loads(path.read_text())
+    assert not _links(data)  # the tree's poses are the same in every case
+    assert code == (EXIT_FOUND if differs else EXIT_OK), out
+    if differs:
+        assert "coupler_rocker" in json.dumps(data["changes"]) + json.dumps(data["verdict"]["reasons"]), data
+
+
+def test_a_joint_moved_from_the_tree_into_the_loop_is_a_change(capsys, tmp_path):
+    # The same four joints; NEW lists ground_rocker last, so it is the one that closes the loop.
+    old, new = tmp_path / "old.sdf", tmp_path / "new.sdf"
+    closing = _CLOSE.format(type="revolute", z=0.4)
+    old.write_text(_LOOP.replace("{loop}", closing))
+    rocker = ('<joint name="ground_rocker" type="revolute"><parent>ground</parent><child>rocker</child>\n'
+              '    <axis><xyz>0 1 0</xyz></axis></joint>')
+    assert rocker in _LOOP
+    new.write_text(_LOOP.replace(rocker, closing).replace("{loop}", rocker))
+    path = tmp_path / "d.json"
+    code, out, _ = run_args(capsys, str(old), str(new), "--json", str(path))
+    changes = json.loads(path.read_text())["changes"]
+    assert code == EXIT_FOUND, out
+    assert {c["joint"] for c in changes if c["field"] == "loop"} == {"coupler_rocker", "ground_rocker"}
+
+
 def test_mimic_change(capsys, tmp_path):
     old = _urdf(_arm(j2={"mimic": '<mimic joint="j1" multiplier="2"/>'}))
     new = _urdf(_arm(j2={"mimic": '<mimic joint="j1" multiplier="-2"/>'}))

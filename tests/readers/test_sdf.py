@@ -693,6 +693,9 @@ def test_closed_loop_model_cuts_the_later_joint():
     (warning,) = robot.warnings
     assert warning.code == CLOSED_LOOP
     assert warning.message.startswith(f"{MODELS / 'sdf_closed_loop.sdf'}: <joint name='coupler_rocker'>: closes")
+    (loop,) = robot.loop_joints  # kept as the model, for fkref diff
+    assert (loop.name, loop.parent, loop.child) == ("coupler_rocker", "coupler", "rocker")
+    assert robot.with_floating_base().loop_joints == robot.reroot("tip").loop_joints == robot.loop_joints
 
 
 def test_bytes_are_decoded_by_their_declaration():

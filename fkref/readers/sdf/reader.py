@@ -455,6 +455,7 @@ class _Reader:
         parents: dict[str, str] = {}  # link -> its kept joint
         group = {link.name: link.name for link in links} | {WORLD: WORLD}  # union-find over links
         cut: list[SDFJoint] = []
+        loop_joints: list[Joint] = []  # the cut joints, as the model: a diff compares them
         uses_world = False
 
         def find(x: str) -> str:
@@ -476,6 +477,7 @@ class _Reader:
             joint = joint_model(graph, self._lookup, sdf_joint, parent, child)
             if child_name in parents or find(parent_name) == find(child_name):
                 cut.append(sdf_joint)
+                loop_joints.append(joint)
                 continue
             parents[child_name] = sdf_joint.name
             group[find(child_name)] = find(parent_name)
@@ -502,7 +504,7 @@ class _Reader:
             warnings.append(_closed_loop_warning(self.source, cut))
         try:
             return Robot(self.model_name, tuple(links + auxiliary), tuple(joints), source=self.source,
-                         warnings=tuple(warnings), format="sdf")
+                         warnings=tuple(warnings), format="sdf", loop_joints=tuple(loop_joints))
         except URDFError as exc:  # the tree module speaks URDF's error class; the message names the file
             raise SDFError(str(exc)) from None
 
