@@ -409,7 +409,10 @@ def verdict(report: Report, options: CheckOptions) -> str:
     for engine, rs in by_engine.items():
         bad = [r for r in rs if is_failure(r, options.strict)]
         if bad and {r["status"] for r in bad} - {"disagree"}:  # a failure of the whole case: said once
-            failing.append(f"{engine} {words.get(bad[0]['status'], bad[0]['status'])}")
+            if bad[0]["status"] == "fkref_error" and bad[0].get("reason"):  # fkref's: say why, so it can be fixed
+                failing.append(f"{engine} could not be checked (an fkref error: {bad[0]['reason']})")
+            else:
+                failing.append(f"{engine} {words.get(bad[0]['status'], bad[0]['status'])}")
         elif bad:
             failing.append(f"{engine} {words['disagree']} on "
                            + " and ".join(TITLES[r.get("quantity", "fk")] for r in bad))

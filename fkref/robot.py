@@ -49,6 +49,9 @@ class Robot:
             the floating base first when there is one.
         loop_joints: joints the file has that close a kinematic loop (SDFormat allows
             them), left out of the tree: FK does not see them, `fkref.diff` does.
+        world_root: whether the root is the format's world (MJCF's world body, an
+            SDFormat model joined to ``world``), which cannot float: `with_floating_base`
+            refuses it.
     """
 
     def __init__(
@@ -63,6 +66,7 @@ class Robot:
         warnings: tuple[LintWarning, ...] = (),
         format: str = "urdf",
         loop_joints: tuple[Joint, ...] = (),
+        world_root: bool = False,
     ) -> None:
         self.name = name
         self.source = source
@@ -72,6 +76,7 @@ class Robot:
         self.links = tuple(links)
         self.joints = tuple(joints)
         self.loop_joints = tuple(loop_joints)
+        self.world_root = world_root
         self._tree = build_tree(self.links, self.joints, source, root)
         self.mimics: dict[str, MimicSource] = resolve_mimics(self.joints, source)
         self.root_link = self._tree.root
@@ -176,7 +181,12 @@ class Robot:
         """The same robot with its root attached to the world by a free joint.
 
         The joint's value is ``(x, y, z, qw, qx, qy, qz)``, the root's pose in the world.
+        A root that is the format's world (`world_root`) cannot float: `ConfigurationError`.
         """
+        if self.world_root:
+            raise ConfigurationError(
+                f"{self.source}: a floating base: the root is the world ({self.root_link!r}), which does not move "
+                f"in {self.format.upper()}; a body floats by its own free joint there, so leave out --floating-base")
         return Robot(self.name, self.links, self.joints, source=self.source, root=self.root_link,
                      floating_base=joint_name, warnings=self.warnings, format=self.format,
                      loop_joints=self.loop_joints)
@@ -190,7 +200,7 @@ class Robot:
         self.link(link)
         return Robot(self.name, self.links, self.joints, source=self.source, root=link,
                      floating_base=self.floating_base, warnings=self.warnings, format=self.format,
-                     loop_joints=self.loop_joints)
+                     loop_joints=self.loop_joints, world_root=self.world_root and link == self.root_link)
 
     # -- configurations -------------------------------------------------------------
     def neutral_configuration(self, batch_size: int | None = None) -> dict[str, np.ndarray]:

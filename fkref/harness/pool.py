@@ -41,7 +41,7 @@ from typing import TYPE_CHECKING, Any
 
 from fkref.engines.status import Status
 from fkref.harness.runner import CaseResult
-from fkref.harness.worker import CaseSpec, fkref_error, per_quantity, serve
+from fkref.harness.worker import READY, CaseSpec, fkref_error, per_quantity, serve
 from fkref.kinematics.threads import usable_cores
 
 if TYPE_CHECKING:
@@ -106,6 +106,12 @@ def _context(engines: Sequence[str]) -> Any:
     return ctx
 
 
+# Why a worker may not start: multiprocessing's forkserver imports the calling script
+# again, so it must guard its work and be a file.
+_START_HINT = ("the engine is not to blame. A Python script that runs fkref must be a file (not standard input) "
+               "and guard its work with `if __name__ == \"__main__\":`")
+
+
 def _death_reason(exitcode: int | None) -> str:
     if exitcode is None:
         return "worker vanished"
@@ -128,6 +134,7 @@ class _Worker:
     lifeline: Connection  # the parent's end: the worker exits when it closes (see _die_with_parent)
     case: tuple[int, CaseSpec] | None = None
     started: float = 0.0
+    ready: bool = False  # it sent worker.READY: it started
 
 
 def run_isolated(
@@ -198,11 +205,17 @@ def run_isolated(
         try:
             workers = [spawn(workdir) for _ in range(min(max(1, jobs), len(pending)))]
             while pending or any(w.case for w in workers):
-                for worker in workers:
+                for i, worker in enumerate(workers):
                     if worker.case is None and pending:
+                        try:
+                            worker.conn.send(pending[0][1])
+                        except OSError:  # an idle worker gone (its engine server stopped): not the case's doing
+                            worker.conn.close()
+                            worker.lifeline.close()
+                            workers[i] = spawn(workdir)
+                            continue
                         worker.case = pending.pop(0)
                         worker.started = time.monotonic()
-                        worker.conn.send(worker.case[1])
                 busy = [w for w in workers if w.case is not None]
                 ready = wait([w.conn for w in busy], timeout=0.2)
                 now = time.monotonic()
@@ -215,17 +228,34 @@ def run_isolated(
                             kind, payload = worker.conn.recv()
                         except (EOFError, OSError):  # died without a word: segfault, abort, os._exit
                             worker.process.join(5)
-                            finish(worker, crashed(spec, _death_reason(worker.process.exitcode), now - worker.started))
+                            if not worker.ready:  # it never started: fkref's failure (or the calling script's)
+                                finish(worker, fkref_error(spec, f"a worker process could not start "
+                                                                 f"({_death_reason(worker.process.exitcode)}); "
+                                                                 f"{_START_HINT}", now - worker.started))
+                            elif getattr(worker.process, "server_gone", False):  # fkref's failure, not the engine's
+                                served = None  # this run's own workers from now on
+                                finish(worker, fkref_error(spec, f"the engine server (pid {served_pid}, fkref serve) "
+                                                                 "stopped during this case, and its worker with it; "
+                                                                 "the engine is not to blame (run it again)",
+                                                           now - worker.started))
+                            else:
+                                finish(worker, crashed(spec, _death_reason(worker.process.exitcode),
+                                                       now - worker.started))
                             worker.conn.close()
                             worker.lifeline.close()
                             workers[i] = spawn(workdir)
+                            continue
+                        if (kind, payload) == READY:
+                            worker.ready = True
                             continue
                         finish(worker, [CaseResult.from_json(r) for r in payload] if kind == "ok"
                                else fkref_error(spec, payload, now - worker.started))
                     elif now - worker.started > timeout:
                         worker.process.kill()
                         worker.process.join(5)
-                        finish(worker, crashed(spec, f"timed out after {timeout:g} s (killed)", now - worker.started))
+                        finish(worker, crashed(spec, f"timed out after {timeout:g} s (killed)", now - worker.started)
+                               if worker.ready else fkref_error(spec, f"a worker process did not start in {timeout:g} s "
+                                                                      f"(killed); {_START_HINT}", now - worker.started))
                         worker.conn.close()
                         worker.lifeline.close()
                         workers[i] = spawn(workdir)

@@ -166,6 +166,7 @@ class ServedProcess:
         self._pidfd = pidfd
         self._status: socket.socket | None = status
         self._exitcode: int | None = None
+        self.server_gone = False  # the server stopped before reporting this worker's end
 
     def _poll(self, timeout: float | None) -> None:
         if self._status is None:
@@ -176,7 +177,8 @@ class ServedProcess:
         data = _recv_exactly(self._status, _STATUS.size)
         if len(data) == _STATUS.size:
             (self._exitcode,) = _STATUS.unpack(data)
-        # else the server is gone without a word; its workers die with it (a parent-death signal)
+        else:  # the server is gone without a word; its workers die with it (a parent-death signal)
+            self.server_gone = True
         self._status.close()
         self._status = None
         if self._pidfd is not None:

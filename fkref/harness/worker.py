@@ -56,6 +56,11 @@ def per_quantity(spec: CaseSpec, status: Status, reason: str, seconds: float) ->
             for quantity in spec.quantities]
 
 
+# The first message of every worker, before any case: one that dies before sending it
+# never started, which is fkref's failure (or the caller's script's), not the engine's.
+READY = ("ready", None)
+
+
 def fkref_error(spec: CaseSpec, reason: str, seconds: float = 0.0) -> list[CaseResult]:
     return per_quantity(spec, Status.FKREF_ERROR, reason, seconds)
 
@@ -136,6 +141,10 @@ def serve(conn: Connection, lifeline: Connection, threads: int, workdir: str, al
     signal.signal(signal.SIGALRM, signal.SIG_DFL)  # the default action ends the process
     os.chdir(workdir)
     _limit_threads(threads)
+    try:
+        conn.send(READY)  # the worker started: a death from now on is its case's
+    except (BrokenPipeError, OSError):
+        return
     while True:
         try:
             spec = conn.recv()

@@ -195,7 +195,7 @@ def test_the_fingerprint_follows_fkrefs_source(monkeypatch):
     assert server.fingerprint() != before
 
 
-def test_a_server_stopped_mid_run_leaves_its_case_crashed(tmp_path, servers, test_engines, monkeypatch):
+def test_a_server_stopped_mid_run_is_fkrefs_failure_not_the_engines(tmp_path, servers, test_engines, monkeypatch):
     runtime = tmp_path / "runtime"
     runtime.mkdir(mode=0o700)
     monkeypatch.setenv(server.RUNTIME_DIR_ENV, str(runtime))  # a server of this test's own
@@ -209,7 +209,13 @@ def test_a_server_stopped_mid_run_leaves_its_case_crashed(tmp_path, servers, tes
     assert outcome.engine_server == process.pid
     assert time.monotonic() - start < 60  # its worker died with the server, not at the timeout
     [result] = outcome.results
-    assert result.status == "crashed" and result.reason == "worker vanished"
+    assert result.status == "fkref_error", result.reason
+    assert f"the engine server (pid {process.pid}, fkref serve) stopped during this case" in result.reason
+    assert "the engine is not to blame" in result.reason
+    # The next run has no server to find: its own workers, the engine judged as ever.
+    [again] = run_isolated([CaseSpec(read_source(EDGE / "joint_types.urdf"), "edge/joint_types", "self-killing",
+                                     n_poses=4, quantities=("fk",))], timeout=120.0).results
+    assert again.status == "crashed"
 
 
 def test_looking_for_a_server_makes_no_folder(tmp_path, monkeypatch):

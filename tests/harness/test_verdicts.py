@@ -474,3 +474,51 @@ def test_a_folder_check_and_assert_engines_agree_name_a_joint_no_pose_moves(caps
     assert_engines_agree(tmp_path / "locked.urdf", engines=["pinocchio"], poses=2)  # agrees: not strict
     with pytest.raises(AssertionError, match="joint 'lock' never moved"):
         assert_engines_agree(tmp_path / "locked.urdf", engines=["pinocchio"], poses=2, strict=True)
+
+
+# -- blame: fkref's own failures are fkref's -------------------------------------------
+@pytest.mark.parametrize("model", ["mjcf_include.xml", "sdf_world_joint.sdf", "kinpy_sdf_world_joint.sdf"])
+def test_a_floating_base_on_a_world_root_is_bad_usage_not_an_engine_failure(capsys, model):
+    # MJCF's world body and an SDFormat model joined to `world` do not move: no joint is invented.
+    code, out, err = run_cli(capsys, "check", str(EDGE / model), "--floating-base", "--engines", "mujoco,drake",
+                             "--poses", "2")
+    assert code == 2 and not out, out
+    assert err.count("\n") == 1 and "the root is the world ('world'), which does not move" in err
+    assert str(EDGE / model) in err
+    with pytest.raises(AssertionError, match="which does not move"):
+        from fkref.testing import assert_engines_agree
+
+        assert_engines_agree(EDGE / model, engines=["mujoco"], poses=2, floating_base=True)
+
+
+def test_a_floating_base_on_a_free_sdformat_model_and_a_rerooted_mjcf_still_float():
+    robot = fkref.load_sdf(EDGE / "kinpy_sdf_nested.sdf")
+    assert not robot.world_root and robot.with_floating_base().floating_base == "root_joint"
+    mjcf = fkref.load_mjcf(EDGE / "mjcf_include.xml")
+    assert mjcf.world_root
+    body = next(link for link in mjcf.link_names if link != "world")
+    assert mjcf.reroot(body).with_floating_base().floating_base == "root_joint"  # a body as the root may float
+
+
+_SCRIPT = """from fkref.testing import assert_engines_agree
+try:
+    assert_engines_agree({model!r}, engines=["pinocchio"], poses=2)
+except AssertionError as exc:
+    print(exc)
+"""
+
+
+@pytest.mark.slow(reason="a Python subprocess that imports fkref and starts a forkserver")
+@pytest.mark.parametrize("how", ["file", "stdin"])
+def test_a_worker_that_cannot_start_is_fkrefs_failure_not_the_engines(tmp_path, how):
+    # multiprocessing's forkserver imports the calling script again: without a __main__
+    # guard (or read from standard input) the worker never starts, and no engine ran.
+    script = _SCRIPT.format(model=str(EDGE / "axes.urdf"))
+    path = tmp_path / "script.py"
+    path.write_text(script)
+    argv, stdin = ([sys.executable, str(path)], None) if how == "file" else ([sys.executable, "-"], script)
+    result = subprocess.run(argv, input=stdin, capture_output=True, text=True, timeout=300, cwd=tmp_path,
+                            env={**os.environ, "PYTHONPATH": str(Path(fkref.__file__).parents[1])})
+    out = result.stdout
+    assert "pinocchio could not be checked (an fkref error: a worker process could not start" in out, (out, result.stderr)
+    assert "crashed" not in out and 'if __name__ == "__main__":' in out

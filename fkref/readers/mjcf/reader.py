@@ -231,7 +231,7 @@ def _build(ctx: Context, root: ET.Element, compiler: Compiler, bodies: list[Body
     name = root.get("model") or _MODEL_NAME
     try:
         return Robot(name, tuple(links), tuple(joints), source=ctx.source, root=WORLD, warnings=ctx.lint.warnings(),
-                     format="mjcf")
+                     format="mjcf", world_root=True)
     except FkrefError as exc:  # pragma: no cover - the reader checks names and structure first
         raise MJCFError(str(exc)) from None
 

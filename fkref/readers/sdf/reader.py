@@ -504,7 +504,8 @@ class _Reader:
             warnings.append(_closed_loop_warning(self.source, cut))
         try:
             return Robot(self.model_name, tuple(links + auxiliary), tuple(joints), source=self.source,
-                         warnings=tuple(warnings), format="sdf", loop_joints=tuple(loop_joints))
+                         warnings=tuple(warnings), format="sdf", loop_joints=tuple(loop_joints),
+                         world_root=uses_world)
         except URDFError as exc:  # the tree module speaks URDF's error class; the message names the file
             raise SDFError(str(exc)) from None
 
