@@ -11,10 +11,12 @@ status (the server reaps the worker and reports its status, so a crash is named 
 signal as before) and ``kill``.
 
 Which commands it serves: those whose `fingerprint` matches its own, the socket's name.
-The fingerprint covers the interpreter, ``sys.path``, every installed distribution
-(its name, version and install time), fkref's own source files, and the environment variables read when
-modules are imported (``PYTHON*``, ``LD_*``, the thread and engine variables of
-`_IMPORT_ENV`). So after an upgrade, an edit to fkref or a change of those variables a
+The fingerprint covers the interpreter and its flags (``-W``, ``-X``, ``-O``...),
+``sys.path`` resolved against the working folder (``python -m`` puts it first, and a
+module there shadows an installed one), every installed distribution (its name, version
+and install time; for one installed in development mode, its source files' times),
+fkref's own source files, and the environment variables read when modules are imported
+(``PYTHON*``, ``LD_*``, the thread and engine variables of `_IMPORT_ENV`). So after an upgrade, an edit to fkref or a change of those variables a
 command no longer finds the old server and starts its engines itself (the old one exits
 when idle). The rest of the environment is the caller's, set in each worker.
 
@@ -51,6 +53,9 @@ IDLE_TIMEOUT_S = 30 * 60  # `fkref serve`'s default: a server nobody uses goes a
 _CONNECT_TIMEOUT_S = 10.0  # a server that does not fork a worker in this long is not used
 _PING_TIMEOUT_S = 2.0  # a server that does not answer in this long (stopped, ^Z) is not used
 _MAX_SOCKET_PATH = 100  # AF_UNIX paths end at 107 bytes
+_REQUEST_DEADLINE_S = 5.0  # a request (sent at once by `find_server`'s side) must arrive whole in this long
+_MAX_MESSAGE = 1 << 20  # bytes: a request is an environment and a few numbers
+_MAX_EDITABLE_FILES = 50_000  # source files looked at per distribution installed in development mode
 # Variables that libraries read when they are imported (the server imported them with its
 # own values): a command with other values must not be served by it.
 _IMPORT_ENV = re.compile(r"(PYTHON|LD_|NUMBA_|OMP_|MKL_|OPENBLAS_|KMP_|GOTO|BLIS_|TORCH|PYTORCH_|CUDA|MUJOCO|DRAKE|"
@@ -89,6 +94,34 @@ def _source_files() -> list[Path]:
     return sorted(package.rglob("*.py"))
 
 
+def _editable_sources(dist_info: str) -> list[tuple[str, int]]:
+    """The source files' times of a distribution installed in development mode (its
+    ``direct_url.json`` says ``editable``): its version does not change when they do."""
+    import json
+    from urllib.parse import unquote, urlparse
+
+    try:
+        with open(os.path.join(dist_info, "direct_url.json"), encoding="utf-8") as f:
+            direct = json.load(f)
+        if not direct.get("dir_info", {}).get("editable"):
+            return []
+        root = unquote(urlparse(direct["url"]).path)
+    except (OSError, ValueError, KeyError, TypeError, AttributeError):
+        return []
+    found: list[tuple[str, int]] = []
+    for folder, dirs, files in os.walk(root):
+        # Not hidden folders (.git, .venv) or other environments (a pyvenv.cfg).
+        dirs[:] = sorted(d for d in dirs if not d.startswith(".") and d not in ("__pycache__", "node_modules")
+                         and not os.path.exists(os.path.join(folder, d, "pyvenv.cfg")))
+        for name in sorted(files):
+            if name.endswith((".py", ".so", ".pyd", ".pth")):
+                with contextlib.suppress(OSError):
+                    found.append((os.path.join(folder, name), os.stat(os.path.join(folder, name)).st_mtime_ns))
+        if len(found) > _MAX_EDITABLE_FILES:
+            break
+    return found
+
+
 def _installed() -> list[tuple[str, int]]:
     """Every installed distribution on ``sys.path`` as its metadata folder's name (which
     holds the version) and time (a reinstall writes a new one), and the ``.pth`` files:
@@ -103,13 +136,19 @@ def _installed() -> list[tuple[str, int]]:
             if entry.name.endswith((".dist-info", ".egg-info", ".egg-link", ".pth")):
                 with contextlib.suppress(OSError):
                     found.append((os.path.join(folder, entry.name), entry.stat().st_mtime_ns))
+            if entry.name.endswith(".dist-info"):
+                found += _editable_sources(os.path.join(folder, entry.name))
     return sorted(found)
 
 
 def fingerprint() -> str:
     """What a server must share with a command to serve it (see the module's docstring)."""
     digest = hashlib.sha256()
-    digest.update(repr((sys.executable, sys.version, sys.path)).encode())
+    # The flags change what imports do (-W error turns an engine's import warning into
+    # an exception); each sys.path entry as the folder it names from here ('' is the
+    # working folder, whose modules shadow installed ones).
+    digest.update(repr((sys.executable, sys.version, sys.flags, sys.warnoptions, sorted(sys._xoptions.items()),
+                        [os.path.abspath(p) if isinstance(p, str) else p for p in sys.path])).encode())
     digest.update(repr(_installed()).encode())
     digest.update(repr(sorted((k, v) for k, v in os.environ.items() if _IMPORT_ENV.match(k))).encode())
     for file in _source_files():
@@ -126,9 +165,16 @@ def _socket_path(create: bool = True) -> Path:
     return path
 
 
-def _recv_exactly(sock: socket.socket, n: int) -> bytes:
+def _recv_exactly(sock: socket.socket, n: int, deadline: float | None = None) -> bytes:
+    """``n`` bytes, fewer if the peer closes; with a ``deadline`` (`time.monotonic`) the
+    whole read must end by then (a client that trickles bytes cannot hold the server)."""
     data = b""
     while len(data) < n:
+        if deadline is not None:
+            remaining = deadline - time.monotonic()
+            if remaining <= 0:
+                raise TimeoutError("the message did not arrive in time")
+            sock.settimeout(remaining)
         chunk = sock.recv(n - len(data))
         if not chunk:
             break
@@ -141,18 +187,33 @@ def _send_message(sock: socket.socket, message: dict[str, Any], fds: list[int] =
     socket.send_fds(sock, [_LENGTH.pack(len(payload)) + payload], fds)
 
 
-def _recv_message(sock: socket.socket, max_fds: int = 0) -> tuple[dict[str, Any], list[int]]:
+def _recv_message(sock: socket.socket, max_fds: int = 0,
+                  deadline: float | None = None) -> tuple[dict[str, Any], list[int]]:
+    """One message: its length, then a pickled dict (`ValueError` if it is anything
+    else, or longer than `_MAX_MESSAGE`); the descriptors sent with it are closed on any
+    error."""
+    if deadline is not None:
+        sock.settimeout(max(deadline - time.monotonic(), 1e-3))
     data, fds, _, _ = socket.recv_fds(sock, 65536, max_fds)
-    if len(data) < _LENGTH.size:
-        data += _recv_exactly(sock, _LENGTH.size - len(data))
-    (length,) = _LENGTH.unpack(data[:_LENGTH.size])
-    payload = data[_LENGTH.size:]
-    payload += _recv_exactly(sock, length - len(payload))
-    if len(payload) != length:
+    try:
+        if len(data) < _LENGTH.size:
+            data += _recv_exactly(sock, _LENGTH.size - len(data), deadline)
+        if len(data) < _LENGTH.size:
+            raise EOFError("the message ended early")
+        (length,) = _LENGTH.unpack(data[:_LENGTH.size])
+        if length > _MAX_MESSAGE:
+            raise ValueError(f"a message of {length} bytes (at most {_MAX_MESSAGE})")
+        payload = data[_LENGTH.size:]
+        payload += _recv_exactly(sock, length - len(payload), deadline)
+        if len(payload) != length:
+            raise EOFError("the message ended early")
+        message = pickle.loads(payload)  # the socket's folder and the peer's uid are this user's
+        if not isinstance(message, dict):
+            raise ValueError(f"a message that is a {type(message).__name__}, not a dict")
+    except BaseException:
         for fd in fds:
             os.close(fd)
-        raise EOFError("the message ended early")
-    message = pickle.loads(payload)  # the socket's folder and the peer's uid are this user's
+        raise
     return message, list(fds)
 
 
@@ -315,6 +376,9 @@ def serve(idle_timeout_s: float | None = IDLE_TIMEOUT_S, log: Callable[[str], No
     pid = _ping(path)
     if pid is not None:
         raise ServerError(f"an engine server already runs for this environment: pid {pid}, socket {path}")
+    if path.is_symlink() or (path.exists() and not path.is_socket()):
+        raise ServerError(f"{path}: is not a socket (a {'folder' if path.is_dir() else 'file'} is in its place): "
+                          f"remove it, or set {RUNTIME_DIR_ENV} to another folder")
     _preload(log)  # Ctrl-C still interrupts it (an import that hangs)
     listener = socket.socket(socket.AF_UNIX, socket.SOCK_STREAM)
     with contextlib.suppress(FileNotFoundError):
@@ -365,7 +429,7 @@ def serve(idle_timeout_s: float | None = IDLE_TIMEOUT_S, log: Callable[[str], No
             if _peer_uid(sock) != os.getuid():
                 sock.close()
                 return
-            request, fds = _recv_message(sock, max_fds=2)
+            request, fds = _recv_message(sock, max_fds=2, deadline=time.monotonic() + _REQUEST_DEADLINE_S)
             if request.get("op") == "ping":
                 _send_message(sock, {"pid": os.getpid()})
             elif request.get("op") == "worker" and len(fds) == 2:
@@ -380,8 +444,8 @@ def serve(idle_timeout_s: float | None = IDLE_TIMEOUT_S, log: Callable[[str], No
                         os.close(pidfd)
                 children[pid] = sock
                 return
-        except (OSError, EOFError, ValueError, pickle.UnpicklingError, struct.error):
-            pass
+        except Exception as exc:  # noqa: BLE001 - one bad request (any unpickling error) never stops the server
+            log(f"a request refused: {type(exc).__name__}: {exc}"[:200])
         finally:
             for fd in fds:
                 os.close(fd)

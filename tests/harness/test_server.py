@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import os
 import signal
+import socket
 import subprocess
 import sys
 import threading
@@ -223,3 +224,28 @@ def test_looking_for_a_server_makes_no_folder(tmp_path, monkeypatch):
     monkeypatch.setenv(server.RUNTIME_DIR_ENV, str(missing))
     assert server.find_server() is None
     assert not missing.exists()
+
+
+def test_a_malformed_request_or_a_trickling_client_never_stops_or_holds_the_server(engine_server):
+    import pickle
+    import struct
+
+    path = server._socket_path(create=False)
+    for payload in (b"garbage", pickle.dumps([1]), pickle.dumps({"op": "worker"})):  # the last: no descriptors
+        with socket.socket(socket.AF_UNIX, socket.SOCK_STREAM) as sock:
+            sock.connect(str(path))
+            sock.sendall(struct.pack("!I", len(payload)) + payload)
+            sock.settimeout(10)
+            assert sock.recv(16) == b""  # refused: closed without an answer
+    found = server.find_server()
+    assert found is not None and found.pid == engine_server  # still serving
+    trickler = socket.socket(socket.AF_UNIX, socket.SOCK_STREAM)
+    trickler.connect(str(path))
+    trickler.send(struct.pack("!I", 1000)[:2])  # and then nothing more for a while
+    try:
+        start = time.monotonic()
+        while server._ping(path) != engine_server:
+            assert time.monotonic() - start < server._REQUEST_DEADLINE_S + 10, "held by a slow client"
+        assert time.monotonic() - start < server._REQUEST_DEADLINE_S + 10
+    finally:
+        trickler.close()
