@@ -14,7 +14,7 @@ from fkref.errors import FkrefError
 
 __all__ = ["add_parser", "run"]
 
-from fkref.cli.options import EXIT_USAGE, MAX_SEED, UsageError, int_in, position_rotation
+from fkref.cli.options import EXIT_USAGE, MAX_SEED, UsageError, add_bound_options, int_in, position_rotation
 from fkref.diff.compare import DEFAULT_POSES, DEFAULT_TOLERANCE, diff
 from fkref.diff.render import render_html, render_json, render_markdown, render_text
 
@@ -47,6 +47,7 @@ def add_parser(subparsers: Any) -> argparse.ArgumentParser:
     p.add_argument("--json", type=Path, help="write the JSON report here")
     p.add_argument("--markdown", type=Path, help="write the Markdown report here")
     p.add_argument("--html", type=Path, help="write the HTML report here")
+    add_bound_options(p)
     p.set_defaults(func=run)
     return p
 

@@ -115,6 +115,10 @@ def _fk_trajectory(robot: Robot, args: argparse.Namespace) -> int:
     trajectory = read_trajectory(args.trajectory, robot)
     try:
         frame = write_link_poses(robot, trajectory, links, args.out, sys.stdout)
+    except BrokenPipeError:
+        if args.out is None:  # the reader of standard output stopped (| head): the shell's SIGPIPE status
+            raise
+        raise UsageError(f"fkref fk: --out {args.out}: broken pipe") from None
     except OSError as exc:
         raise UsageError(f"fkref fk: --out {args.out}: {exc.strerror or exc}") from None
     where = args.out if args.out is not None else "standard output"

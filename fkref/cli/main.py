@@ -32,6 +32,7 @@ from fkref.cli.options import (
     UsageError,
     add_model_options,
     add_run_options,
+    bounds_set,
     float_above,
     int_in,
 )
@@ -119,7 +120,8 @@ def main(argv: Sequence[str] | None = None) -> int:
     try:
         args = build_parser().parse_args(argv)
         args.command_line = "fkref " + shlex.join(argv)
-        code = int(args.func(args))
+        with bounds_set(args):
+            code = int(args.func(args))
         sys.stdout.flush()  # a closed pipe shows here, inside the handlers below, not at exit
         return code
     except (UsageError, FkrefError) as exc:

@@ -4,9 +4,11 @@ options of ``check`` and ``corpus``, exit statuses, `UsageError`."""
 from __future__ import annotations
 
 import argparse
+import contextlib
 import math
+import os
 import re
-from collections.abc import Mapping
+from collections.abc import Iterator, Mapping
 from pathlib import Path
 from typing import TYPE_CHECKING, Any, NoReturn
 
@@ -158,8 +160,42 @@ def report_targets(args: argparse.Namespace, inputs: Mapping[str, Path | str | N
     return targets
 
 
+def add_bound_options(p: argparse.ArgumentParser) -> None:
+    """The bounds on what reading a model may cost (`fkref.readers.bounds`)."""
+    positive = float_above(0.0, "a bound must be a finite number above 0")
+    p.add_argument("--max-file-mb", type=positive, metavar="MB",
+                   help="the largest model file (and file it includes, and clip) read (default 64)")
+    p.add_argument("--max-xacro-seconds", type=positive, metavar="S",
+                   help="the CPU time a xacro expansion may take (default 30)")
+    p.add_argument("--max-xacro-mb", type=positive, metavar="MB",
+                   help="the memory a xacro expansion may take beyond fkref's own (default 2048)")
+
+
+@contextlib.contextmanager
+def bounds_set(args: argparse.Namespace) -> Iterator[None]:
+    """The bound options given, as the environment variables the readers (and the
+    workers, which inherit them) read, for the duration of the command."""
+    from fkref.readers.bounds import FILE_MB_ENV, XACRO_MB_ENV, XACRO_SECONDS_ENV
+
+    given = {variable: getattr(args, option, None) for variable, option in (
+        (FILE_MB_ENV, "max_file_mb"), (XACRO_SECONDS_ENV, "max_xacro_seconds"), (XACRO_MB_ENV, "max_xacro_mb"))}
+    saved = {variable: os.environ.get(variable) for variable, value in given.items() if value is not None}
+    try:
+        for variable in saved:
+            os.environ[variable] = repr(given[variable])
+        yield
+    finally:
+        for variable, value in saved.items():
+            if value is None:
+                os.environ.pop(variable, None)
+            else:
+                os.environ[variable] = value
+
+
 def add_model_options(p: argparse.ArgumentParser) -> None:
     from fkref.readers.formats import FORMATS
+
+    add_bound_options(p)
 
     p.add_argument("--package-path", action="append", default=[], metavar="NAME=DIR",
                    help="where xacro's $(find NAME) is (repeatable; also ROS_PACKAGE_PATH)")

@@ -25,6 +25,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from fkref.errors import FkrefError
+from fkref.readers.bounds import read_bounded
 from fkref.readers.formats import FIRST_ELEMENT
 from fkref.readers.xml import decode_xml
 
@@ -87,7 +88,7 @@ def _includes(path: Path, packages: dict[str, Path]) -> list[Path]:
     """The files ``path``'s include elements name, resolved; a target that cannot be
     resolved (a xacro property, an unknown package) is skipped."""
     try:
-        root = ET.fromstring(decode_xml(path.read_bytes(), str(path)).text)  # decoded as the readers decode
+        root = ET.fromstring(decode_xml(read_bounded(path, str(path)), str(path)).text)  # as the readers decode
     except (ET.ParseError, OSError, ValueError, FkrefError):
         return []  # not well-formed: checked on its own, its reader names the problem
     targets = []

@@ -13,10 +13,10 @@ import sys
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass
 from functools import cached_property
-from pathlib import Path
 from typing import TYPE_CHECKING
 
 from fkref.errors import FkrefError, MJCFError, SDFError, URDFError
+from fkref.readers.bounds import read_bounded, read_stream_bounded
 from fkref.readers.formats import detect_format, get_format
 from fkref.readers.mjcf.reader import parse_mjcf
 from fkref.readers.sdf.reader import parse_sdf
@@ -87,7 +87,7 @@ def read_source(
     if isinstance(path, str) and path == "-":
         name = "<stdin>"
         try:
-            data = sys.stdin.buffer.read()
+            data = read_stream_bounded(sys.stdin.buffer, name, error=URDFError)
         except (OSError, AttributeError, ValueError) as exc:  # closed, or no binary buffer
             raise URDFError(f"{name}: cannot read: {getattr(exc, 'strerror', None) or exc}") from None
         source = ModelSource(data, name, format or _detect(data, name, None))
@@ -98,7 +98,7 @@ def read_source(
         raise URDFError(f"expected a URDF file path, got {type(path).__name__}: {exc}") from None
     name = printable_name(fspath)
     try:
-        data = Path(os.fsdecode(fspath)).read_bytes()
+        data = read_bounded(os.fsdecode(fspath), name, error=URDFError)
     except OSError as exc:
         raise URDFError(f"{name}: cannot read: {exc.strerror or exc}") from None
     local = os.path.abspath(os.fsdecode(fspath))  # workers may run elsewhere: includes stay found

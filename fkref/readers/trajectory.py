@@ -32,6 +32,8 @@ import numpy as np
 
 from fkref.errors import FkrefError, format_choices
 from fkref.model.config import normalize
+from fkref.readers.bounds import read_bounded
+from fkref.readers.numbers import NUMBER
 from fkref.robot import Robot
 
 __all__ = ["Trajectory", "TrajectoryError", "read_trajectory", "write_link_poses", "TIME_COLUMN"]
@@ -63,11 +65,21 @@ def _columns(robot: Robot) -> dict[str, tuple[str, int]]:
     return columns
 
 
+def _read(path: Path) -> bytes:
+    try:
+        return read_bounded(path, str(path), "clip", error=TrajectoryError)
+    except OSError as exc:
+        raise TrajectoryError(f"{path}: cannot read: {exc.strerror or exc}") from None
+
+
 def _read_csv(path: Path) -> dict[str, np.ndarray]:
     try:
-        text = path.read_text(encoding="utf-8-sig")
-    except (OSError, UnicodeDecodeError) as exc:
-        raise TrajectoryError(f"{path}: cannot read: {getattr(exc, 'strerror', None) or exc}") from None
+        text = _read(path).decode("utf-8-sig")
+    except UnicodeDecodeError as exc:
+        raise TrajectoryError(f"{path}: cannot read: {exc}") from None
+    if "\0" in text:  # csv would read it as part of a cell
+        line = text.count("\n", 0, text.index("\0")) + 1
+        raise TrajectoryError(f"{path}: line {line}: a NUL byte (a CSV clip is text)")
     rows = [(n, row) for n, row in enumerate(csv.reader(io.StringIO(text)), start=1)
             if row and not row[0].lstrip().startswith("#") and any(cell.strip() for cell in row)]
     if not rows:
@@ -82,11 +94,13 @@ def _read_csv(path: Path) -> dict[str, np.ndarray]:
         if len(row) != len(names):
             raise TrajectoryError(f"{path}: line {line}: {len(row)} values, the header has {len(names)} columns")
         for j, cell in enumerate(row):
-            try:
-                value = float(cell)
-            except ValueError:
-                raise TrajectoryError(f"{path}: line {line}, column {names[j]!r}: {cell.strip()!r} is not a number")\
-                    from None
+            # The grammar of every number fkref reads (the command line's, the readers'):
+            # Python's float() would also take "1_0" as 10, " nan" and "infinity".
+            if not NUMBER.fullmatch(cell.strip()):
+                infinite = cell.strip().lower().lstrip("+-") in ("nan", "inf", "infinity")
+                raise TrajectoryError(f"{path}: line {line}, column {names[j]!r}: {cell.strip()!r} is not "
+                                      + ("finite" if infinite else "a number"))
+            value = float(cell)
             if not math.isfinite(value):
                 raise TrajectoryError(f"{path}: line {line}, column {names[j]!r}: {cell.strip()!r} is not finite")
             values[i, j] = value
@@ -94,12 +108,22 @@ def _read_csv(path: Path) -> dict[str, np.ndarray]:
 
 
 def _read_npz(path: Path) -> dict[str, np.ndarray]:
+    import zipfile
+
+    data = _read(path)
+    if not data.startswith(b"PK\x03\x04"):
+        kind = "a single .npy array" if data.startswith(b"\x93NUMPY") else "no zip archive"
+        raise TrajectoryError(f"{path}: not an .npz file (a zip of named arrays, as numpy.savez writes): it is {kind}")
     try:
-        with np.load(path, allow_pickle=False) as archive:
+        with np.load(io.BytesIO(data), allow_pickle=False) as archive:
             arrays = {name: archive[name] for name in archive.files}
-    except (OSError, ValueError) as exc:
-        raise TrajectoryError(f"{path}: cannot read as .npz: {' '.join(str(exc).split())[:200]}") from None
+    except (OSError, ValueError, EOFError, KeyError, zipfile.BadZipFile, zipfile.LargeZipFile) as exc:
+        raise TrajectoryError(f"{path}: cannot read as .npz (truncated or damaged?): "
+                              f"{' '.join(str(exc).split())[:200] or type(exc).__name__}") from None
     for name, array in arrays.items():
+        if array.ndim not in (1, 2):
+            raise TrajectoryError(f"{path}: array {name!r}: of shape {array.shape}, expected one value (or one row "
+                                  "of a joint's coordinates) per pose")
         if array.dtype.kind not in "iuf":
             raise TrajectoryError(f"{path}: array {name!r}: {array.dtype} values, expected real numbers")
         if not np.all(np.isfinite(array)):

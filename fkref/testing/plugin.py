@@ -31,22 +31,37 @@ def pytest_addoption(parser: pytest.Parser) -> None:
 
 
 def pytest_configure(config: pytest.Config) -> None:
-    """Refuse a bad ``fkref_poses`` once, as a usage error, rather than in every test."""
+    """Refuse a bad ``fkref_poses`` or ``fkref_engines`` once, as a usage error (pytest
+    exits 4), rather than in every test."""
     if config.getini("fkref_models"):
         _poses(config)
+        _check_engines(config)
+
+
+def _where(config: pytest.Config) -> str:
+    return str(config.inipath or "pytest's options")  # the ini file, or -o fkref_...=... without one
 
 
 def _poses(config: pytest.Config) -> int:
+    from fkref.harness.runner import MAX_POSES
+
     raw = config.getini("fkref_poses")
-    try:
-        poses = int(raw)
-    except ValueError:
-        poses = -1
-    if poses < 0:
-        where = config.inipath or "pytest's options"  # the ini file, or -o fkref_poses=... without one
-        raise pytest.UsageError(f"{where}: fkref_poses = {raw!r}: expected a whole number of random poses "
-                                "per engine (0 or more; default 256)")
+    text = str(raw).strip()
+    poses = int(text) if text.isascii() and text.isdigit() else -1  # the command line's --poses: digits only
+    if not 1 <= poses <= MAX_POSES:
+        raise pytest.UsageError(f"{_where(config)}: fkref_poses = {raw!r}: expected a whole number of random poses "
+                                f"per engine, 1 to {MAX_POSES} (default 256), as fkref check --poses")
     return poses
+
+
+def _check_engines(config: pytest.Config) -> None:
+    from fkref.check import CheckOptions, OptionError
+
+    engines = config.getini("fkref_engines") or None
+    try:
+        CheckOptions.resolve(engines)
+    except OptionError as exc:
+        raise pytest.UsageError(f"{_where(config)}: fkref_engines: {str(exc).removeprefix('fkref: ').removeprefix('--engines: ')}") from None
 
 
 def pytest_collect_file(file_path: Path, parent: pytest.Collector) -> pytest.Collector | None:

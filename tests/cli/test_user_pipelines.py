@@ -195,13 +195,22 @@ def test_pytest_plugin_one_test_per_model_as_the_readme_configures_it(repo: Path
     assert "Traceback" not in result.stdout
 
 
-@pytest.mark.parametrize("poses", ["many", "-3", "2.5"])
+@pytest.mark.parametrize("poses", ["many", "-3", "2.5", "0", "1_0", "100001"])
 def test_pytest_plugin_rejects_a_bad_poses_setting_in_one_line(repo: Path, poses: str) -> None:
     (repo / "pytest.ini").write_text(f"[pytest]\nfkref_models = urdf/*.urdf\nfkref_poses = {poses}\n")
     result = _pytest_in(repo)
     assert result.returncode == pytest.ExitCode.USAGE_ERROR, result.stdout + result.stderr
     assert f"pytest.ini: fkref_poses = '{poses}': expected a whole number" in result.stderr
     assert "Traceback" not in result.stdout + result.stderr
+
+
+@pytest.mark.slow(reason="pytest in a subprocess")
+def test_pytest_plugin_rejects_an_unknown_engine_in_one_line(repo: Path) -> None:
+    (repo / "pytest.ini").write_text("[pytest]\nfkref_models = urdf/*.urdf\nfkref_engines = pinocchio pinochio\n")
+    result = _pytest_in(repo)
+    assert result.returncode == pytest.ExitCode.USAGE_ERROR, result.stdout + result.stderr
+    assert "pytest.ini: fkref_engines: unknown engine 'pinochio'" in result.stderr and "pinocchio" in result.stderr
+    assert "Traceback" not in result.stdout + result.stderr and "failed" not in result.stdout
 
 
 def test_pytest_plugin_names_the_options_when_no_ini_file_set_the_poses(tmp_path: Path) -> None:

@@ -110,6 +110,13 @@ def test_a_long_clip_is_written_in_blocks(tmp_path: Path, capsys) -> None:
     ("arm_joint,arm_joint\n0,1\n", "column 'arm_joint' appears more than once"),
     ("arm_joint,plane_joint:x\n0\n", "line 2: 1 values, the header has 2 columns"),
     ("plane_joint\n0\n", "column 'plane_joint' is not a coordinate"),
+    # A number means what it means on the command line: Python's float() takes these too.
+    ("arm_joint\n1_0\n", "line 2, column 'arm_joint': '1_0' is not a number"),
+    ("arm_joint\n0x1\n", "'0x1' is not a number"),
+    ("arm_joint\n1e\n", "'1e' is not a number"),
+    ("arm_joint\n\u0661\n", "is not a number"),  # an Arabic-Indic digit one
+    ("arm_joint\n-Infinity\n", "'-Infinity' is not finite"),
+    ("arm_joint\n0\n1\0\n", "line 3: a NUL byte"),
 ])
 def test_a_bad_clip_is_one_line_naming_the_file(tmp_path: Path, capsys, text: str, problem: str) -> None:
     clip = tmp_path / "clip.csv"
@@ -119,6 +126,41 @@ def test_a_bad_clip_is_one_line_naming_the_file(tmp_path: Path, capsys, text: st
                                  *(["--engines", "pinocchio"] if command == "check" else []))
         assert code == 2 and out == ""
         assert err.strip() == err.strip().splitlines()[0] and err.startswith(f"{clip}: ") and problem in err, err
+
+
+def _npz_bytes(**arrays: Any) -> bytes:
+    buffer = io.BytesIO()
+    np.savez(buffer, **arrays)
+    return buffer.getvalue()
+
+
+@pytest.mark.parametrize(("data", "problem"), [
+    (_npz_bytes(arm_joint=np.zeros(4))[:200], "cannot read as .npz (truncated or damaged?)"),
+    (_npz_bytes(arm_joint=np.zeros(4))[:-30], "cannot read as .npz (truncated or damaged?)"),
+    (b"\x93NUMPY\x01\x00" + b" " * 100, "not an .npz file (a zip of named arrays, as numpy.savez writes): it is a "
+                                          "single .npy array"),
+    (b"arm_joint\n0\n", "not an .npz file"),
+    (b"", "not an .npz file"),
+    (_npz_bytes(arm_joint=np.array(0.5)), "array 'arm_joint': of shape (), expected one value"),
+    (_npz_bytes(arm_joint=np.zeros((2, 2, 2))), "array 'arm_joint': of shape (2, 2, 2)"),
+    (_npz_bytes(arm_joint=np.array(["a", "b"])), "array 'arm_joint': <U1 values, expected real numbers"),
+], ids=["cut_early", "cut_late", "npy", "csv", "empty", "0d", "3d", "strings"])
+def test_a_bad_npz_clip_is_one_line_naming_the_file(tmp_path: Path, capsys, data: bytes, problem: str) -> None:
+    clip = tmp_path / "clip.npz"
+    clip.write_bytes(data)
+    code, out, err = run_cli(capsys, "fk", str(PLANAR), "--trajectory", str(clip))
+    assert code == 2 and out == ""
+    assert err.strip() == err.strip().splitlines()[0] and err.startswith(f"{clip}: ") and problem in err, err
+
+
+def test_a_clip_larger_than_the_file_bound_is_refused(tmp_path: Path, capsys) -> None:
+    clip = tmp_path / "clip.csv"
+    clip.write_text("arm_joint\n" + "0.5\n" * 300_000)  # 1.2 MB
+    code, _, err = run_cli(capsys, "fk", str(PLANAR), "--trajectory", str(clip), "--max-file-mb", "1")
+    assert code == 2 and "larger than 1 MiB, the bound on a clip (raise it with --max-file-mb" in err
+    code, _, _ = run_cli(capsys, "fk", str(PLANAR), "--trajectory", str(clip), "--max-file-mb", "2",
+                         "--out", str(tmp_path / "poses.npz"))
+    assert code == 0
 
 
 def test_npz_arrays_of_different_lengths_are_refused(tmp_path: Path) -> None:

@@ -29,6 +29,7 @@ from collections.abc import Callable, Iterable, Mapping
 from dataclasses import dataclass, field
 
 from fkref.errors import FkrefError, MJCFError, format_choices
+from fkref.readers.bounds import read_bounded
 from fkref.readers.lint import LintCollector
 from fkref.readers.numbers import NumberError, parse_numbers
 from fkref.readers.xml import decode_xml, printable_name
@@ -186,8 +187,8 @@ def _splice(ctx: Context, parent: ET.Element, top: str, subdir: str, included: s
             raise ctx.error(element, where, f"{file!r} is already included (MuJoCo includes a file once)")
         included.add(key)
         try:
-            with open(path, "rb") as handle:
-                data = handle.read()
+            data = read_bounded(path, printable_name(path), "file a model includes",
+                                error=lambda message: ctx.error(element, where, message))
         except OSError as exc:
             raise ctx.error(element, where, f"cannot read {printable_name(path)}: {exc.strerror or exc}") from None
         shown = printable_name(os.path.normpath(os.path.join(os.path.dirname(ctx.source), rel)))

@@ -11,11 +11,11 @@ import os
 import re
 import xml.etree.ElementTree as ET
 from dataclasses import dataclass
-from pathlib import Path
 
 import numpy as np
 
 from fkref.errors import SDFError, URDFError, format_choices
+from fkref.readers.bounds import read_bounded
 from fkref.readers.lint import LintCollector
 from fkref.readers.numbers import INFINITE, NumberError, parse_numbers
 from fkref.readers.sdf.frames import pose_matrix
@@ -245,7 +245,9 @@ def _model_directory(file: SDFFile, directory: str, where: str) -> ResolvedURI:
     shown = printable_name(directory)
     if os.path.isfile(config):
         try:
-            root, _ = _decode_and_parse(Path(config).read_bytes(), printable_name(config))
+            data = read_bounded(config, printable_name(config), "file a model includes",
+                                error=lambda message: file.error(where, message))
+            root, _ = _decode_and_parse(data, printable_name(config))
         except OSError as exc:
             raise file.error(where, f"cannot read {printable_name(config)!r}: {exc.strerror or exc}") from None
         best: tuple[tuple[int, int], str] | None = None
@@ -268,7 +270,8 @@ def _model_directory(file: SDFFile, directory: str, where: str) -> ResolvedURI:
 
 def read_included(file: SDFFile, resolved: ResolvedURI, where: str) -> tuple[SDFFile, ET.Element]:
     try:
-        data = Path(resolved.path).read_bytes()
+        data = read_bounded(resolved.path, resolved.name, "file a model includes",
+                            error=lambda message: file.error(where, message))
     except OSError as exc:
         raise file.error(where, f"cannot read {resolved.name!r}: {exc.strerror or exc}") from None
     return open_file(data, resolved.name, os.path.dirname(os.path.abspath(resolved.path)))

@@ -20,14 +20,23 @@ from __future__ import annotations
 
 import contextlib
 import io
+import math
 import os
 import re
 import threading
 import xml.etree.ElementTree as ET
-from collections.abc import Iterator, Mapping
+from collections.abc import Callable, Iterator, Mapping
 from typing import Any
 
 from fkref.errors import URDFError, XacroError
+from fkref.readers.bounds import (
+    XACRO_MB_ENV,
+    XACRO_SECONDS_ENV,
+    raise_hint,
+    read_bounded,
+    xacro_bytes,
+    xacro_seconds,
+)
 from fkref.readers.lint import XACRO_NAMESPACES, xacro_marker
 from fkref.readers.xml import decode_xml, printable_name
 
@@ -41,6 +50,74 @@ _XACRO_ELEMENT = re.compile(r"</?xacro:[\w.-]+")
 _ROS_ARG = re.compile(r"([A-Za-z_][\w.-]*):=(.*)", re.S)
 _IGNORE_MARKERS = ("CATKIN_IGNORE", "COLCON_IGNORE", "AMENT_IGNORE")
 _MAX_DEPTH = 8  # below each ROS_PACKAGE_PATH entry
+
+
+# --- bounds ---------------------------------------------------------------------------
+
+
+def _address_space() -> int:
+    """This process's virtual memory now [bytes] (what RLIMIT_AS counts)."""
+    try:
+        with open("/proc/self/statm") as f:
+            return int(f.read().split()[0]) * os.sysconf("SC_PAGE_SIZE")
+    except (OSError, ValueError, IndexError):
+        return 0
+
+
+def _bounded(expand: Callable[[], bytes], name: str) -> bytes:
+    """``expand()`` in a forked child held to the xacro bounds (`fkref.readers.bounds`):
+    CPU time, and memory beyond what this process already maps. A Python expression
+    costs what it costs (``${9**9**9}``, ``${'a' * 10**9}``): only the operating system
+    can stop it. Its result, or its one-line error, comes back through a pipe."""
+    import pickle
+    import resource
+    import signal
+
+    seconds, extra = xacro_seconds(), xacro_bytes()
+    if not hasattr(os, "fork"):  # no fork (Windows): unbounded, as xacro itself is
+        return expand()
+    read_end, write_end = os.pipe()
+    pid = os.fork()
+    if pid == 0:  # the child: expand, send, exit; never return into the caller's code
+        code = 0
+        try:
+            os.close(read_end)
+            cpu = max(1, math.ceil(seconds))
+            resource.setrlimit(resource.RLIMIT_CPU, (cpu, cpu + 1))
+            limit = _address_space() + extra
+            with contextlib.suppress(ValueError, OSError):  # a lower hard limit than that: keep it
+                resource.setrlimit(resource.RLIMIT_AS, (limit, limit))
+            try:
+                outcome: tuple[str, Any] = ("ok", expand())
+            except MemoryError:
+                outcome = ("memory", None)
+            except (XacroError, URDFError) as exc:
+                outcome = ("error", (type(exc).__name__, str(exc)))
+            with os.fdopen(write_end, "wb") as pipe:
+                pipe.write(pickle.dumps(outcome))
+        except BaseException:  # noqa: BLE001 - whatever happens, the child must not return
+            code = 1
+        finally:
+            os._exit(code)
+    os.close(write_end)
+    with os.fdopen(read_end, "rb") as pipe:
+        data = pipe.read()
+    _, status = os.waitpid(pid, 0)
+    killed = os.WTERMSIG(status) if os.WIFSIGNALED(status) else None
+    kind, payload = pickle.loads(data) if data else ("died", None)
+    if kind == "ok" and isinstance(payload, bytes):
+        return payload
+    if kind == "error" and isinstance(payload, tuple):
+        raise (XacroError if payload[0] == "XacroError" else URDFError)(payload[1])
+    if kind == "memory":
+        raise XacroError(f"{name}: xacro: the expansion needs more than {extra >> 20} MiB of memory (an expression "
+                         f"such as ${{'a' * 10**9}}?) {raise_hint(XACRO_MB_ENV)}")
+    if killed == signal.SIGXCPU:
+        raise XacroError(f"{name}: xacro: the expansion took more than {seconds:g} s of CPU time (an expression "
+                         f"such as ${{9**9**9}}?) {raise_hint(XACRO_SECONDS_ENV)}")
+    why = f"killed by {signal.Signals(killed).name}" if killed else "no result"
+    raise XacroError(f"{name}: xacro: the expansion stopped ({why}: out of memory or CPU time? "
+                     f"{raise_hint(XACRO_MB_ENV)[1:-1]}; {raise_hint(XACRO_SECONDS_ENV)[1:-1]})")
 
 
 # --- detection ----------------------------------------------------------------------
@@ -250,8 +327,7 @@ def expand_xacro(
         base = os.fsdecode(os.fspath(path_or_bytes))
         name = name or printable_name(base)
         try:
-            with open(base, "rb") as f:
-                data = f.read()
+            data = read_bounded(base, name, error=URDFError)
         except OSError as exc:
             raise URDFError(f"{name}: cannot read: {exc.strerror or exc}") from None
     text = decode_xml(data, name).text  # fkref's decoding rules; XML errors name the file
@@ -267,36 +343,44 @@ def expand_xacro(
         return find_package(str(pkg), package_paths)
 
     mappings = {str(k): str(v) for k, v in (args or {}).items()}
-    captured = io.StringIO()
-    with _LOCK, contextlib.redirect_stderr(captured), contextlib.redirect_stdout(captured):
-        saved = (substitution_args._eval_find, substitution_args._eval_dict.get("find"), xacro.verbosity)
-        substitution_args._eval_find = find
-        substitution_args._eval_dict["find"] = find
-        try:
-            xacro.init_stacks(base)
-            xacro.all_includes = []
+
+    def expand() -> bytes:
+        captured = io.StringIO()
+        with contextlib.redirect_stderr(captured), contextlib.redirect_stdout(captured):
+            saved = (substitution_args._eval_find, substitution_args._eval_dict.get("find"), xacro.verbosity)
+            substitution_args._eval_find = find
+            substitution_args._eval_dict["find"] = find
             try:
-                doc = xml.dom.minidom.parseString(text)
-            except xml.parsers.expat.ExpatError as exc:
-                hint = ""
-                if "unbound prefix" in str(exc):
-                    hint = ' (declare xmlns:xacro="http://www.ros.org/wiki/xacro" on the root element)'
-                raise XacroError(f"{name}: not well-formed XML: {exc}{hint}") from None
-            try:
-                xacro.process_doc(doc, mappings=mappings, verbosity=0)
-                output = doc.toprettyxml(indent="  ", encoding="utf-8")
-            except Exception as exc:  # noqa: BLE001 - xacro raises XacroException, and whatever its evals raise
-                unknown = _cause(exc)
-                if unknown is not None:
-                    raise XacroError(f"{name}: {_one_line(str(unknown))}{_where(xacro, base)}") from None
-                message = _one_line(str(exc)) or type(exc).__name__
-                if isinstance(exc, xml.parsers.expat.ExpatError):  # an included file
-                    message = f"not well-formed XML: {message}"
-                raise XacroError(f"{name}: xacro: {message}{_where(xacro, base)}") from None
-        finally:
-            substitution_args._eval_find, find_before, xacro.verbosity = saved
-            if find_before is not None:
-                substitution_args._eval_dict["find"] = find_before
-            xacro.substitution_args_context["arg"] = {}
-            xacro.init_stacks(None)
-    return output
+                xacro.init_stacks(base)
+                xacro.all_includes = []
+                try:
+                    doc = xml.dom.minidom.parseString(text)
+                except xml.parsers.expat.ExpatError as exc:
+                    hint = ""
+                    if "unbound prefix" in str(exc):
+                        hint = ' (declare xmlns:xacro="http://www.ros.org/wiki/xacro" on the root element)'
+                    raise XacroError(f"{name}: not well-formed XML: {exc}{hint}") from None
+                try:
+                    xacro.process_doc(doc, mappings=mappings, verbosity=0)
+                    output = doc.toprettyxml(indent="  ", encoding="utf-8")
+                except Exception as exc:  # noqa: BLE001 - xacro raises XacroException, and whatever its evals raise
+                    if isinstance(exc, MemoryError) or isinstance(exc.__context__, MemoryError):
+                        raise MemoryError from None  # the memory bound: _bounded names it
+                    unknown = _cause(exc)
+                    if unknown is not None:
+                        raise XacroError(f"{name}: {_one_line(str(unknown))}{_where(xacro, base)}") from None
+                    message = _one_line(str(exc)) or type(exc).__name__
+                    if isinstance(exc, xml.parsers.expat.ExpatError):  # an included file
+                        message = f"not well-formed XML: {message}"
+                    raise XacroError(f"{name}: xacro: {message}{_where(xacro, base)}") from None
+            finally:
+                substitution_args._eval_find, find_before, xacro.verbosity = saved
+                if find_before is not None:
+                    substitution_args._eval_dict["find"] = find_before
+                xacro.substitution_args_context["arg"] = {}
+                xacro.init_stacks(None)
+        return output
+
+    with _LOCK:  # xacro's module globals: one expansion at a time, each in a bounded child
+        return _bounded(expand, name)
+
