@@ -37,7 +37,7 @@ if TYPE_CHECKING:
     from fkref.robot import Robot
 
 __all__ = ["OptionError", "CheckOptions", "ModelCheck", "ModelsCheck", "preflight", "run_cases", "make_report",
-           "check_model", "ModelPaths", "model_paths", "check_models", "compared", "failed", "verdict", "worst_entries",
+           "check_model", "ModelPaths", "model_paths", "check_models", "apply_rules", "compared", "failed", "verdict", "worst_entries",
            "warnings_json", "strict_lint"]
 
 OnResult = Callable[["CaseResult", int, int], None]  # (result, done, total): progress
@@ -251,6 +251,7 @@ def check_model(source: ModelSource, options: CheckOptions, *, robot: Robot | No
     specs = [CaseSpec(source, name, e, floating_base, options.poses, options.seed, options.tolerances[e],
                       use_findings=False, quantities=options.quantities, extra_poses=extra) for e in options.engines]
     outcome = run_cases(specs, options, on_result)
+    apply_rules(outcome.results, {name: robot})
     argv = model_argv if model_argv is not None else ["-" if source.name == "<stdin>" else source.name]
     report = make_report(outcome.results, outcome, options, {name: warnings_json(robot)},
                          len(specs) * len(options.quantities), started, {name: argv}, {name: still})
@@ -361,6 +362,7 @@ def check_models(paths: Sequence[str], options: CheckOptions, *, floating_base: 
                            use_findings=False, quantities=options.quantities) for e in options.engines]
     started = time.monotonic()
     outcome = run_cases(specs, options, on_result)
+    apply_rules(outcome.results, {path: robot for path, (robot, _) in loaded.items()})
     report = make_report(outcome.results, outcome, options, warnings, len(specs) * len(options.quantities), started,
                          model_args, still)
     report["not_checked"] = {
@@ -426,12 +428,18 @@ def verdict(report: Report, options: CheckOptions) -> str:
                 none_from.setdefault(quantity, []).append(engine)
             elif r["reason"] not in undefined.setdefault(quantity, []):
                 undefined[quantity].append(r["reason"])
+    explained = _explained(report)
     if failing:
         text = "; ".join(failing) + " on this model: act on it before trusting these engines"
     elif not compared(report):
         text = "nothing was compared, so nothing is known of this model: it fails"
+    elif explained:
+        text = ("every engine that loads this model agrees with the reference within its tolerance, but for "
+                "disagreements that known engine behaviours, set off by this model, explain")
     else:
         text = "every engine that loads this model agrees with the reference within its tolerance"
+    if explained:
+        text += f" (explained: {'; '.join(explained)}{': they fail under --strict' if options.strict else ''})"
     if unsupported_engines:
         verb = "does" if len(unsupported_engines) == 1 else "do"
         text += f" (not checked: {' and '.join(unsupported_engines)} {verb} not support this model)"
@@ -440,6 +448,39 @@ def verdict(report: Report, options: CheckOptions) -> str:
     if skipped:
         text += f" (not compared: {'; '.join(skipped)})"
     return text + _unexercised_text(report, options.strict)
+
+
+def _explained(report: Report) -> list[str]:
+    """Each result a rule explains (`apply_rules`): engine, quantity, rule, trigger."""
+    out = []
+    for r in report["results"]:
+        finding = r.get("finding")
+        if finding and finding.get("rule") and finding.get("match") == "explained":
+            joints = finding.get("trigger", [])
+            shown = ", ".join(repr(j) for j in joints[:3]) + (f" and {len(joints) - 3} more" if len(joints) > 3 else "")
+            out.append(f"{r['engine']} on {TITLES[r.get('quantity', 'fk')]} by its known behaviour "
+                       f"{finding['rule']}, set off by joint{'s' if len(joints) > 1 else ''} {shown}")
+    return out
+
+
+def apply_rules(results: Sequence[CaseResult], robots: Mapping[str, Robot]) -> None:
+    """Explain each disagreement or load failure of a user's model by its engine's rules
+    (`fkref.engines.rules`), which apply to any model; what no rule predicts stays
+    unexplained, a failure. ``robots``: each result's robot by its name in the report."""
+    from fkref.engines import registry
+    from fkref.engines.rules import explain
+    from fkref.engines.status import Status
+
+    for r in results:
+        robot = robots.get(r.robot)
+        if r.status not in (Status.DISAGREE, Status.LOAD_FAILED) or r.finding is not None or robot is None:
+            continue
+        if r.engine not in registry.ENGINES:
+            continue
+        found = explain(registry.get_engine(r.engine).rules, robot, str(r.status), r.quantity,
+                        r.disagreeing_links, r.reason)
+        if found is not None:
+            r.finding, r.known_finding = found, str(found["summary"])
 
 
 def _unexercised_text(report: Report, strict: bool) -> str:

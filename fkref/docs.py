@@ -6,7 +6,8 @@ facts: ``python -m fkref.docs`` (``--check`` exits 1 when a file differs; a test
 - ``quantities``: what each engine computes besides link poses (`Engine.jacobians`,
   `Engine.center_of_mass`);
 - ``findings``: every recorded finding (`fkref.engines.registry.all_findings`);
-- ``lint``: the lint codes (`fkref.readers.lint.CODES`).
+- ``lint``: the lint codes (`fkref.readers.lint.CODES`);
+- ``rules``: every engine's rules (`fkref.engines.rules`) and their triggers.
 Each table sits between ``<!-- generated: NAME -->`` and ``<!-- end generated -->``, in
 any of the files (today: docs/engines.md and docs/cli.md). A block of an unknown name is
 an error naming its file, and so is a table that no file holds.
@@ -93,6 +94,22 @@ def findings_table(engine: str | None = None, model: str | None = None) -> str:
     return "\n".join(lines)
 
 
+def rules_table() -> str:
+    """Every engine's rules (`fkref.engines.rules`): what sets each off, what it explains."""
+    from fkref.engines import registry
+    from fkref.engines.triggers import TRIGGERS
+    from fkref.harness.quantities import NOUNS
+
+    lines = ["| engine | rule | explains | set off by | what the engine does |", "|---|---|---|---|---|"]
+    for name in registry.ENGINES:
+        for rule in registry.get_engine(name).rules:
+            what = "a load failure" if rule.status == "load_failed" else \
+                "a disagreement on " + ", ".join(NOUNS.get(q, q) for q in rule.quantities)
+            doc = " ".join((TRIGGERS[rule.trigger].__doc__ or "").split())
+            lines.append(f"| {name} | `{rule.name}` | {what} | `{rule.trigger}`: {_cell(doc)} | {_cell(rule.summary)} |")
+    return "\n".join(lines)
+
+
 def lint_table() -> str:
     from fkref.readers.lint import CODES
 
@@ -101,6 +118,7 @@ def lint_table() -> str:
 
 
 TABLES = {"engines": engines_table, "quantities": quantities_table, "findings": findings_table, "lint": lint_table,
+          "rules": rules_table,
           # the README's example of a finding: Pinocchio's planar joint
           "findings_example": lambda: findings_table("pinocchio", "edge/planar_tilted")}
 

@@ -50,6 +50,9 @@ def print_check(checked: ModelCheck, options: CheckOptions, trajectory: Path | N
     for r in report["results"]:
         version = report["engines"].get(r["engine"], {}).get("version", "-")
         note = r["reason"] if r["status"] != "agree" else ""
+        finding = r.get("finding")
+        if finding and finding.get("rule") and finding.get("match") == "explained":
+            note += f" [explained: {finding['rule']}]"
         rotation = error_text(r["max_rotation_error"]) if r.get("quantity") != "com" else ""
         print(f"{r['engine']:<20} {version:<10} {TITLES[r.get('quantity', 'fk')]:<9} {r['status']:<12} "
               f"{error_text(r['max_position_error']):>9} {rotation:>9}  {note}")
@@ -67,6 +70,12 @@ def print_check(checked: ModelCheck, options: CheckOptions, trajectory: Path | N
         for w in robot.warnings:
             print(f"  [{w.code}] {w.message}")
     print()
+    explained = [(r, f) for r in report["results"] if (f := r.get("finding")) and f.get("rule")]
+    if explained:
+        print("Known engine behaviours this model sets off (they explain these results; --strict fails on them):")
+        for r, f in explained:
+            print(f"  {r['engine']} {TITLES[r.get('quantity', 'fk')]}: {f.get('detail', '')}: {f.get('summary', '')}")
+        print()
     if any(checked.notes.values()):
         print("What each engine does differently with this file:")
         for engine, notes in checked.notes.items():

@@ -32,6 +32,7 @@ from typing import Any, ClassVar
 import numpy as np
 
 from fkref.engines.findings import Finding
+from fkref.engines.rules import Rule
 from fkref.engines.tolerances import FLOAT64, Tolerance
 from fkref.model.config import Configuration
 from fkref.model.elements import JointType
@@ -360,6 +361,8 @@ class Engine(abc.ABC):
         findings: what it does differently from the specification, each with a model.
         findings_outside_corpus: the same, found and reproduced outside a corpus run
             (status "outside_corpus"; a test reproduces each).
+        rules: what sets its known behaviours off in any model (`fkref.engines.rules`):
+            ``check`` explains a disagreement of a user's model by them.
         support: what it models (`Support`): its load-time check, its note on what it
             lacks and its random models follow from it.
         driven: how it is driven, one line for the README's engine table.
@@ -379,6 +382,7 @@ class Engine(abc.ABC):
     tolerance: ClassVar[Tolerance] = FLOAT64
     findings: ClassVar[tuple[Finding, ...]] = ()
     findings_outside_corpus: ClassVar[tuple[Finding, ...]] = ()
+    rules: ClassVar[tuple[Rule, ...]] = ()
     support: ClassVar[Support] = Support()
     driven: ClassVar[str] = ""
     adapts: ClassVar[str] = ""

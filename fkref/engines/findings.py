@@ -23,6 +23,8 @@ read by `load_findings` (`Engine.findings`); the corpus's own (files fkref rejec
     links = ["slider", "arm"]       # a disagreement: exactly the links that disagree
     message = "..."                 # otherwise: a fragment of the engine's message
     outside_corpus = true           # a test reproduces it, not a corpus case
+
+and ``[[rule]]`` tables: what sets a behaviour off in any model (`fkref.engines.rules`).
 """
 
 from __future__ import annotations
@@ -34,6 +36,7 @@ from pathlib import Path
 from typing import Any
 
 from fkref.corpus.registry import EDGE_CASES_DIR, FLOATING_BASE_SUFFIX
+from fkref.engines.rules import Rule, RulesError, parse_rules
 from fkref.engines.status import Match, Status
 
 __all__ = ["Finding", "Findings", "FindingsError", "load_findings", "CORPUS_FINDINGS", "match_finding",
@@ -102,6 +105,7 @@ class Findings:
     outside_corpus: tuple[Finding, ...] = ()  # each reproduced by a test instead
     named: Mapping[str, tuple[Finding, ...]] = field(default_factory=dict)
     seen_with: str | None = None  # the file's default: the engine version its findings were seen with
+    rules: tuple[Rule, ...] = ()  # the file's [[rule]] tables: what sets its behaviours off (fkref.engines.rules)
 
     def __getitem__(self, name: str) -> Finding:
         """The finding called ``name`` (its first, when it names one per robot)."""
@@ -164,7 +168,11 @@ def load_findings(path: str | Path, engine: str, seen_with: str | None = None) -
                 raise FindingsError(f"{where}: group {entry['group']!r} is also a finding's name")
             groups.add(entry["group"])
             named[entry["group"]] = named.get(entry["group"], ()) + made
-    return Findings(tuple(corpus), tuple(outside), named, default_seen_with)
+    try:
+        rules = parse_rules(data.get("rule", []), engine, str(path))
+    except RulesError as exc:
+        raise FindingsError(str(exc)) from None
+    return Findings(tuple(corpus), tuple(outside), named, default_seen_with, rules)
 
 
 # fkref itself rejects these files of the corpus (engine "fkref"): broken upstream.

@@ -106,6 +106,7 @@ class IkpyEngine(Engine):
     imports = ("ikpy.chain", "ikpy.logs")
     extra = "ikpy"
     findings = FINDINGS.corpus
+    rules = FINDINGS.rules
     findings_outside_corpus = FINDINGS.outside_corpus
     # Its random models leave out planar and floating joints (unsupported) and non-unit
     # axes (used as written: edge/axes).

@@ -106,6 +106,7 @@ class Pytransform3dEngine(Engine):
     imports = ("pytransform3d.urdf",)
     extra = "pytransform3d"
     findings = FINDINGS.corpus
+    rules = FINDINGS.rules
     findings_outside_corpus = FINDINGS.outside_corpus
     # Its random models leave out planar and floating joints (its parser rejects them) and
     # mimic joints: a generated mimic's multiplier and offset often take it past its own

@@ -155,6 +155,7 @@ class RoboticstoolboxEngine(Engine):
     imports = ("roboticstoolbox", "roboticstoolbox.models.URDF.URDFRobot")
     extra = "roboticstoolbox"
     findings = FINDINGS.corpus
+    rules = FINDINGS.rules
     findings_outside_corpus = FINDINGS.outside_corpus
     # Its random models leave out planar and floating joints (unsupported) and axes off
     # x, y, z (edge/roboticstoolbox_oblique_axis; the option also drops scaled axes along

@@ -101,6 +101,7 @@ class YourdfpyEngine(Engine):
     module = "yourdfpy"
     extra = "yourdfpy"
     findings = FINDINGS.corpus
+    rules = FINDINGS.rules
     findings_outside_corpus = FINDINGS.outside_corpus
     # Its random models leave out floating and planar joints (values ignored), non-unit
     # axes (not normalized) and mimic chains (not followed): edge/floating_inside,

@@ -22,11 +22,13 @@ class LinkStatsJSON(TypedDict):
     p99_rotation_error: float | None
 
 
-class FindingMatchJSON(TypedDict):
+class FindingMatchJSON(TypedDict, total=False):
     summary: str
     seen_with: str
     match: str  # a `fkref.engines.status.Match` value
     detail: str
+    rule: str  # the engine's rules that explain the result on this model (fkref.engines.rules), if any did
+    trigger: list[str]  # ...and the joints that set them off
 
 
 class WorstJSON(TypedDict):

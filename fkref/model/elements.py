@@ -78,6 +78,9 @@ class Joint:
     # engines differ exactly there (a missing axis, a non-unit one), so notes need it.
     axis_written: tuple[float, float, float] | None = None
     default: tuple[float, ...] | None = None
+    # A continuous joint's <limit lower upper> as written: the specification ignores it
+    # (`limits` has none), some engines clip to it, so their rules need it.
+    limits_written: tuple[float | None, float | None] | None = None
 
     def __post_init__(self) -> None:
         if self.default is None:

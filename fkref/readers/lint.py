@@ -41,6 +41,17 @@ CODES: dict[str, str] = {
     "duplicate_element": "a second <origin>, <axis>, <limit>, <mimic>, <parent>, <child>, <inertial> or <mass>; the first is used",
     "text_before_declaration": "blank lines or text before the <?xml ...?> declaration; dropped",
     "mimic_on_fixed": "a <mimic> on a fixed joint, which has no value to copy; ignored",
+    "mass_negative": "an <inertial> whose <mass> is negative; used as written",
+    "inertia_invalid": "an <inertia> that is no rigid body's: not positive semi-definite, or principal moments "
+                       "that break A + B >= C (MuJoCo refuses it); FK does not use it",
+    "inertia_without_mass": "mass 0 with a non-zero <inertia> (Drake weighs such a link 1 kg); fkref weighs it 0 kg",
+    "range_single_point": "a revolute or prismatic joint whose lower limit equals its upper one: it cannot move",
+    "axis_not_unit": "a joint <axis> whose length is not 1 (engines that do not normalize it move the wrong "
+                     "amount); fkref normalizes it",
+    "axis_noisy": "a joint <axis> nearly along x, y or z with tiny components beside (exporter noise such as "
+                  "6e-17; some engines mishandle any second component); used as written",
+    "continuous_limits": "lower and upper on a continuous joint's <limit>, which the specification ignores for "
+                         "continuous joints (some engines clip to them); ignored",
     "xacro_leftover": "xacro markup (${...}, $(find ...), <xacro:...>) in a file that parses as URDF; read as written",
     # MJCF (fkref.readers.mjcf.reader)
     "mass_from_geometry": "a body without <inertial> (or any body under inertiafromgeom=\"true\"), whose mass MuJoCo "

@@ -141,7 +141,7 @@ def test_adapter_jacobians_with_turned_base_inertial(floating: bool) -> None:
 
 # -- MJCF and SDFormat ---------------------------------------------------------------
 
-from fkref.engines.base import LoadFailed, Unsupported  # after the importorskip
+from fkref.engines.base import LoadFailed  # after the importorskip
 from fkref.engines.pybullet.common import PybulletModel, _crash_probe, captured_output, pose
 from fkref.engines.pybullet.mjcf import _mjcf_plan
 
@@ -246,9 +246,9 @@ def test_text_without_a_path_agrees(text: str, fmt: str, floating: bool) -> None
     # Standard input has no path: the adapter writes the text to a temporary file.
     source = ModelSource(text.encode(), "<stdin>", fmt)
     robot = source.load()
-    if floating and fmt == "mjcf":
-        with pytest.raises(Unsupported, match="world body"):
-            ENGINE.load(robot.with_floating_base(), source)
+    if floating and fmt == "mjcf":  # MJCF's world body cannot float: refused before any engine
+        with pytest.raises(fkref.ConfigurationError, match="the root is the world"):
+            robot.with_floating_base()
         return
     robot = robot.with_floating_base() if floating else robot
     model = ENGINE.load(robot, source)

@@ -82,7 +82,9 @@ def test_check_gives_a_verdict_and_plain_words(capsys):
     assert "moves prismatic joints by q * |axis|" in out
     assert "minimal reproducer (pytorch-kinematics FK): fkref fk" in out
     verdict = next(line for line in out.splitlines() if line.startswith("Verdict: "))
-    assert "pytorch-kinematics disagrees with the reference" in verdict and "yourdfpy disagrees" in verdict
+    assert "pytorch-kinematics disagrees with the reference" in verdict
+    # yourdfpy's disagreement is its known behaviour, which this model's non-unit prismatic axes set off
+    assert "yourdfpy on FK by its known behaviour PRISMATIC_AXIS_NOT_NORMALIZED" in verdict
 
 
 @pytest.mark.slow(reason="every engine in workers")
@@ -93,7 +95,8 @@ def test_check_on_an_example_robot_data_model(capsys):
     rows = {(line.split()[0], line.split()[2]): line.split()[3] for line in out.splitlines()
             if line.split()[:1] in ([e] for e in installed) and line.split()[2] in ("FK", "Jacobian", "COM")}
     assert set(rows) == {(e, q) for e in installed for q in ("FK", "Jacobian", "COM")}, out
-    disagreeing = sorted({e for (e, _), status in rows.items() if status == "disagree"})
+    explained = {(line.split()[0], line.split()[2]) for line in out.splitlines() if "[explained: " in line}
+    disagreeing = sorted({e for (e, q), status in rows.items() if status == "disagree" and (e, q) not in explained})
     assert code == (1 if disagreeing else 0), out
     verdict = next(line for line in out.splitlines() if line.startswith("Verdict: "))
     for engine in disagreeing:  # the verdict names exactly the engines a user must act on

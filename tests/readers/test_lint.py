@@ -34,12 +34,66 @@ def test_a_clean_model_has_no_warnings():
 def test_codes_are_documented_in_one_line_each():
     assert set(CODES) == {
         "lower_above_upper", "missing_effort", "missing_velocity", "duplicate_element",
-        "text_before_declaration", "mimic_on_fixed", "xacro_leftover",
+        "text_before_declaration", "mimic_on_fixed", "xacro_leftover", "continuous_limits",
+        "mass_negative", "inertia_invalid", "inertia_without_mass", "range_single_point", "axis_not_unit", "axis_noisy",
         "mass_from_geometry", "range_ignored",  # MJCF
         "closed_loop",  # SDFormat
     }
     for code, description in CODES.items():
         assert description and "\n" not in description, code
+
+
+def test_limits_on_a_continuous_joint_are_a_warning_and_kept_as_written():
+    text = CLEAN.replace('type="revolute"', 'type="continuous"', 1)
+    robot = parse(text)
+    j = next(j for j in robot.joints if j.type.value == "continuous")
+    message = only(robot, "continuous_limits")
+    assert f"<joint name='{j.name}'> <limit>: lower and upper on a continuous joint" in message
+    assert j.limits.lower is None and j.limits.upper is None  # the specification ignores them...
+    assert j.limits_written is not None  # ...and the rules of engines that clip to them need them
+
+
+def _inertial(mass: str, inertia: str) -> str:
+    values = dict(zip(("ixx", "ixy", "ixz", "iyy", "iyz", "izz"), inertia.split()))
+    attributes = " ".join(f'{k}="{v}"' for k, v in values.items())
+    return CLEAN.replace('<link name="arm"/>', f'<link name="arm"><inertial><mass value="{mass}"/>'
+                                               f'<inertia {attributes}/></inertial></link>')
+
+
+@pytest.mark.parametrize("mass, inertia, code, problem", [
+    ("-1", "1 0 0 1 0 1", "mass_negative", "mass -1 kg is negative"),
+    ("1", "1 0 0 1 0 -1", "inertia_invalid", "not positive semi-definite"),
+    ("1", "1 2 0 1 0 1", "inertia_invalid", "not positive semi-definite"),  # off-diagonal too large
+    ("1", "0.1 0 0 0.1 0 0.3", "inertia_invalid", "break the triangle inequality A + B >= C"),
+    ("1", "0 0 0 0 0 3e-6", "inertia_invalid", "break the triangle inequality"),  # a line's: Unitree's dummies
+    ("0", "0.01 0 0 0.01 0 0.01", "inertia_without_mass", "mass 0 with a non-zero inertia"),
+])
+def test_an_inertial_no_rigid_body_has_is_named(mass, inertia, code, problem):
+    message = only(parse(_inertial(mass, inertia)), code)
+    assert "<link name='arm'> <inertial>" in message and problem in message, message
+
+
+@pytest.mark.parametrize("inertia", ["1 0 0 1 0 1", "0.1 0 0 0.2 0 0.3", "0 0 0 0 0 0", "0.2 0.05 0 0.3 0 0.4"])
+def test_a_rigid_bodys_inertia_and_a_massless_frame_are_clean(inertia):
+    assert parse(_inertial("1", inertia)).warnings == ()
+    assert parse(_inertial("0", "0 0 0 0 0 0")).warnings == ()
+
+
+def test_a_range_that_is_one_point_is_named():
+    message = only(parse(CLEAN.replace('lower="-1" upper="1"', 'lower="0.3" upper="0.3"')), "range_single_point")
+    assert "<joint name='j1'> <limit>: lower = upper = 0.3: the joint cannot move" in message
+
+
+@pytest.mark.parametrize("axis, code", [("0 0 2", "axis_not_unit"), ("0.6 0.8 0.1", "axis_not_unit"),
+                                        ("0 6.12e-17 1", "axis_noisy"), ("1e-9 -1 0", "axis_noisy")])
+def test_an_axis_engines_read_differently_is_named(axis, code):
+    message = only(parse(CLEAN.replace('<axis xyz="0 0 1"/>', f'<axis xyz="{axis}"/>')), code)
+    assert "<joint name='j1'> <axis>: axis " in message
+
+
+@pytest.mark.parametrize("axis", ["0 0 1", "0.6 0.8 0", "0 -1 0", "0.7071067811865476 0.7071067811865476 0"])
+def test_a_unit_or_truly_oblique_axis_is_clean(axis):
+    assert parse(CLEAN.replace('<axis xyz="0 0 1"/>', f'<axis xyz="{axis}"/>')).warnings == ()
 
 
 def test_lower_above_upper():
@@ -53,6 +107,8 @@ def test_lower_above_upper():
 @pytest.mark.parametrize("joint_type", ["revolute", "prismatic", "continuous"])
 def test_limit_without_effort_or_velocity(key, joint_type):
     limit = LIMIT.replace(f' {key}="10"' if key == "effort" else f' {key}="2"', "")
+    if joint_type == "continuous":  # its lower and upper are another warning (continuous_limits)
+        limit = limit.replace('lower="-1" upper="1" ', "")
     robot = parse(CLEAN.replace(LIMIT, limit).replace('"revolute"', f'"{joint_type}"'))
     message = only(robot, f"missing_{key}")
     assert f"<joint name='j1'> <limit>: no {key!r} attribute" in message
@@ -233,4 +289,5 @@ def test_generated_models_with_xacro_namespace_have_no_warnings(name):
     # Expanded by xacro, they keep xmlns:xacro and mention xacro in comments.
     model = _registry_model(name)
     assert "xacro" in model.urdf
-    assert model.load().warnings == ()
+    # (tiago's own defects, an inertia no rigid body has, are other codes)
+    assert [w for w in model.load().warnings if w.code == "xacro_leftover"] == []

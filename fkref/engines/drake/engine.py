@@ -25,6 +25,7 @@ class DrakeEngine(Engine):
     extra = "drake"
     formats = ("urdf", "mjcf", "sdf")
     findings = FINDINGS.corpus
+    rules = FINDINGS.rules
     findings_outside_corpus = FINDINGS.outside_corpus
     # Its random models leave out floating joints: its URDF parser drops them
     # (edge/floating_inside).

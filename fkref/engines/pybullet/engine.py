@@ -37,6 +37,7 @@ class PybulletEngine(Engine):
     extra = "pybullet"
     formats = ("urdf", "mjcf", "sdf")
     findings = FINDINGS.corpus
+    rules = FINDINGS.rules
     findings_outside_corpus = FINDINGS.outside_corpus
     # Its random models leave out floating joints (made fixed: edge/floating_inside),
     # planar joints (cannot be set: edge/planar_tilted) and non-unit axes (prismatic

@@ -28,7 +28,7 @@ from typing import TYPE_CHECKING
 from fkref.errors import FkrefError, URDFError, URDFSyntaxError, format_choices
 from fkref.model.elements import Joint, JointType, Limits, Link, Mimic, Origin
 from fkref.readers.lint import XACRO_HINT, XACRO_NAMESPACES, LintCollector, value_marker, xacro_marker
-from fkref.readers.numbers import NumberError, parse_numbers
+from fkref.readers.numbers import NUMBER, NumberError, parse_numbers
 from fkref.readers.xml import decode_xml
 
 if TYPE_CHECKING:
@@ -105,7 +105,62 @@ def _parse_link(ctx: _Context, element: ET.Element) -> Link:
     where = f"<link name={name!r}> <inertial>"
     mass_element = ctx.first(inertial, "mass", where)
     mass = None if mass_element is None else ctx.optional_number(mass_element, "value", f"{where} <mass>")
+    _lint_inertial(ctx, inertial, where, mass)
     return Link(name, ctx.origin(inertial, where), mass)
+
+
+def _lint_axis(ctx: _Context, element: ET.Element, where: str, raw: tuple[float, float, float], norm: float) -> None:
+    """An axis engines read differently from the specification: not unit length (to
+    1e-9), or a unit axis with noise beside it (components below 1e-6 next to one near 1)."""
+    shown = " ".join(f"{c:g}" for c in raw)
+    if abs(norm - 1.0) > 1e-9:
+        ctx.warn("axis_not_unit", element, where, f"axis {shown} has length {norm:.9g}, not 1",
+                 "fkref normalizes it, as the specification's direction")
+    small = [c for c in raw if 0 < abs(c) < 1e-6 * norm]
+    if small and sum(1 for c in raw if abs(c) >= 1e-6 * norm) == 1:
+        ctx.warn("axis_noisy", element, where, f"axis {shown} is along one of x, y, z but for {len(small)} tiny "
+                 f"component{'s' if len(small) > 1 else ''} (exporter noise?)", "fkref uses it as written")
+
+
+_INERTIA_KEYS = ("ixx", "ixy", "ixz", "iyy", "iyz", "izz")
+
+
+def _lint_inertial(ctx: _Context, inertial: ET.Element, where: str, mass: float | None) -> None:
+    """The physics of an <inertial>, which FK does not use but engines do: a negative
+    mass, an inertia that is no rigid body's (not positive semi-definite, or principal
+    moments that break A + B >= C, which MuJoCo refuses), a massless link with inertia."""
+    if mass is not None and mass < 0:
+        ctx.warn("mass_negative", inertial, f"{where} <mass>", f"mass {mass:g} kg is negative",
+                 "fkref uses it as written for the centre of mass")
+    element = ctx.first(inertial, "inertia", where)
+    if element is None:
+        return
+    values = {k: _quiet_number(element.get(k)) for k in _INERTIA_KEYS}
+    if any(v is None for v in values.values()):
+        return  # missing or not a number: engines say so; FK does not need it
+    ixx, ixy, ixz, iyy, iyz, izz = (float(values[k]) for k in _INERTIA_KEYS)  # type: ignore[arg-type]
+    import numpy as np
+
+    moments = np.linalg.eigvalsh(np.array([[ixx, ixy, ixz], [ixy, iyy, iyz], [ixz, iyz, izz]]))
+    scale = max(1e-300, float(np.max(np.abs(moments))))
+    a, b, c = (float(m) for m in moments)
+    if a < -1e-12 * scale:
+        ctx.warn("inertia_invalid", element, f"{where} <inertia>",
+                 f"not positive semi-definite (principal moments {a:.3g}, {b:.3g}, {c:.3g} kg m^2): no rigid body's",
+                 "FK does not use it; engines may refuse the model")
+    elif a + b < c * (1 - 1e-9):
+        ctx.warn("inertia_invalid", element, f"{where} <inertia>",
+                 f"principal moments {a:.3g} + {b:.3g} < {c:.3g} kg m^2 break the triangle inequality A + B >= C "
+                 "(no rigid body's; MuJoCo refuses it)", "FK does not use it; engines may refuse the model")
+    if mass == 0.0 and c > 0:
+        ctx.warn("inertia_without_mass", element, f"{where} <inertia>",
+                 f"mass 0 with a non-zero inertia (largest moment {c:.3g} kg m^2)",
+                 "fkref weighs the link 0 kg; Drake weighs it 1 kg")
+
+
+def _quiet_number(text: str | None) -> float | None:
+    text = (text or "").strip()
+    return float(text) if NUMBER.fullmatch(text) and math.isfinite(float(text)) else None
 
 
 def _parse_limits(ctx: _Context, limit: ET.Element | None, joint_type: JointType, where: str) -> Limits:
@@ -132,6 +187,9 @@ def _parse_limits(ctx: _Context, limit: ET.Element | None, joint_type: JointType
     if lower > upper:  # FK is defined at any value; what to sample is the harness' business
         ctx.warn("lower_above_upper", limit, where, f"lower {lower} is greater than upper {upper}",
                  "fkref keeps both as written")
+    elif lower == upper:
+        ctx.warn("range_single_point", limit, where, f"lower = upper = {lower:g}: the joint cannot move",
+                 "fkref keeps it; a check compares it at that one value (the verdict says so)")
     return Limits(lower, upper, effort, velocity)
 
 
@@ -157,6 +215,9 @@ def _parse_joint(ctx: _Context, element: ET.Element) -> Joint:
         if norm < 1e-12 or not math.isfinite(norm):
             raise ctx.error(f"{where} <axis>", f"axis {raw} has zero length (a {joint_type.value} joint needs a direction)")
         axis = (raw[0] / norm, raw[1] / norm, raw[2] / norm)
+        _lint_axis(ctx, axis_element, f"{where} <axis>", raw, norm)  # type: ignore[arg-type]
+    elif axis_element is not None:  # a fixed joint's: meaningless, yet some loaders turn its frame by it
+        raw = _quiet_numbers(axis_element.get("xyz"))  # kept only as a number triple; never an error
     mimic = None
     mimic_element = ctx.first(element, "mimic", where)
     if mimic_element is not None:
@@ -169,6 +230,14 @@ def _parse_joint(ctx: _Context, element: ET.Element) -> Joint:
             ctx.warn("mimic_on_fixed", mimic_element, f"{where} <mimic joint={master!r}>",
                      "a fixed joint has no value to copy", "fkref ignores the mimic")
     limit_element = ctx.first(element, "limit", where)
+    limits_written = None
+    if joint_type is JointType.CONTINUOUS and limit_element is not None and (
+            limit_element.get("lower") is not None or limit_element.get("upper") is not None):
+        limits_written = (ctx.optional_number(limit_element, "lower", f"{where} <limit>"),
+                          ctx.optional_number(limit_element, "upper", f"{where} <limit>"))
+        ctx.warn("continuous_limits", limit_element, f"{where} <limit>",
+                 "lower and upper on a continuous joint, which the specification ignores for continuous joints "
+                 "(some engines clip to them)", "fkref ignores them")
     return Joint(
         name=name,
         type=joint_type,
@@ -179,7 +248,17 @@ def _parse_joint(ctx: _Context, element: ET.Element) -> Joint:
         axis_written=raw,  # type: ignore[arg-type]
         limits=_parse_limits(ctx, limit_element, joint_type, where),
         mimic=mimic,
+        limits_written=limits_written,
     )
+
+
+def _quiet_numbers(text: str | None) -> tuple[float, float, float] | None:
+    """Three finite numbers, or None: for an attribute fkref does not use."""
+    parts = (text or "").split()
+    if len(parts) != 3 or not all(NUMBER.fullmatch(p) for p in parts):
+        return None
+    values = tuple(float(p) for p in parts)
+    return values if all(math.isfinite(v) for v in values) else None  # type: ignore[return-value]
 
 
 def _tag(element: ET.Element) -> str:
