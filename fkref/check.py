@@ -33,6 +33,7 @@ if TYPE_CHECKING:
     from fkref.harness.runner import CaseResult
     from fkref.harness.schema import Report
     from fkref.harness.worker import CaseSpec
+    from fkref.project import Project
     from fkref.readers.source import ModelSource
     from fkref.robot import Robot
 
@@ -64,6 +65,8 @@ class CheckOptions:
         use_server: fork workers from a running engine server (``fkref serve``).
         dask: a Dask scheduler address, or ``"local"``, to run the cases on.
         command_line: recorded in the report.
+        project: the project file's settings (`fkref.project`): the known engine
+            behaviours it accepts pass even under ``strict``.
     """
 
     engines: tuple[str, ...]
@@ -78,6 +81,7 @@ class CheckOptions:
     use_server: bool = True
     dask: str | None = None
     command_line: str = ""
+    project: Project | None = None  # fkref.toml: the engine behaviours it accepts, with why
 
     @classmethod
     def resolve(cls, engines: Sequence[str] | None = None,
@@ -251,7 +255,7 @@ def check_model(source: ModelSource, options: CheckOptions, *, robot: Robot | No
     specs = [CaseSpec(source, name, e, floating_base, options.poses, options.seed, options.tolerances[e],
                       use_findings=False, quantities=options.quantities, extra_poses=extra) for e in options.engines]
     outcome = run_cases(specs, options, on_result)
-    apply_rules(outcome.results, {name: robot})
+    apply_rules(outcome.results, {name: robot}, options.project, {name: source.name})
     argv = model_argv if model_argv is not None else ["-" if source.name == "<stdin>" else source.name]
     report = make_report(outcome.results, outcome, options, {name: warnings_json(robot)},
                          len(specs) * len(options.quantities), started, {name: argv}, {name: still})
@@ -362,7 +366,8 @@ def check_models(paths: Sequence[str], options: CheckOptions, *, floating_base: 
                            use_findings=False, quantities=options.quantities) for e in options.engines]
     started = time.monotonic()
     outcome = run_cases(specs, options, on_result)
-    apply_rules(outcome.results, {path: robot for path, (robot, _) in loaded.items()})
+    apply_rules(outcome.results, {path: robot for path, (robot, _) in loaded.items()}, options.project,
+                {path: path for path in loaded})
     report = make_report(outcome.results, outcome, options, warnings, len(specs) * len(options.quantities), started,
                          model_args, still)
     report["not_checked"] = {
@@ -439,7 +444,10 @@ def verdict(report: Report, options: CheckOptions) -> str:
     else:
         text = "every engine that loads this model agrees with the reference within its tolerance"
     if explained:
-        text += f" (explained: {'; '.join(explained)}{': they fail under --strict' if options.strict else ''})"
+        unaccepted = any(not (r.get("finding") or {}).get("accepted") for r in report["results"]
+                         if (r.get("finding") or {}).get("rule"))
+        strict_note = ": they fail under --strict" if options.strict and unaccepted else ""
+        text += f" (explained: {'; '.join(explained)}{strict_note})"
     if unsupported_engines:
         verb = "does" if len(unsupported_engines) == 1 else "do"
         text += f" (not checked: {' and '.join(unsupported_engines)} {verb} not support this model)"
@@ -458,15 +466,18 @@ def _explained(report: Report) -> list[str]:
         if finding and finding.get("rule") and finding.get("match") == "explained":
             joints = finding.get("trigger", [])
             shown = ", ".join(repr(j) for j in joints[:3]) + (f" and {len(joints) - 3} more" if len(joints) > 3 else "")
+            accepted = f", accepted: {finding['accepted']}" if finding.get("accepted") else ""
             out.append(f"{r['engine']} on {TITLES[r.get('quantity', 'fk')]} by its known behaviour "
-                       f"{finding['rule']}, set off by joint{'s' if len(joints) > 1 else ''} {shown}")
+                       f"{finding['rule']}, set off by joint{'s' if len(joints) > 1 else ''} {shown}{accepted}")
     return out
 
 
-def apply_rules(results: Sequence[CaseResult], robots: Mapping[str, Robot]) -> None:
+def apply_rules(results: Sequence[CaseResult], robots: Mapping[str, Robot], project: Project | None = None,
+                paths: Mapping[str, str] | None = None) -> None:
     """Explain each disagreement or load failure of a user's model by its engine's rules
     (`fkref.engines.rules`), which apply to any model; what no rule predicts stays
-    unexplained, a failure. ``robots``: each result's robot by its name in the report."""
+    unexplained, a failure. ``robots``: each result's robot by its name in the report;
+    ``project``: the rules it accepts (``paths``: each robot's file, for its globs)."""
     from fkref.engines import registry
     from fkref.engines.rules import explain
     from fkref.engines.status import Status
@@ -480,6 +491,10 @@ def apply_rules(results: Sequence[CaseResult], robots: Mapping[str, Robot]) -> N
         found = explain(registry.get_engine(r.engine).rules, robot, str(r.status), r.quantity,
                         r.disagreeing_links, r.reason)
         if found is not None:
+            accepted = project.accepted(r.engine, str(found["rule"]).split(", "), (paths or {}).get(r.robot, r.robot)) \
+                if project is not None else None
+            if accepted is not None:
+                found["accepted"] = f"{accepted.reason} ({project.path if project and project.path else 'the project'})"
             r.finding, r.known_finding = found, str(found["summary"])
 
 

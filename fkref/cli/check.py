@@ -25,6 +25,7 @@ from fkref.cli.run import (
     Progress,
     check_options,
     exit_code,
+    project_of,
     read_model,
     say_how_it_ran,
     write_run_reports,
@@ -102,7 +103,7 @@ def cmd_check(args: argparse.Namespace) -> int:
 def _check_one(args: argparse.Namespace) -> int:
     source, model_argv = read_model(args, args.xacro_args)  # bad input stops here, exit 2
     robot = source.load()  # a model that cannot be read: exit 2 before anything else is checked
-    options = check_options(args)
+    options = check_options(args, project_of(args))
     targets = report_targets(args, {"the model": args.urdf, "the clip": args.trajectory})
     checked = check_model(source, options, robot=robot, floating_base=args.floating_base, trajectory=args.trajectory,
                           model_argv=model_argv, on_result=Progress())
@@ -125,7 +126,7 @@ def _check_many(args: argparse.Namespace, models: list[str], xacro_items: list[s
     except OptionError as exc:
         raise UsageError(str(exc)) from None
     paths = found.paths
-    options = check_options(args)
+    options = check_options(args, project_of(args))
     targets = report_targets(args, {**{f"the model {path}": path for path in paths},
                                     **{f"the file {path}": path for path in found.left_out}})
 

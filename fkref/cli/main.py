@@ -56,6 +56,10 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--trajectory", type=Path, metavar="CLIP",
                    help="also compare on every pose of this clip (CSV: a header of joint names, a pose per row; "
                         "or .npz), after the edge and random poses")
+    p.add_argument("--config", type=Path, metavar="FILE",
+                   help="the project file (default: fkref.toml here or in a folder above, up to the repository's "
+                        "root): [check] options, and [[accept]]ed engine behaviours with their reasons")
+    p.add_argument("--no-config", action="store_true", help="read no project file")
     p.add_argument("--exclude", action="append", default=[], metavar="GLOB",
                    help="in a folder, leave out the files whose path (relative to the folder) or name matches GLOB "
                         "(repeatable); each is named as left out")

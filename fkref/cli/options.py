@@ -119,7 +119,7 @@ def add_run_options(p: argparse.ArgumentParser) -> None:
 
     p.add_argument("--engines", type=_engine_list, default=None,
                    help="comma-separated engines (default: every installed one)")
-    p.add_argument("--poses", type=int_in(1, MAX_POSES), default=256,
+    p.add_argument("--poses", type=int_in(1, MAX_POSES), default=None,
                    help=f"random poses per case, on top of 5 edge cases (default 256, at most {MAX_POSES})")
     p.add_argument("--seed", type=int_in(0, MAX_SEED), default=0, help="seed of the random poses (default 0)")
     p.add_argument("--tolerance", type=_tolerance_override, action="append", default=[], metavar="ENGINE=POS,ROT",

@@ -19,18 +19,40 @@ if TYPE_CHECKING:
     from fkref.harness.runner import CaseResult
     from fkref.harness.schema import Report
     from fkref.harness.worker import CaseSpec
+    from fkref.project import Project
 
 
-def check_options(args: argparse.Namespace) -> CheckOptions:
-    """The run's options from ``check``'s or ``corpus``'s arguments: an engine that is not
-    installed, or a tolerance for one not run, is a usage error (exit 2)."""
+def check_options(args: argparse.Namespace, project: Project | None = None) -> CheckOptions:
+    """The run's options from ``check``'s or ``corpus``'s arguments, and the project
+    file's ``[check]`` where the command line says nothing (``args.strict`` is updated):
+    an engine that is not installed, or a tolerance for one not run, is a usage error
+    (exit 2)."""
+    engines = args.engines if args.engines is not None else (project.engines if project else None)
+    poses = args.poses if args.poses is not None else (project.poses if project and project.poses else 256)
+    args.strict = bool(args.strict or (project is not None and project.strict))
     try:
-        return CheckOptions.resolve(args.engines, args.tolerance, poses=args.poses, seed=args.seed,
+        return CheckOptions.resolve(engines, args.tolerance, poses=poses, seed=args.seed,
                                     quantities=tuple(args.quantities), strict=args.strict, jobs=args.jobs,
                                     timeout=args.timeout, use_server=not args.no_server,
-                                    dask=getattr(args, "dask", None), command_line=args.command_line)
+                                    dask=getattr(args, "dask", None), command_line=args.command_line,
+                                    project=project)
     except OptionError as exc:
         raise UsageError(str(exc)) from None
+
+
+def project_of(args: argparse.Namespace) -> Project | None:
+    """``--config FILE``, else ``fkref.toml`` here or above (`fkref.project`), read; a bad
+    one is a usage error (exit 2). ``--no-config``: none."""
+    from fkref.project import find_project, load_project
+
+    if getattr(args, "no_config", False):
+        return None
+    path = args.config if getattr(args, "config", None) is not None else find_project()
+    if path is None:
+        return None
+    if not path.is_file():
+        raise UsageError(f"fkref: --config {path}: no such file")
+    return load_project(path)
 
 
 class Progress:

@@ -29,6 +29,7 @@ class FindingMatchJSON(TypedDict, total=False):
     detail: str
     rule: str  # the engine's rules that explain the result on this model (fkref.engines.rules), if any did
     trigger: list[str]  # ...and the joints that set them off
+    accepted: str  # why the project (fkref.toml) accepts those rules, and the file
 
 
 class WorstJSON(TypedDict):

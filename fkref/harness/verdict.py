@@ -33,6 +33,8 @@ def is_failure(result: ResultJSON, strict: bool = False) -> bool:
     """Whether one result (a report's ``results`` entry) fails the run."""
     match = _match(result)
     if result["status"] in FAILING_STATUSES:
+        if match == Match.EXPLAINED and (result.get("finding") or {}).get("accepted"):
+            return False  # a known behaviour the project's fkref.toml accepts, with its reason
         return strict or match != Match.EXPLAINED
     if match == Match.RESOLVED:
         return True

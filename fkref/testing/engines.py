@@ -20,6 +20,7 @@ from pathlib import Path
 
 from fkref.check import CheckOptions, check_model, check_models, failed, model_paths, verdict, worst_entries
 from fkref.errors import FkrefError
+from fkref.project import load_project
 
 __all__ = ["assert_engines_agree"]
 
@@ -34,6 +35,7 @@ def assert_engines_agree(
     floating_base: bool = False,
     strict: bool = False,
     exclude: Sequence[str] = (),
+    project: str | os.PathLike[str] | None = None,
 ) -> None:
     """Every engine (``engines``: names as ``fkref engines`` lists them; default every
     installed one) agrees with the reference on the model at ``path`` (a URDF, xacro,
@@ -46,13 +48,17 @@ def assert_engines_agree(
     not support the model is not a failure, as in ``fkref check``. In a folder, the files
     left out (parts other models include, ``.xml`` files that are not MJCF, ``exclude``
     globs, as ``fkref check DIR --exclude``) are named in the failure's message.
+    ``project``: a project file (``fkref.toml``, `fkref.project`) whose ``[[accept]]``ed
+    engine behaviours pass even under ``strict``, and whose ``strict`` applies.
     """
     from fkref.harness.quantities import QUANTITIES
     from fkref.readers.source import read_source
 
     where = os.fspath(path)
     try:
-        options = CheckOptions.resolve(engines, poses=poses, seed=seed, strict=strict,
+        settings = load_project(Path(project)) if project is not None else None
+        strict = strict or bool(settings and settings.strict)
+        options = CheckOptions.resolve(engines, poses=poses, seed=seed, strict=strict, project=settings,
                                        quantities=tuple(quantities) if quantities is not None else QUANTITIES)
         if not Path(where).is_dir():
             checked = check_model(read_source(where), options, floating_base=floating_base)

@@ -89,9 +89,12 @@ class ModelCheck(pytest.Item):
         from fkref.testing.engines import assert_engines_agree
 
         config = self.config
+        from fkref.project import find_project
+
         engines = config.getini("fkref_engines") or None
         poses = _poses(config)
-        assert_engines_agree(self.path, engines=engines, poses=poses)
+        # The project's fkref.toml (its accepted engine behaviours), as fkref check finds it.
+        assert_engines_agree(self.path, engines=engines, poses=poses, project=find_project(self.path.parent))
 
     def repr_failure(self, excinfo: pytest.ExceptionInfo[BaseException], style: Any = None) -> str:
         if isinstance(excinfo.value, AssertionError):
