@@ -52,6 +52,8 @@ CODES: dict[str, str] = {
                   "6e-17; some engines mishandle any second component); used as written",
     "continuous_limits": "lower and upper on a continuous joint's <limit>, which the specification ignores for "
                          "continuous joints (some engines clip to them); ignored",
+    "xacro_in_urdf": "a file named .urdf that holds xacro: fkref expands it, engines that read it as written "
+                     "refuse it",
     "xacro_leftover": "xacro markup (${...}, $(find ...), <xacro:...>) in a file that parses as URDF; read as written",
     # MJCF (fkref.readers.mjcf.reader)
     "mass_from_geometry": "a body without <inertial> (or any body under inertiafromgeom=\"true\"), whose mass MuJoCo "

@@ -18,6 +18,7 @@ from typing import TYPE_CHECKING
 from fkref.errors import FkrefError, MJCFError, SDFError, URDFError
 from fkref.readers.bounds import read_bounded, read_stream_bounded
 from fkref.readers.formats import detect_format, get_format
+from fkref.readers.lint import LintWarning
 from fkref.readers.mjcf.reader import parse_mjcf
 from fkref.readers.sdf.reader import parse_sdf
 from fkref.readers.xacro.expand import expand_xacro, is_xacro
@@ -43,6 +44,8 @@ class ModelSource:
     name: str
     format: str = "urdf"
     path: str | None = None
+    # Lint of the file as written that its parsed form cannot show (a .urdf that held xacro).
+    warnings: tuple[LintWarning, ...] = ()
 
     @cached_property
     def text(self) -> str:
@@ -57,6 +60,8 @@ class ModelSource:
     def load(self) -> Robot:
         robot = get_format(self.format).parse(self.data, self.name, self.base_dir)
         robot.format = self.format
+        if self.warnings:
+            robot.warnings = (*self.warnings, *robot.warnings)
         return robot
 
 
@@ -126,7 +131,13 @@ def _maybe_expand(
     if not is_xacro(path, source.data):
         return source
     urdf = expand_xacro(source.data, source.name, xacro_args, package_paths, filename=path)
-    return ModelSource(urdf, source.name, "urdf")
+    named = os.fsdecode(path).lower() if path is not None else ""
+    warnings = ()
+    if named.endswith(".urdf"):  # named URDF, yet xacro: engines read the file as written
+        warnings = (LintWarning("xacro_in_urdf", f"{source.name}: holds xacro, yet is named .urdf: fkref expanded "
+                                "it with xacro; engines that read it as written (Pinocchio, MuJoCo, urdfdom) refuse it "
+                                "(name it .urdf.xacro, or commit the expanded URDF)"),)
+    return ModelSource(urdf, source.name, "urdf", warnings=warnings)
 
 
 def load_urdf(path: str | os.PathLike[str]) -> Robot:

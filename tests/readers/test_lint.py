@@ -34,7 +34,7 @@ def test_a_clean_model_has_no_warnings():
 def test_codes_are_documented_in_one_line_each():
     assert set(CODES) == {
         "lower_above_upper", "missing_effort", "missing_velocity", "duplicate_element",
-        "text_before_declaration", "mimic_on_fixed", "xacro_leftover", "continuous_limits",
+        "text_before_declaration", "mimic_on_fixed", "xacro_leftover", "continuous_limits", "xacro_in_urdf",
         "mass_negative", "inertia_invalid", "inertia_without_mass", "range_single_point", "axis_not_unit", "axis_noisy",
         "mass_from_geometry", "range_ignored",  # MJCF
         "closed_loop",  # SDFormat
@@ -291,3 +291,19 @@ def test_generated_models_with_xacro_namespace_have_no_warnings(name):
     assert "xacro" in model.urdf
     # (tiago's own defects, an inertia no rigid body has, are other codes)
     assert [w for w in model.load().warnings if w.code == "xacro_leftover"] == []
+
+
+@pytest.mark.parametrize("name, warned", [("husky.urdf", True), ("husky.urdf.xacro", False), ("husky.xacro", False)])
+def test_a_file_named_urdf_that_holds_xacro_is_named_as_written(tmp_path, name, warned):
+    from fkref.readers.source import read_source
+
+    path = tmp_path / name
+    path.write_text('<robot name="r" xmlns:xacro="http://www.ros.org/wiki/xacro"><xacro:property name="l" value="0.5"/>'
+                    '<link name="a"/><link name="b"/><joint name="j" type="fixed"><parent link="a"/><child link="b"/>'
+                    '<origin xyz="${l} 0 0"/></joint></robot>')
+    robot = read_source(path).load()
+    codes = [w.code for w in robot.warnings]
+    assert codes == (["xacro_in_urdf"] if warned else []), robot.warnings
+    assert robot.fk()["b"][0, 3] == 0.5  # expanded either way
+    if warned:
+        assert robot.warnings[0].message.startswith(f"{path}: holds xacro, yet is named .urdf")
