@@ -27,7 +27,7 @@ LAYERS: tuple[tuple[str, ...], ...] = (
     ("fkref.engines",),
     ("fkref.harness",),
     ("fkref.reports",),
-    ("fkref.diff", "fkref.check", "fkref.project"),
+    ("fkref.diff", "fkref.check", "fkref.project", "fkref.snapshot"),
     ("fkref.cli",),
     ("fkref", "fkref.__main__", "fkref.testing", "fkref.docs"),
 )

@@ -6,7 +6,7 @@ from __future__ import annotations
 import argparse
 import sys
 from pathlib import Path
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any
 
 from fkref.check import (
     CheckOptions,
@@ -30,12 +30,14 @@ from fkref.cli.run import (
     say_how_it_ran,
     write_run_reports,
 )
+from fkref.cli.snapshot import against, print_against
 
 if TYPE_CHECKING:
     from fkref.readers.source import ModelSource
 
 
-def print_check(checked: ModelCheck, options: CheckOptions, trajectory: Path | None = None) -> None:
+def print_check(checked: ModelCheck, options: CheckOptions, trajectory: Path | None = None,
+                compared: dict[str, Any] | None = None) -> None:
     """One model's check on standard output: every result, the worst entries, the lint
     warnings, what each engine does differently, the verdict."""
     from fkref.harness.quantities import TITLES
@@ -83,7 +85,12 @@ def print_check(checked: ModelCheck, options: CheckOptions, trajectory: Path | N
             for note in notes:
                 print(f"  {engine}: {note}")
         print()
-    print(f"Verdict: {verdict(report, options)}.")
+    moved = ""
+    if compared is not None:
+        print_against(compared)
+        n = len(compared["differences"])
+        moved = f"; against {compared['golden']}: {n} difference{'s' if n > 1 else ''}, so it fails" if n else ""
+    print(f"Verdict: {verdict(report, options)}{moved}.")
 
 
 def cmd_check(args: argparse.Namespace) -> int:
@@ -92,11 +99,15 @@ def cmd_check(args: argparse.Namespace) -> int:
     xacro_args, more = split_xacro_args(args.xacro_args)
     models = [args.urdf, *more]
     if len(models) > 1 or Path(args.urdf).is_dir():
+        if args.against is not None:
+            raise UsageError("fkref check: --against is one model's golden file: give one model with it")
         if args.trajectory is not None:
             raise UsageError("fkref check: --trajectory is one robot's motion: give one model with it")
         return _check_many(args, models, [f"{k}:={v}" for k, v in xacro_args.items()])
     if args.exclude:
         raise UsageError("fkref check: --exclude leaves files of a folder out: give a folder with it")
+    if args.update and args.against is None:
+        raise UsageError("fkref check: --update writes the golden file of --against GOLDEN: give it")
     return _check_one(args)
 
 
@@ -104,13 +115,27 @@ def _check_one(args: argparse.Namespace) -> int:
     source, model_argv = read_model(args, args.xacro_args)  # bad input stops here, exit 2
     robot = source.load()  # a model that cannot be read: exit 2 before anything else is checked
     options = check_options(args, project_of(args))
-    targets = report_targets(args, {"the model": args.urdf, "the clip": args.trajectory})
+    targets = report_targets(args, {"the model": args.urdf, "the clip": args.trajectory,
+                                    "the golden file": args.against})
+    golden = None
+    if args.against is not None and not args.update:  # a bad golden file: exit 2 before any case runs
+        from fkref.snapshot import read_snapshot
+
+        if not args.against.is_file():
+            raise UsageError(f"fkref check: --against {args.against}: no such file (write it with fkref snapshot, "
+                             "or --update)")
+        golden = read_snapshot(args.against)
     checked = check_model(source, options, robot=robot, floating_base=args.floating_base, trajectory=args.trajectory,
                           model_argv=model_argv, on_result=Progress())
     say_how_it_ran(checked.engine_server, checked.report["complete"], checked.report["interrupted"])
+    compared = None
+    if args.against is not None:
+        compared = against(robot, args.urdf, args.against, golden)
+        checked.report["against"] = compared
     write_run_reports(checked.report, targets, args.strict)
-    print_check(checked, options, args.trajectory)
-    return exit_code(checked.report, args.strict)
+    print_check(checked, options, args.trajectory, compared)
+    code = exit_code(checked.report, args.strict)
+    return EXIT_FOUND if code == EXIT_OK and compared is not None and compared["differences"] else code
 
 
 def _check_many(args: argparse.Namespace, models: list[str], xacro_items: list[str]) -> int:

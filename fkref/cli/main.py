@@ -37,6 +37,7 @@ from fkref.cli.options import (
     int_in,
 )
 from fkref.cli.serve import cmd_serve
+from fkref.cli.snapshot import cmd_snapshot
 from fkref.errors import FkrefError
 
 
@@ -60,6 +61,9 @@ def build_parser() -> argparse.ArgumentParser:
                    help="the project file (default: fkref.toml here or in a folder above, up to the repository's "
                         "root): [check] options, and [[accept]]ed engine behaviours with their reasons")
     p.add_argument("--no-config", action="store_true", help="read no project file")
+    p.add_argument("--against", type=Path, metavar="GOLDEN",
+                   help="also compare the model with its golden file (fkref snapshot): a difference fails the run")
+    p.add_argument("--update", action="store_true", help="with --against: write the golden file anew instead")
     p.add_argument("--exclude", action="append", default=[], metavar="GLOB",
                    help="in a folder, leave out the files whose path (relative to the folder) or name matches GLOB "
                         "(repeatable); each is named as left out")
@@ -101,6 +105,14 @@ def build_parser() -> argparse.ArgumentParser:
     from fkref.cli.diff import add_parser as add_diff_parser
 
     add_diff_parser(sub)
+
+    p = sub.add_parser("snapshot", help="a model's golden file: its joint table, masses, centres of mass and every "
+                       "link's pose at the edge configurations, for check --against")
+    p.add_argument("urdf", metavar="model", help="the model file (URDF, xacro, MJCF or SDFormat), or - for standard input")
+    p.add_argument("xacro_args", nargs="*", metavar="name:=value", help="xacro arguments, ROS-style")
+    add_model_options(p)
+    p.add_argument("--out", type=Path, metavar="GOLDEN", help="write it here (default: standard output)")
+    p.set_defaults(func=cmd_snapshot)
 
     p = sub.add_parser("engines", help="installed engines and their versions")
     p.set_defaults(func=cmd_engines)

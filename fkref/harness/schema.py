@@ -141,5 +141,6 @@ class Report(TypedDict, total=False):
     warnings: dict[str, list[WarningJSON]]
     unexercised: dict[str, UnexercisedJSON]  # robot -> joints no pose moved (fkref.harness.coverage)
     not_checked: dict[str, NotCheckedJSON]  # check DIR: files found and not checked, with why
+    against: dict[str, Any]  # check --against GOLDEN: the differences from the golden file (fkref.snapshot)
     summary: SummaryJSON
     results: list[ResultJSON]

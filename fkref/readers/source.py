@@ -132,7 +132,7 @@ def _maybe_expand(
         return source
     urdf = expand_xacro(source.data, source.name, xacro_args, package_paths, filename=path)
     named = os.fsdecode(path).lower() if path is not None else ""
-    warnings = ()
+    warnings: tuple[LintWarning, ...] = ()
     if named.endswith(".urdf"):  # named URDF, yet xacro: engines read the file as written
         warnings = (LintWarning("xacro_in_urdf", f"{source.name}: holds xacro, yet is named .urdf: fkref expanded "
                                 "it with xacro; engines that read it as written (Pinocchio, MuJoCo, urdfdom) refuse it "

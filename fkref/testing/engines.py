@@ -36,6 +36,7 @@ def assert_engines_agree(
     strict: bool = False,
     exclude: Sequence[str] = (),
     project: str | os.PathLike[str] | None = None,
+    against: str | os.PathLike[str] | None = None,
 ) -> None:
     """Every engine (``engines``: names as ``fkref engines`` lists them; default every
     installed one) agrees with the reference on the model at ``path`` (a URDF, xacro,
@@ -50,6 +51,8 @@ def assert_engines_agree(
     globs, as ``fkref check DIR --exclude``) are named in the failure's message.
     ``project``: a project file (``fkref.toml``, `fkref.project`) whose ``[[accept]]``ed
     engine behaviours pass even under ``strict``, and whose ``strict`` applies.
+    ``against``: the model's golden file (``fkref snapshot``, `fkref.snapshot`): any
+    difference from it fails too, named (one model only).
     """
     from fkref.harness.quantities import QUANTITIES
     from fkref.readers.source import read_source
@@ -65,6 +68,14 @@ def assert_engines_agree(
             if failed(checked.report, strict):
                 raise AssertionError("\n".join([f"fkref check {where}: {verdict(checked.report, options)}",
                                                  *worst_entries(checked.report)]))
+            if against is not None:
+                from fkref.snapshot import compare, read_snapshot, snapshot
+
+                moved = compare(read_snapshot(Path(against)), snapshot(checked.robot, where))
+                if moved:
+                    raise AssertionError("\n".join([f"fkref check {where} --against {os.fspath(against)}: "
+                                                     f"{len(moved)} difference(s) from the golden file",
+                                                     *(f"  {d.text()}" for d in moved[:20])]))
             return
         found = model_paths([where], exclude)
         models = check_models(found.paths, options, floating_base=floating_base, left_out=found.left_out)

@@ -21,6 +21,8 @@ from typing import Any
 
 import pytest
 
+GOLDEN_SUFFIX = ".golden.json"  # a model's golden file, beside it: panda.urdf.golden.json
+
 
 def pytest_addoption(parser: pytest.Parser) -> None:
     parser.addini("fkref_models", "robot model files to check with fkref (glob patterns, relative to the rootdir)",
@@ -93,8 +95,11 @@ class ModelCheck(pytest.Item):
 
         engines = config.getini("fkref_engines") or None
         poses = _poses(config)
-        # The project's fkref.toml (its accepted engine behaviours), as fkref check finds it.
-        assert_engines_agree(self.path, engines=engines, poses=poses, project=find_project(self.path.parent))
+        # The project's fkref.toml (its accepted engine behaviours), as fkref check finds it,
+        # and the model's golden file beside it (MODEL.golden.json, fkref snapshot), if any.
+        golden = self.path.with_name(self.path.name + GOLDEN_SUFFIX)
+        assert_engines_agree(self.path, engines=engines, poses=poses, project=find_project(self.path.parent),
+                             against=golden if golden.is_file() else None)
 
     def repr_failure(self, excinfo: pytest.ExceptionInfo[BaseException], style: Any = None) -> str:
         if isinstance(excinfo.value, AssertionError):
