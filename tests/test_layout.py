@@ -192,3 +192,20 @@ def test_no_module_reaches_into_another_through_an_attribute():
                     and aliases[node.value.id] != name):
                 found.append(f"{path.relative_to(PACKAGE.parent)}:{node.lineno}: {aliases[node.value.id]}.{node.attr}")
     assert not found, "\n".join(found)
+
+
+# What the repository's root holds; anything else is a file committed by mistake (a
+# test's scratch file, a downloaded wheel).
+ROOT_ENTRIES = {".ci", ".gitignore", ".pre-commit-hooks.yaml", "README.md", "benchmarks", "docs", "fkref",
+                "pyproject.toml", "reports", "tests"}
+
+
+def test_the_repository_root_holds_only_what_it_should():
+    import subprocess
+
+    root = PACKAGE.parent
+    listed = subprocess.run(["git", "ls-files"], cwd=root, capture_output=True, text=True)
+    if listed.returncode != 0:
+        pytest.skip(f"not a git checkout: {listed.stderr.strip()[:80]}")
+    tracked = {line.split("/", 1)[0] for line in listed.stdout.splitlines()}
+    assert tracked <= ROOT_ENTRIES, f"unexpected files in the repository's root: {sorted(tracked - ROOT_ENTRIES)}"
