@@ -115,6 +115,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.set_defaults(func=cmd_snapshot)
 
     p = sub.add_parser("engines", help="installed engines and their versions")
+    p.add_argument("--rules", action="store_true",
+                   help="each engine's rules, and how many of its recorded corpus disagreements they explain")
     p.set_defaults(func=cmd_engines)
 
     p = sub.add_parser("serve", help="an engine server: keeps every installed engine imported, so that check and "
