@@ -72,8 +72,12 @@ def render(report: Report, strict: bool = False) -> str:
         _element(properties, "property", name=name, value=value)
     failures = skipped = errors = 0
     still = unexercised_lines(report)
+    not_applicable = []  # an engine that computes no such quantity: nothing to test, not a skip
     for r in results:
         quantity = str(r.get("quantity") or "fk")
+        if r["status"] == Status.UNSUPPORTED and str(r.get("reason", "")).startswith(f"{r['engine']} computes no"):
+            not_applicable.append(f"{r['robot']}: {r.get('reason', '')}")
+            continue
         # One test per robot, engine and quantity; FK keeps the robot's name alone.
         attrs = {"classname": f"fkref.{r['engine']}", "name": r["robot"] if quantity == "fk" else f"{r['robot']} ({quantity})"}
         seconds = _seconds(number(r, "total_time_s"))
@@ -82,7 +86,11 @@ def render(report: Report, strict: bool = False) -> str:
         case = _element(suite, "testcase", **attrs)
         if is_failure(r, strict):
             failures += 1
-            _element(case, "failure", _details(r), message=failure_reason(r, strict), type=r["status"])
+            # What failed, in the title CI shows: engine, quantity, status and why.
+            title = f"{r['engine']} {quantity}: {failure_reason(r, strict)}"
+            if r.get("reason") and str(r["reason"]) not in title:
+                title += f": {r['reason']}"
+            _element(case, "failure", _details(r), message=title, type=r["status"])
         elif r["status"] != Status.AGREE:
             skipped += 1
             finding = r.get("finding")
@@ -95,7 +103,10 @@ def render(report: Report, strict: bool = False) -> str:
                        + "\n".join(f"{w.get('code', '')}: {w.get('message', '')}" for w in lint))
         if out:
             _element(case, "system-out", "\n".join(out))
-    tests = len(results)
+    tests = len(results) - len(not_applicable)
+    suite_out = []  # one <system-out> for the suite, as the JUnit schema allows
+    if not_applicable:
+        suite_out.append("not applicable (the engine computes no such quantity):\n" + "\n".join(not_applicable))
     not_checked = report.get("not_checked") or {}
     for path, entry in not_checked.items():
         if entry.get("status") == "unreadable":  # fails the run (exit 2): a test in error, where CI shows it
@@ -107,7 +118,9 @@ def render(report: Report, strict: bool = False) -> str:
     left_out = [f"{path}: {entry.get('reason', '')}" for path, entry in not_checked.items()
                 if entry.get("status") != "unreadable"]
     if left_out:
-        _element(suite, "system-out", "files found and not checked:\n" + "\n".join(left_out))
+        suite_out.append("files found and not checked:\n" + "\n".join(left_out))
+    if suite_out:
+        _element(suite, "system-out", "\n".join(suite_out))
     if not complete:
         tests += 1
         errors += 1

@@ -493,6 +493,16 @@ def test_junit_parses_with_every_nasty_name():
     assert "ctrlchar" in names and "bad.urdf" in names and "nonchar" in names and "<script>alert(1)</script>" in names
 
 
+def test_junit_leaves_out_what_an_engine_does_not_compute_and_names_it_once():
+    results = [result("a", status="unsupported", reason="e1 computes no Jacobian"), result("b"),
+               result("c", status="unsupported", reason="no planar joints")]
+    root = ET.fromstring(junit.render(report(results), False))
+    names = [c.get("name") for c in root.findall("testcase")]
+    assert names == ["b", "c"] and root.get("tests") == "2" and root.get("skipped") == "1"  # a lacking feature: a skip
+    assert "not applicable (the engine computes no such quantity):\na: e1 computes no Jacobian" in \
+        str(child(root, "system-out").text)
+
+
 def test_junit_failures_follow_the_verdict():
     results = [disagreeing("a"), disagreeing("b", match=Match.EXPLAINED), disagreeing("c", match=Match.UNEXPLAINED),
                result("d", finding=finding(Match.RESOLVED)), result("e", finding=finding(Match.RESOLVED_IN_NEWER)),
@@ -505,7 +515,9 @@ def test_junit_failures_follow_the_verdict():
         assert failed == {r["robot"] for r in rep["results"] if verdict.is_failure(r, strict)}
         for name in failed:
             r = next(r for r in rep["results"] if r["robot"] == name)
-            assert child(by_name[name], "failure").get("message") == verdict.failure_reason(r, strict)
+            message = str(child(by_name[name], "failure").get("message"))
+            # the title says what failed: engine, quantity, why (and the result's reason)
+            assert message.startswith(f"{r['engine']} {r.get('quantity') or 'fk'}: {verdict.failure_reason(r, strict)}")
         assert root.get("failures") == str(len(failed)) and root.get("errors") == "0"
         assert child(root, "properties/property[@name='complete']").get("value") == "true"
     assert "fkref fk model.urdf" in child_text(ET.fromstring(junit.render(rep)), "testcase[@name='a']/failure")
