@@ -461,8 +461,16 @@ def test_a_joint_no_pose_moves_is_named_by_the_verdict_and_fails_under_strict(ca
     assert report["unexercised"] == {"locked": {"joints": ["lock"], "links": ["arm"], "poses": 9}}
     for name in ("r.md", "r.xml", "r.html"):
         assert "joint &#x27;lock&#x27;" in (text := (tmp_path / name).read_text()) or "joint 'lock'" in text, name
+    # Under --strict a range that is one point is a lint error first (range_single_point)...
+    code, _, err = run_cli(capsys, "check", str(model), "--engines", "pinocchio", "--poses", "4", "--strict")
+    assert code == 2 and "[range_single_point]" in err, err
+    # ...and a joint no pose moves for another reason (a mimic with multiplier 0) fails the run.
+    still = _LOCKED.replace('<limit lower="0.5" upper="0.5" effort="1" velocity="1"/>',
+                            '<limit lower="-1" upper="1" effort="1" velocity="1"/>').replace(
+        '<parent link="arm"/><child link="hand"/>', '<parent link="arm"/><child link="hand"/><mimic joint="lock" multiplier="0"/>')
+    model.write_text(still)
     code, out, _ = run_cli(capsys, "check", str(model), "--engines", "pinocchio", "--poses", "4", "--strict")
-    assert code == 1 and "it fails under --strict" in out, out
+    assert code == 1 and "joint 'wrist' never moved" in out and "it fails under --strict" in out, out
 
 
 def test_a_folder_check_and_assert_engines_agree_name_a_joint_no_pose_moves(capsys, tmp_path):
@@ -472,7 +480,7 @@ def test_a_folder_check_and_assert_engines_agree_name_a_joint_no_pose_moves(caps
     code, out, _ = run_cli(capsys, "check", str(tmp_path), "--engines", "pinocchio", "--poses", "2")
     assert code == 0 and "joint 'lock' never moved" in out, out
     assert_engines_agree(tmp_path / "locked.urdf", engines=["pinocchio"], poses=2)  # agrees: not strict
-    with pytest.raises(AssertionError, match="joint 'lock' never moved"):
+    with pytest.raises(AssertionError, match=r"range_single_point"):  # under strict: the lint first
         assert_engines_agree(tmp_path / "locked.urdf", engines=["pinocchio"], poses=2, strict=True)
 
 
