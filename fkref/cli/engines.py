@@ -21,11 +21,10 @@ def _rules() -> int:
     """``fkref engines --rules``: each engine's rules, and how many of its recorded corpus
     disagreements they explain from the model alone (the rest: rules still to write)."""
     from fkref.engines import registry
-    from fkref.engines.rules import coverage
 
     for name in registry.ENGINES:
         engine = registry.get_engine(name)
-        explained, total, _ = coverage(name)
+        explained, total, _ = registry.rules_coverage(name)
         rules = ", ".join(r.name for r in engine.rules) or "none"
         print(f"{name:<20} {explained:>3} of {total:>3} recorded disagreements explained by its rules: {rules}")
     return EXIT_OK

@@ -28,7 +28,7 @@ from fkref.engines.status import Status
 from fkref.engines.tolerances import Tolerance
 
 __all__ = ["ENGINES", "ENTRY_POINT_GROUP", "available_engines", "get_engine", "tolerance_for", "all_findings",
-           "finding_for"]
+           "finding_for", "rules_coverage"]
 
 ENTRY_POINT_GROUP = "fkref.engines"
 
@@ -108,3 +108,31 @@ def finding_for(engine: str, robot: str, quantity: str = "fk") -> Finding | None
          if f.engine == engine and f.robot == robot and (f.quantity == quantity or f.status in _CASE_STATUSES)),
         None,
     )
+
+
+def rules_coverage(engine: str) -> tuple[int, int, list[str]]:
+    """How far ``engine``'s rules reach: of its recorded corpus disagreements (each on a
+    robot the registry can load), how many the rules explain from the model alone, and
+    the cases they do not (``"ROBOT QUANTITY"``): where a rule is still to be written."""
+    from fkref.corpus.registry import FLOATING_BASE_SUFFIX, get
+    from fkref.engines.rules import explain
+    from fkref.engines.status import Status
+    from fkref.errors import FkrefError
+
+    found = get_engine(engine)
+    explained, total, missing = 0, 0, []
+    for f in found.findings:
+        if f.status != Status.DISAGREE:
+            continue
+        base = f.robot.removesuffix(FLOATING_BASE_SUFFIX)
+        try:
+            robot = get(base).load()
+        except (FkrefError, KeyError):
+            continue
+        robot = robot.with_floating_base() if base != f.robot else robot
+        total += 1
+        if explain(found.rules, robot, Status.DISAGREE, f.quantity, f.links, "") is not None:
+            explained += 1
+        else:
+            missing.append(f"{f.robot} {f.quantity}")
+    return explained, total, missing

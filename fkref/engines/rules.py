@@ -29,7 +29,7 @@ from fkref.engines.triggers import TRIGGERS, Trigger, fire
 if TYPE_CHECKING:
     from fkref.robot import Robot
 
-__all__ = ["Rule", "RulesError", "parse_rules", "explain", "coverage"]
+__all__ = ["Rule", "RulesError", "parse_rules", "explain"]
 
 _FIELDS = {"name", "status", "quantities", "trigger", "summary", "message"}
 
@@ -118,29 +118,3 @@ def explain(rules: Iterable[Rule], robot: Robot, status: str, quantity: str, lin
                       + "; ".join(f"{r.name}, set off by {t.text()}" for r, t in fired),
             "trigger": sorted({name for _, t in fired for name, _ in t.joints})}
 
-
-def coverage(engine: str) -> tuple[int, int, list[str]]:
-    """How far ``engine``'s rules reach: of its recorded corpus disagreements (each on a
-    robot the registry can load), how many the rules explain from the model alone, and
-    the cases they do not (``"ROBOT QUANTITY"``): where a rule is still to be written."""
-    from fkref.corpus.registry import FLOATING_BASE_SUFFIX, get
-    from fkref.engines import registry
-    from fkref.errors import FkrefError
-
-    found = registry.get_engine(engine)
-    explained, total, missing = 0, 0, []
-    for f in found.findings:
-        if f.status != Status.DISAGREE:
-            continue
-        base = f.robot.removesuffix(FLOATING_BASE_SUFFIX)
-        try:
-            robot = get(base).load()
-        except (FkrefError, KeyError):
-            continue
-        robot = robot.with_floating_base() if base != f.robot else robot
-        total += 1
-        if explain(found.rules, robot, Status.DISAGREE, f.quantity, f.links, "") is not None:
-            explained += 1
-        else:
-            missing.append(f"{f.robot} {f.quantity}")
-    return explained, total, missing

@@ -147,12 +147,10 @@ def test_two_behaviours_on_two_branches_explain_one_result_together():
 
 
 def test_engines_rules_says_how_far_each_engines_rules_reach(capsys):
-    from fkref.engines.rules import coverage
-
     code, out, _ = run_cli(capsys, "engines", "--rules")
     lines = {line.split()[0]: line for line in out.splitlines()}
     assert code == 0 and set(lines) == set(registry.ENGINES)
-    explained, total, missing = coverage("pytransform3d")
+    explained, total, missing = registry.rules_coverage("pytransform3d")
     assert f"{explained:>3} of {total:>3} recorded disagreements" in lines["pytransform3d"]
     assert "CLIPS_TO_LIMITS" in lines["pytransform3d"] and "none" in lines["idyntree"]
     # The one pytransform3d behaviour without a rule: a link named like its robot.
