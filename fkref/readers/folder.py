@@ -16,6 +16,7 @@ target is gone) is still a model: checking it fails as it does given alone.
 
 from __future__ import annotations
 
+import contextlib
 import fnmatch
 import os
 import re
@@ -111,11 +112,10 @@ def _includes(path: Path, packages: dict[str, Path]) -> list[Path]:
     return targets
 
 
-def _same_file(a: Path, b: Path) -> bool:
-    try:
-        return a.samefile(b)
-    except OSError:
-        return False
+def _identity(path: Path) -> tuple[int, int]:
+    """What a file is on disk (device, inode): the same for every name of it."""
+    info = os.stat(path)
+    return info.st_dev, info.st_ino
 
 
 def scan_folder(folder: Path, exclude: Sequence[str] = ()) -> FolderScan:
@@ -144,11 +144,18 @@ def scan_folder(folder: Path, exclude: Sequence[str] = ()) -> FolderScan:
     packages = _packages(folder)
     parts: dict[Path, Path] = {}  # part -> the model that includes it
     found = candidates + list(scan.left_out)  # a part is named as one, whatever its root
+    by_file: dict[tuple[int, int], Path] = {}  # each found file by what it is on disk (a link is its file)
+    for path in found:
+        with contextlib.suppress(OSError):
+            by_file.setdefault(_identity(path), path)
     for path in candidates:
         for target in _includes(path, packages):
-            for other in found:
-                if other != path and other not in parts and _same_file(other, target):
-                    parts[other] = path
+            try:
+                other = by_file.get(_identity(target))
+            except OSError:
+                continue  # an include of a file that is not there: its model's reader says so
+            if other is not None and other != path and other not in parts:
+                parts[other] = path
     for path in found:
         if path in parts and not scan.left_out.get(path, "").startswith("excluded"):
             scan.left_out[path] = f"included by {parts[path]} (a part of that model)"
