@@ -17,7 +17,7 @@ from typing import BinaryIO
 
 from fkref.errors import FkrefError
 
-__all__ = ["FILE_MB_ENV", "XACRO_SECONDS_ENV", "XACRO_MB_ENV", "max_file_bytes", "xacro_seconds", "xacro_bytes",
+__all__ = ["FILE_MB_ENV", "XACRO_SECONDS_ENV", "XACRO_MB_ENV", "max_file_bytes", "xacro_seconds", "xacro_bytes", "raise_hint",
            "read_bounded", "read_stream_bounded"]
 
 FILE_MB_ENV = "FKREF_MAX_FILE_MB"
