@@ -467,8 +467,9 @@ def _explained(report: Report) -> list[str]:
             joints = finding.get("trigger", [])
             shown = ", ".join(repr(j) for j in joints[:3]) + (f" and {len(joints) - 3} more" if len(joints) > 3 else "")
             accepted = f", accepted: {finding['accepted']}" if finding.get("accepted") else ""
+            kind = finding.get("trigger_kind", "joint")
             out.append(f"{r['engine']} on {TITLES[r.get('quantity', 'fk')]} by its known behaviour "
-                       f"{finding['rule']}, set off by joint{'s' if len(joints) > 1 else ''} {shown}{accepted}")
+                       f"{finding['rule']}, set off by {kind}{'s' if len(joints) > 1 else ''} {shown}{accepted}")
     return out
 
 

@@ -116,5 +116,6 @@ def explain(rules: Iterable[Rule], robot: Robot, status: str, quantity: str, lin
             "rule": ", ".join(r.name for r, _ in fired),
             "detail": f"{engine}'s known behaviour{'s' if len(fired) > 1 else ''} "
                       + "; ".join(f"{r.name}, set off by {t.text()}" for r, t in fired),
-            "trigger": sorted({name for _, t in fired for name, _ in t.joints})}
+            "trigger": sorted({name for _, t in fired for name, _ in t.joints}),
+            "trigger_kind": fired[0][1].kind if len({t.kind for _, t in fired}) == 1 else "element"}
 

@@ -28,7 +28,8 @@ class FindingMatchJSON(TypedDict, total=False):
     match: str  # a `fkref.engines.status.Match` value
     detail: str
     rule: str  # the engine's rules that explain the result on this model (fkref.engines.rules), if any did
-    trigger: list[str]  # ...and the joints that set them off
+    trigger: list[str]  # ...and the joints (or links) that set them off
+    trigger_kind: str  # "joint", "link", or "element" when both
     accepted: str  # why the project (fkref.toml) accepts those rules, and the file
 
 

@@ -71,6 +71,8 @@ def test_a_load_failure_is_explained_by_its_message_and_its_trigger():
     assert found is not None and found["rule"] == "MIMIC_ON_FIXED"
     assert explain(rules, robot, "load_failed", "fk", [], "RuntimeError: another failure") is None
     assert explain(rules, _robot("ur5_robot"), "load_failed", "fk", [], finding.message) is None  # no such mimic
+    weighed = explain(rules, _robot("bolt"), "disagree", "com", ["com"], "")
+    assert weighed is not None and weighed["trigger_kind"] == "link"  # massless links, named as links
 
 
 def test_a_disagreement_beyond_the_links_a_trigger_predicts_is_unexplained():
