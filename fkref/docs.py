@@ -105,7 +105,7 @@ def rules_table() -> str:
         for rule in registry.get_engine(name).rules:
             what = "a load failure" if rule.status == "load_failed" else \
                 "a disagreement on " + ", ".join(NOUNS.get(q, q) for q in rule.quantities)
-            doc = " ".join((TRIGGERS[rule.trigger].__doc__ or "").split())
+            doc = " ".join((TRIGGERS[rule.trigger].__doc__ or "").split()).replace("``", "`")  # Markdown code
             lines.append(f"| {name} | `{rule.name}` | {what} | `{rule.trigger}`: {_cell(doc)} | {_cell(rule.summary)} |")
     return "\n".join(lines)
 
