@@ -247,3 +247,37 @@ def test_urdf_reads_exactly_as_before(tmp_path):
     leftover = tmp_path / "leftover.urdf"
     leftover.write_bytes(b'<robot name="r"><link name="a"/><link name="${n}"/></robot>')
     assert read_source(leftover).data == leftover.read_bytes()
+
+
+def _repository(root, reach="0.25"):
+    """A repository: mypkg (its package.xml) with the model including its own part, and
+    a sibling package the model includes too."""
+    (root / ".git").mkdir(parents=True)
+    pkg = make_package(root / "src", package_xml_name="mypkg")
+    write(pkg / "urdf" / "part.xacro", PART.replace("0 0 0.25", f"0 0 {reach}"))
+    other = make_package(root / "src", folder="other", package_xml_name="other_pkg")
+    write(other / "urdf" / "part.xacro", PART.replace('name="tool"', 'name="other_tool"'))  # another macro
+    model = WITH_INCLUDE.replace('<link name="base"/>',
+                                 '<xacro:include filename="$(find other_pkg)/urdf/part.xacro"/><link name="base"/>', 1)
+    return write(pkg / "urdf" / "robot.urdf.xacro", model)
+
+
+def test_find_resolves_to_the_enclosing_package_and_its_repository_without_ros_package_path(tmp_path, monkeypatch):
+    monkeypatch.delenv("ROS_PACKAGE_PATH", raising=False)
+    model = _repository(tmp_path / "repo")
+    assert joint_xyz(read_source(model), "tool_joint") == pytest.approx((0, 0, 0.25))
+
+
+def test_each_revision_resolves_to_its_own_tree_before_ros_package_path(tmp_path, monkeypatch):
+    old, new = _repository(tmp_path / "old", "0.25"), _repository(tmp_path / "new", "0.5")
+    monkeypatch.setenv("ROS_PACKAGE_PATH", str(tmp_path / "old" / "src"))  # another tree on the path
+    assert joint_xyz(read_source(new), "tool_joint") == pytest.approx((0, 0, 0.5))
+    assert joint_xyz(read_source(old), "tool_joint") == pytest.approx((0, 0, 0.25))
+
+
+def test_outside_a_repository_only_the_enclosing_package_is_found(tmp_path, monkeypatch):
+    monkeypatch.delenv("ROS_PACKAGE_PATH", raising=False)
+    model = _repository(tmp_path / "repo")
+    (tmp_path / "repo" / ".git").rmdir()  # no repository: the sibling package is not searched for
+    with pytest.raises(XacroError, match="unknown package 'other_pkg'"):
+        read_source(model).load()

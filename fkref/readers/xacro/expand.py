@@ -230,18 +230,46 @@ def _walk_packages(root: str) -> Iterator[tuple[str, str, bool]]:
         level = below
 
 
+def _repository_package(pkg: str, near: str) -> str | None:
+    """The package ``pkg`` of the repository that holds the file ``near``: a folder above
+    it whose ``package.xml`` names pkg (the file's own package), else one anywhere in
+    that repository (the folders up to the nearest ``.git``; none without one)."""
+    directory = os.path.dirname(os.path.abspath(near))
+    top = None
+    while True:
+        if os.path.isfile(os.path.join(directory, "package.xml")) and _package_xml_name(directory) == pkg:
+            return directory
+        if os.path.exists(os.path.join(directory, ".git")):
+            top = directory
+            break
+        parent = os.path.dirname(directory)
+        if parent == directory:
+            break
+        directory = parent
+    if top is None:
+        return None
+    return next((d for name, d, has_xml in _walk_packages(top) if has_xml and name == pkg), None)
+
+
 def find_package(
-    pkg: str, package_paths: Mapping[str, str | os.PathLike] | None = None, ros_package_path: str | None = None
+    pkg: str, package_paths: Mapping[str, str | os.PathLike] | None = None, ros_package_path: str | None = None,
+    near: str | None = None,
 ) -> str:
-    """The directory of package ``pkg``: an explicit mapping, else the first
-    ``ROS_PACKAGE_PATH`` entry (``ros_package_path``, default the environment's) that
-    holds it. Raises `_UnknownPackage` naming it and the packages found."""
+    """The directory of package ``pkg``: an explicit mapping; else, for a file ``near``,
+    the package of that name in the file's own repository (its enclosing package first:
+    a revision's files resolve to that revision's tree, with no ``ROS_PACKAGE_PATH``);
+    else the first ``ROS_PACKAGE_PATH`` entry (``ros_package_path``, default the
+    environment's) that holds it. Raises `_UnknownPackage` naming it and the packages found."""
     mapping = dict(package_paths or {})
     if pkg in mapping:
         directory = os.fsdecode(os.fspath(mapping[pkg]))
         if not os.path.isdir(directory):
             raise _UnknownPackage(f"package {pkg!r} is mapped to {printable_name(directory)!r}, not a directory")
         return os.path.abspath(directory)
+    if near is not None:
+        found_near = _repository_package(pkg, near)
+        if found_near is not None:
+            return os.path.abspath(found_near)
     if ros_package_path is None:
         ros_package_path = os.environ.get("ROS_PACKAGE_PATH", "")
     roots = [p for p in ros_package_path.split(os.pathsep) if p]
@@ -340,7 +368,7 @@ def expand_xacro(
     import xml.parsers.expat
 
     def find(pkg: str) -> str:
-        return find_package(str(pkg), package_paths)
+        return find_package(str(pkg), package_paths, near=base)
 
     mappings = {str(k): str(v) for k, v in (args or {}).items()}
 
