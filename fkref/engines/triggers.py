@@ -141,8 +141,11 @@ def mimic_on_fixed(robot: Robot) -> Trigger | None:
 
 
 def zero_mass_link(robot: Robot) -> Trigger | None:
-    """A link whose ``<inertial>`` gives mass 0 (an engine may weigh it otherwise)."""
-    hits = tuple((link.name, "mass 0") for link in robot.links if link.mass == 0.0)
+    """A link whose ``<inertial>`` gives mass 0 and a non-zero ``<inertia>`` (an engine
+    may weigh it otherwise); one whose reader keeps no inertia (MJCF, SDFormat) counts
+    when its mass is 0."""
+    hits = tuple((link.name, "mass 0, inertia not 0" if link.inertia else "mass 0") for link in robot.links
+                 if link.mass == 0.0 and (link.inertia is None or any(link.inertia)))
     return Trigger(hits, frozenset(name for name, _ in hits), kind="link") if hits else None
 
 

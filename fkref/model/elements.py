@@ -121,4 +121,8 @@ class Link:
     name: str
     inertial_origin: Origin | None = None
     mass: float | None = None
+    # The <inertia> as written (ixx, ixy, ixz, iyy, iyz, izz) [kg m^2], when a reader keeps
+    # it: FK does not use it; the lint and the engines' rules do (Drake weighs a massless
+    # link with an inertia).
+    inertia: tuple[float, float, float, float, float, float] | None = None
     auxiliary: bool = False

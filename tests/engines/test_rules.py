@@ -157,3 +157,17 @@ def test_engines_rules_says_how_far_each_engines_rules_reach(capsys):
     assert "CLIPS_TO_LIMITS" in lines["pytransform3d"] and "none" in lines["idyntree"]
     # The one pytransform3d behaviour without a rule: a link named like its robot.
     assert missing == ["edge/pytransform3d_robot_named_like_link fk"] and explained == total - 1
+
+
+@pytest.mark.parametrize("inertia, fires", [("0 0 0 0 0 0", False), ("1e-7 0 0 1e-7 0 1e-7", True)])
+def test_a_massless_link_sets_drakes_rule_off_only_with_an_inertia(inertia, fires):
+    import fkref
+
+    ixx, ixy, ixz, iyy, iyz, izz = inertia.split()
+    robot = fkref.parse_urdf(
+        '<robot name="r"><link name="base"><inertial><mass value="1"/><inertia ixx="1" ixy="0" ixz="0" iyy="1" '
+        'iyz="0" izz="1"/></inertial></link><link name="foot"><inertial><mass value="0"/>'
+        f'<inertia ixx="{ixx}" ixy="{ixy}" ixz="{ixz}" iyy="{iyy}" iyz="{iyz}" izz="{izz}"/></inertial></link>'
+        '<joint name="j" type="fixed"><parent link="base"/><child link="foot"/></joint></robot>')
+    assert robot.link("foot").inertia is not None
+    assert (fire("zero_mass_link", robot) is not None) == fires

@@ -105,8 +105,8 @@ def _parse_link(ctx: _Context, element: ET.Element) -> Link:
     where = f"<link name={name!r}> <inertial>"
     mass_element = ctx.first(inertial, "mass", where)
     mass = None if mass_element is None else ctx.optional_number(mass_element, "value", f"{where} <mass>")
-    _lint_inertial(ctx, inertial, where, mass)
-    return Link(name, ctx.origin(inertial, where), mass)
+    inertia = _lint_inertial(ctx, inertial, where, mass)
+    return Link(name, ctx.origin(inertial, where), mass, inertia=inertia)
 
 
 def _lint_axis(ctx: _Context, element: ET.Element, where: str, raw: tuple[float, float, float], norm: float) -> None:
@@ -125,19 +125,21 @@ def _lint_axis(ctx: _Context, element: ET.Element, where: str, raw: tuple[float,
 _INERTIA_KEYS = ("ixx", "ixy", "ixz", "iyy", "iyz", "izz")
 
 
-def _lint_inertial(ctx: _Context, inertial: ET.Element, where: str, mass: float | None) -> None:
+def _lint_inertial(ctx: _Context, inertial: ET.Element, where: str, mass: float | None
+                   ) -> tuple[float, float, float, float, float, float] | None:
     """The physics of an <inertial>, which FK does not use but engines do: a negative
     mass, an inertia that is no rigid body's (not positive semi-definite, or principal
-    moments that break A + B >= C, which MuJoCo refuses), a massless link with inertia."""
+    moments that break A + B >= C, which MuJoCo refuses), a massless link with inertia.
+    Returns the inertia as written (None: none, or not six numbers)."""
     if mass is not None and mass < 0:
         ctx.warn("mass_negative", inertial, f"{where} <mass>", f"mass {mass:g} kg is negative",
                  "fkref uses it as written for the centre of mass")
     element = ctx.first(inertial, "inertia", where)
     if element is None:
-        return
+        return None
     values = {k: _quiet_number(element.get(k)) for k in _INERTIA_KEYS}
     if any(v is None for v in values.values()):
-        return  # missing or not a number: engines say so; FK does not need it
+        return None  # missing or not a number: engines say so; FK does not need it
     ixx, ixy, ixz, iyy, iyz, izz = (float(values[k]) for k in _INERTIA_KEYS)  # type: ignore[arg-type]
     import numpy as np
 
@@ -156,6 +158,7 @@ def _lint_inertial(ctx: _Context, inertial: ET.Element, where: str, mass: float 
         ctx.warn("inertia_without_mass", element, f"{where} <inertia>",
                  f"mass 0 with a non-zero inertia (largest moment {c:.3g} kg m^2)",
                  "fkref weighs the link 0 kg; Drake weighs it 1 kg")
+    return ixx, ixy, ixz, iyy, iyz, izz
 
 
 def _quiet_number(text: str | None) -> float | None:
