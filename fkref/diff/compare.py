@@ -47,7 +47,8 @@ if TYPE_CHECKING:  # numpy and the model load when the command runs, not when th
     from fkref.model.elements import Joint
     from fkref.robot import Robot
 
-__all__ = ["SCHEMA_NAME", "SCHEMA_VERSION", "DEFAULT_TOLERANCE", "DEFAULT_POSES", "Change", "LinkEffect", "DiffResult", "diff"]
+__all__ = ["SCHEMA_NAME", "SCHEMA_VERSION", "DEFAULT_TOLERANCE", "DEFAULT_POSES", "Change", "InertialChange", "LinkEffect",
+           "DiffResult", "diff"]
 
 
 SCHEMA_NAME = "fkref-diff"
@@ -70,6 +71,18 @@ class Change:
     after: Any
     kind: str  # MOTION, PLACEMENT or NONE
     note: str = ""
+
+
+@dataclass
+class InertialChange:
+    """A common link's mass [kg] or centre of mass [m, in the link's frame] that differs:
+    the centre of mass, a compared quantity, moves with it, whatever the poses show."""
+
+    link: str
+    field: str  # "mass" or "com"
+    before: Any
+    after: Any
+    amount: float  # [kg] or [m]
 
 
 @dataclass
@@ -102,6 +115,7 @@ class DiffResult:
     only_old_joints: list[str] = field(default_factory=list)
     only_new_joints: list[str] = field(default_factory=list)
     rename_hints: list[tuple[str, str]] = field(default_factory=list)
+    inertials: list[InertialChange] = field(default_factory=list)
     effects: list[LinkEffect] = field(default_factory=list)  # sorted, largest first
     sampled: list[str] = field(default_factory=list)  # old names of the joints the poses move
     poses: dict[str, np.ndarray] = field(default_factory=dict)  # old name -> (B,) or (B, nq)
@@ -132,6 +146,9 @@ class DiffResult:
         motion = [c for c in self.changes if c.kind == MOTION]
         if motion:
             out.append(f"{len(motion)} change(s) of joint motion, or that no pose sees")
+        if self.inertials:
+            out.append(f"{len(self.inertials)} change(s) of a link's mass or centre of mass (largest: "
+                       f"{self.inertials[0].link} {self.inertials[0].field})")
         for side in ("old", "new"):
             loops = self.loops_only(side)
             moving = [n for n in self.moving_only(side) if n not in loops]
@@ -398,11 +415,34 @@ def diff(old: Robot, new: Robot, *, joint_map: list[tuple[str, str]] | None = No
             jb = new_joints[b]
             if ja.child == jb.child and ja.type == jb.type:
                 result.rename_hints.append((a, b))
+    _inertials(result)
     _poses(result, np.random.default_rng(seed))
     _effects(result)
     if result.relative_to is not None:
         _judge_above(result)
     return result
+
+
+def _inertials(result: DiffResult) -> None:
+    """The common links whose mass or centre of mass differs beyond the tolerance."""
+    pos_tol, _ = result.tolerance
+    new_links = {link.name: link for link in result.new.links}
+    found = []
+    for a in result.old.links:
+        b = new_links.get(a.name)
+        if b is None or a.auxiliary:
+            continue
+        if (a.mass is None) != (b.mass is None) or (a.mass is not None and b.mass is not None
+                                                    and abs(a.mass - b.mass) > pos_tol * max(1.0, abs(a.mass))):
+            amount = math.inf if a.mass is None or b.mass is None else abs(a.mass - b.mass)
+            found.append(InertialChange(a.name, "mass", a.mass, b.mass, amount))
+        ca = [float(v) for v in a.inertial_origin.xyz] if a.inertial_origin is not None else None
+        cb = [float(v) for v in b.inertial_origin.xyz] if b.inertial_origin is not None else None
+        if ca != cb:
+            amount = math.inf if ca is None or cb is None else math.dist(ca, cb)
+            if amount > pos_tol:
+                found.append(InertialChange(a.name, "com", ca, cb, amount))
+    result.inertials = sorted(found, key=lambda c: (-c.amount if math.isfinite(c.amount) else -math.inf, c.link))
 
 
 def _judge_above(result: DiffResult) -> None:

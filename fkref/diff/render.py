@@ -67,6 +67,11 @@ def render_text(result: DiffResult) -> str:
         note = f"; {c.note}" if c.note else ""
         lines.append(f"  joint {ol(_joint_label(c))}: {c.field}: {ol(_value_text(c.before))} -> "
                      f"{ol(_value_text(c.after))}  [{labels[c.kind]}{note}]")
+    for inertial in r.inertials:
+        unit = "kg" if inertial.field == "mass" else "m"
+        lines.append(f"  link {ol(inertial.link)}: {'mass' if inertial.field == 'mass' else 'centre of mass'}: "
+                     f"{ol(_value_text(inertial.before))} -> {ol(_value_text(inertial.after))} {unit}  "
+                     "[moves the centre of mass]")
     for what, names in (("links only in OLD", r.only_old_links), ("links only in NEW", r.only_new_links),
                         ("joints only in OLD", r.only_old_joints), ("joints only in NEW", r.only_new_joints)):
         if names:
@@ -109,6 +114,8 @@ def to_json(result: DiffResult) -> dict[str, Any]:
         "strict": r.strict,
         "changes": [{"joint": c.joint, "new_joint": c.new_joint, "field": c.field, "before": c.before,
                      "after": c.after, "affects_fk": c.kind, "note": c.note} for c in r.changes],
+        "inertials": [{"link": c.link, "field": c.field, "before": c.before, "after": c.after,
+                       "amount": c.amount if c.amount != float("inf") else None} for c in r.inertials],
         "only_in_old": {"links": r.only_old_links, "joints": r.only_old_joints},
         "only_in_new": {"links": r.only_new_links, "joints": r.only_new_joints},
         "rename_hints": [{"old": a, "new": b} for a, b in r.rename_hints],
@@ -140,6 +147,10 @@ def render_markdown(result: DiffResult) -> str:
                 f"| {e(c.kind)} | {e(c.note)} |" for c in r.changes]
     else:
         out.append("No change in the joints found in both.")
+    if r.inertials:
+        out += ["", "| link | mass or centre of mass | before | after |", "|---|---|---|---|"]
+        out += [f"| {e(c.link)} | {e(c.field)} | {e(_value_text(c.before))} | {e(_value_text(c.after))} |"
+                for c in r.inertials]
     out.append("")
     for what, names in (("Links only in OLD", r.only_old_links), ("Links only in NEW", r.only_new_links),
                         ("Joints only in OLD", r.only_old_joints), ("Joints only in NEW", r.only_new_joints)):

@@ -444,3 +444,21 @@ def test_a_free_bodys_starting_pose_is_a_default_change(capsys, tmp_path):
     assert change["before"][:3] == [0.0, 0.0, 1.0] and change["after"][:3] == [0.5, 0.0, 1.0]
     assert "default" in out
     assert run_args(capsys, str(old), str(new), "--strict")[0] == EXIT_FOUND
+
+
+def _with_inertial(mass: str = "1.5", com: str = "0.1 0 0") -> str:
+    joints = _arm()
+    text = _urdf(joints)
+    return text.replace('<link name="l2"/>', f'<link name="l2"><inertial><origin xyz="{com}"/><mass value="{mass}"/>'
+                        '<inertia ixx="0.01" iyy="0.01" izz="0.01" ixy="0" ixz="0" iyz="0"/></inertial></link>')
+
+
+@pytest.mark.parametrize("new, field", [(_with_inertial(com="0.1139 0 0"), "com"), (_with_inertial(mass="1.6"), "mass"),
+                                        (_urdf(_arm()), "mass")])  # the inertial removed
+def test_a_moved_centre_of_mass_or_a_new_mass_is_a_difference_no_pose_shows(capsys, tmp_path, new, field):
+    code, out, data = run_json(capsys, tmp_path, _with_inertial(), new)
+    assert code == EXIT_FOUND and not _links(data), out  # every link where it was...
+    assert [(c["link"], c["field"]) for c in data["inertials"]][:1] == [("l2", field)]  # ...its mass moved
+    assert "moves the centre of mass" in out and "mass or centre of mass" in out
+    same_code, _, same = run_json(capsys, tmp_path, _with_inertial(), _with_inertial())
+    assert same_code == EXIT_OK and same["inertials"] == []
