@@ -38,6 +38,7 @@ def pytest_configure(config: pytest.Config) -> None:
     if config.getini("fkref_models"):
         _poses(config)
         _check_engines(config)
+        _check_patterns(config)
 
 
 def _where(config: pytest.Config) -> str:
@@ -54,6 +55,26 @@ def _poses(config: pytest.Config) -> int:
         raise pytest.UsageError(f"{_where(config)}: fkref_poses = {raw!r}: expected a whole number of random poses "
                                 f"per engine, 1 to {MAX_POSES} (default 256), as fkref check --poses")
     return poses
+
+
+def _check_patterns(config: pytest.Config) -> None:
+    """A pattern that matches no file under the rootdir is a typo, not a pass: one usage
+    error naming it (hidden folders, such as .git and .venv, are not searched)."""
+    import os
+
+    patterns = list(config.getini("fkref_models"))
+    root = config.rootpath
+    unmatched = set(patterns)
+    for folder, dirs, files in os.walk(root):
+        dirs[:] = [d for d in dirs if not d.startswith(".") and d != "__pycache__"]
+        for name in files:
+            relative = Path(folder, name).relative_to(root).as_posix()
+            unmatched -= {p for p in unmatched if fnmatch(relative, p)}
+        if not unmatched:
+            return
+    shown = ", ".join(repr(p) for p in patterns if p in unmatched)
+    raise pytest.UsageError(f"{_where(config)}: fkref_models: {shown} match{'es' if len(unmatched) == 1 else ''} no "
+                            f"file under {root} (patterns are relative to the rootdir)")
 
 
 def _check_engines(config: pytest.Config) -> None:

@@ -221,6 +221,14 @@ def test_pytest_plugin_names_the_options_when_no_ini_file_set_the_poses(tmp_path
 
 
 @pytest.mark.slow(reason="pytest in a subprocess")
+def test_pytest_plugin_refuses_a_pattern_that_matches_no_file(repo: Path) -> None:
+    (repo / "pytest.ini").write_text("[pytest]\nfkref_models = urdf/*.urdf robots/*.urdf\n")
+    result = _pytest_in(repo)
+    assert result.returncode == pytest.ExitCode.USAGE_ERROR, result.stdout + result.stderr
+    assert "fkref_models: 'robots/*.urdf' matches no file" in result.stderr and "urdf/*.urdf'" not in result.stderr
+
+
+@pytest.mark.slow(reason="pytest in a subprocess")
 def test_pytest_plugin_is_idle_without_models(tmp_path: Path) -> None:
     shutil.copy(MODELS / BAD, tmp_path / BAD)
     (tmp_path / "test_x.py").write_text("def test_x():\n    assert 1 + 1 == 2\n")
