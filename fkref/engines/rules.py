@@ -100,13 +100,13 @@ def explain(rules: Iterable[Rule], robot: Robot, status: str, quantity: str, lin
     if not fired or (status == Status.DISAGREE and not links):
         return None
     if status == Status.DISAGREE and not all(e in ("com", "com_jacobian") for e in links):
-        predicted = set().union(*(t.links for _, t in fired))
-        if not all(_link_of(e) in predicted for e in links):
+        wanted = {_link_of(e) for e in links}
+        if not wanted <= set().union(*(t.links for _, t in fired)):
             return None  # some link no known behaviour predicts: unexplained
         # The fewest rules that cover them, the widest first: a rule whose links the others
         # already cover (a mimic within its limits under a clipped joint) explains nothing.
-        left, chosen = {_link_of(e) for e in links}, []
-        for rule, trigger in sorted(fired, key=lambda rt: -len(rt[1].links & {_link_of(e) for e in links})):
+        left, chosen = set(wanted), []
+        for rule, trigger in sorted(fired, key=lambda rt: -len(rt[1].links & wanted)):
             if trigger.links & left:
                 chosen.append((rule, trigger))
                 left -= trigger.links

@@ -200,6 +200,12 @@ def run_isolated(
             if on_result is not None:
                 on_result(result, done, planned)
 
+    def respawn(i: int, workdir: str) -> None:
+        """Close worker ``i``'s pipes and start another in its place."""
+        workers[i].conn.close()
+        workers[i].lifeline.close()
+        workers[i] = spawn(workdir)
+
     complete, interrupted = True, None
     with tempfile.TemporaryDirectory(prefix="fkref-workers-") as workdir:
         try:
@@ -210,9 +216,7 @@ def run_isolated(
                         try:
                             worker.conn.send(pending[0][1])
                         except OSError:  # an idle worker gone (its engine server stopped): not the case's doing
-                            worker.conn.close()
-                            worker.lifeline.close()
-                            workers[i] = spawn(workdir)
+                            respawn(i, workdir)
                             continue
                         worker.case = pending.pop(0)
                         worker.started = time.monotonic()
@@ -241,9 +245,7 @@ def run_isolated(
                             else:
                                 finish(worker, crashed(spec, _death_reason(worker.process.exitcode),
                                                        now - worker.started))
-                            worker.conn.close()
-                            worker.lifeline.close()
-                            workers[i] = spawn(workdir)
+                            respawn(i, workdir)
                             continue
                         if (kind, payload) == READY:
                             worker.ready = True
@@ -256,9 +258,7 @@ def run_isolated(
                         finish(worker, crashed(spec, f"timed out after {timeout:g} s (killed)", now - worker.started)
                                if worker.ready else fkref_error(spec, f"a worker process did not start in {timeout:g} s "
                                                                       f"(killed); {_START_HINT}", now - worker.started))
-                        worker.conn.close()
-                        worker.lifeline.close()
-                        workers[i] = spawn(workdir)
+                        respawn(i, workdir)
         except KeyboardInterrupt:
             complete, interrupted = False, "SIGINT"
         except Interrupted as exc:

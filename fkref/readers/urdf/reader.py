@@ -257,11 +257,10 @@ def _parse_joint(ctx: _Context, element: ET.Element) -> Joint:
 
 def _quiet_numbers(text: str | None) -> tuple[float, float, float] | None:
     """Three finite numbers, or None: for an attribute fkref does not use."""
-    parts = (text or "").split()
-    if len(parts) != 3 or not all(NUMBER.fullmatch(p) for p in parts):
+    values = [_quiet_number(p) for p in (text or "").split()]
+    if len(values) != 3 or any(v is None for v in values):
         return None
-    values = tuple(float(p) for p in parts)
-    return values if all(math.isfinite(v) for v in values) else None  # type: ignore[return-value]
+    return values[0], values[1], values[2]  # type: ignore[return-value]
 
 
 def _tag(element: ET.Element) -> str:
