@@ -17,21 +17,44 @@ types) stays an error. Rules followed:
 from __future__ import annotations
 
 import re
-from dataclasses import dataclass
+from collections.abc import Callable
+from dataclasses import dataclass, field, replace
 
-__all__ = ["LintWarning", "CODES", "LintCollector", "XACRO_NAMESPACES", "XACRO_HINT", "xacro_marker", "value_marker"]
+__all__ = ["Location", "LintWarning", "CODES", "LintCollector", "XACRO_NAMESPACES", "XACRO_HINT", "xacro_marker", "value_marker"]
+
+
+@dataclass(frozen=True)
+class Location:
+    """Where an element starts in the user's file: ``line`` and ``column`` count from 1
+    (None: not known, e.g. an element a xacro macro built from parts)."""
+
+    file: str
+    line: int | None = None
+    column: int | None = None
+
+    def __str__(self) -> str:  # file:line:column, as compilers and CI problem matchers spell it
+        if self.line is None:
+            return self.file
+        return f"{self.file}:{self.line}" + (f":{self.column}" if self.column is not None else "")
 
 
 @dataclass(frozen=True)
 class LintWarning:
     """One problem: ``code`` (a key of `CODES`) and a one-line ``message``
-    ``"<source>: <element>: <problem> (<what fkref does>)"``."""
+    ``"<source>: <element>: <problem> (<what fkref does>)"``; ``location``: where its
+    (first) element starts in the user's file. ``element`` is that element's index in
+    document order, to trace it back through xacro (`fkref.readers.source`)."""
 
     code: str
     message: str
+    location: Location | None = None
+    element: int = field(default=-1, compare=False, repr=False)
 
     def __str__(self) -> str:
         return self.message
+
+    def located(self, location: Location | None) -> LintWarning:
+        return replace(self, location=location)
 
 
 CODES: dict[str, str] = {
@@ -106,23 +129,34 @@ class LintCollector:
 
     _SHOWN = 3  # elements named in a grouped warning
 
-    def __init__(self, source: str) -> None:
+    def __init__(self, source: str, locate: Callable[[int], Location | None] | None = None) -> None:
         self.source = source
-        self._items: list[tuple[int, str, str, str, str]] = []
+        self._locate = locate  # document position -> where it is written
+        self._items: list[tuple[int, str, str, str, str, Location | None]] = []
 
-    def warn(self, code: str, where: str, problem: str, action: str, position: int = -1) -> None:
+    def warn(self, code: str, where: str, problem: str, action: str, position: int = -1,
+             location: Location | None = None) -> None:
+        """``location``: where the element is written, when ``position`` does not say
+        (an element of an included file)."""
         if code not in CODES:  # a programming error, not bad input
             raise ValueError(f"unknown lint code {code!r}")
-        self._items.append((position, code, where, problem, action))
+        self._items.append((position, code, where, problem, action, location))
 
     def warnings(self) -> tuple[LintWarning, ...]:
         # Sorted first (stable: ties keep collection order), so each group sits at its
         # first element and lists its elements in file order.
         groups: dict[tuple[str, str, str], dict[str, None]] = {}
-        for _, code, where, problem, action in sorted(self._items, key=lambda item: item[0]):
+        first: dict[tuple[str, str, str], tuple[int, Location | None]] = {}
+        for position, code, where, problem, action, location in sorted(self._items, key=lambda item: item[0]):
             groups.setdefault((code, problem, action), {})[where] = None  # an ordered set: linear in the joints
-        return tuple(LintWarning(code, self._message(list(wheres), problem, action))
-                     for (code, problem, action), wheres in groups.items())
+            first.setdefault((code, problem, action), (position, location))
+        return tuple(LintWarning(code, self._message(list(wheres), problem, action), *self._where(*first[key]))
+                     for key, wheres in groups.items() for code, problem, action in [key])
+
+    def _where(self, position: int, location: Location | None) -> tuple[Location | None, int]:
+        if location is None and self._locate is not None:
+            location = self._locate(position)
+        return location or Location(self.source), position
 
     def _message(self, wheres: list[str], problem: str, action: str) -> str:
         where = ", ".join(wheres[: self._SHOWN])

@@ -11,17 +11,17 @@ from __future__ import annotations
 import os
 import sys
 from collections.abc import Iterable, Mapping
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from functools import cached_property
 from typing import TYPE_CHECKING
 
 from fkref.errors import FkrefError, MJCFError, SDFError, URDFError
 from fkref.readers.bounds import read_bounded, read_stream_bounded
 from fkref.readers.formats import detect_format, get_format
-from fkref.readers.lint import LintWarning
+from fkref.readers.lint import LintWarning, Location
 from fkref.readers.mjcf.reader import parse_mjcf
 from fkref.readers.sdf.reader import parse_sdf
-from fkref.readers.xacro.expand import expand_xacro, is_xacro
+from fkref.readers.xacro.expand import Trace, expand_xacro_traced, is_xacro
 from fkref.readers.xml import decode_xml, printable_name
 
 if TYPE_CHECKING:
@@ -46,6 +46,9 @@ class ModelSource:
     path: str | None = None
     # Lint of the file as written that its parsed form cannot show (a .urdf that held xacro).
     warnings: tuple[LintWarning, ...] = ()
+    # A xacro expansion's elements -> where the user wrote them (`expand_xacro_traced`):
+    # lint names the .xacro line, not a line of the expansion nobody sees.
+    trace: Trace | None = field(default=None, repr=False)
 
     @cached_property
     def text(self) -> str:
@@ -60,9 +63,16 @@ class ModelSource:
     def load(self) -> Robot:
         robot = get_format(self.format).parse(self.data, self.name, self.base_dir)
         robot.format = self.format
+        if self.trace is not None:
+            robot.warnings = tuple(w.located(self._traced(w.element)) for w in robot.warnings)
         if self.warnings:
             robot.warnings = (*self.warnings, *robot.warnings)
         return robot
+
+
+    def _traced(self, element: int) -> Location:
+        found = self.trace[element] if self.trace is not None and 0 <= element < len(self.trace) else None
+        return found or Location(self.name)  # made by xacro itself (<xacro:element>): the file alone
 
 
 def read_source(
@@ -130,14 +140,14 @@ def _maybe_expand(
         return source
     if not is_xacro(path, source.data):
         return source
-    urdf = expand_xacro(source.data, source.name, xacro_args, package_paths, filename=path)
+    urdf, trace = expand_xacro_traced(source.data, source.name, xacro_args, package_paths, filename=path)
     named = os.fsdecode(path).lower() if path is not None else ""
     warnings: tuple[LintWarning, ...] = ()
     if named.endswith(".urdf"):  # named URDF, yet xacro: engines read the file as written
         warnings = (LintWarning("xacro_in_urdf", f"{source.name}: holds xacro, yet is named .urdf: fkref expanded "
                                 "it with xacro; engines that read it as written (Pinocchio, MuJoCo, urdfdom) refuse it "
                                 "(name it .urdf.xacro, or commit the expanded URDF)"),)
-    return ModelSource(urdf, source.name, "urdf", warnings=warnings)
+    return ModelSource(urdf, source.name, "urdf", warnings=warnings, trace=trace)
 
 
 def load_urdf(path: str | os.PathLike[str]) -> Robot:

@@ -17,13 +17,16 @@ Rules followed (XML 1.0, section 4.3.3 and appendix F):
 from __future__ import annotations
 
 import codecs
+import contextlib
 import os
 import re
+import xml.etree.ElementTree as ET
 from dataclasses import dataclass
 
 from fkref.errors import URDFSyntaxError
+from fkref.readers.lint import Location
 
-__all__ = ["DecodedXML", "decode_xml", "printable_name"]
+__all__ = ["DecodedXML", "decode_xml", "printable_name", "ElementLocator"]
 
 
 _BOMS = (  # UTF-32 first: its little-endian mark starts like UTF-16's
@@ -206,3 +209,55 @@ def decode_xml(data: str | bytes, name: str) -> DecodedXML:
     prefix = text[:start]
     kept_lines = "\n" * len(_LINE_BREAK.findall(text, 0, match.end()))
     return DecodedXML(kept_lines + text[match.end():], _describe(prefix) if prefix else None)
+
+
+class ElementLocator:
+    """Where each element of a parsed tree starts in its text (`Location`), by a second,
+    expat-only pass over the same text, made on first use (files without warnings pay
+    nothing). ElementTree keeps no line numbers; both passes meet every element in
+    document order, so the n-th start tag is ``root.iter()``'s n-th element. Build it
+    before the tree changes (MJCF splices its includes in)."""
+
+    def __init__(self, file: str, text: str, root: ET.Element) -> None:
+        self.file = file
+        self._text = text
+        self._order = {id(e): i for i, e in enumerate(root.iter())}
+        self._starts: list[tuple[int, int]] | None = None
+
+    def position(self, element: ET.Element) -> int:
+        """The element's index in document order (-1: not of this tree)."""
+        return self._order.get(id(element), -1)
+
+    def __contains__(self, element: ET.Element) -> bool:
+        return id(element) in self._order
+
+    def at(self, position: int) -> Location | None:
+        """The `Location` of the element at ``position`` in document order; the file's
+        start for what precedes the root (-1: the declaration, text before it)."""
+        if position < 0:
+            return Location(self.file, 1, 1)
+        if self._starts is None:
+            self._starts = _start_tags(self._text)
+        if position >= len(self._starts):
+            return Location(self.file)
+        line, column = self._starts[position]
+        return Location(self.file, line, column)
+
+    def locate(self, element: ET.Element) -> Location | None:
+        return self.at(self.position(element)) if element in self else None
+
+
+def _start_tags(text: str) -> list[tuple[int, int]]:
+    """(line, column) of every start tag, in document order, both counted from 1."""
+    import xml.parsers.expat
+
+    parser = xml.parsers.expat.ParserCreate()  # no namespace processing: the order is all it needs
+    starts: list[tuple[int, int]] = []
+
+    def start(name: str, attributes: object) -> None:
+        starts.append((parser.CurrentLineNumber, parser.CurrentColumnNumber + 1))
+
+    parser.StartElementHandler = start
+    with contextlib.suppress(xml.parsers.expat.ExpatError):  # ElementTree parsed it: what was seen stands
+        parser.Parse(text, True)
+    return starts

@@ -5,7 +5,7 @@ from __future__ import annotations
 import pytest
 
 import fkref
-from fkref.readers.lint import CODES, LintCollector, LintWarning, xacro_marker
+from fkref.readers.lint import CODES, LintCollector, LintWarning, Location, xacro_marker
 
 LINKS = '<link name="base"/><link name="arm"/><link name="hand"/>'
 LIMIT = '<limit lower="-1" upper="1" effort="10" velocity="2"/>'
@@ -257,9 +257,9 @@ def test_collector_deduplicates_identical_warnings():
     lint.warn("mimic_on_fixed", "<joint name='a'>", "p", "a", position=2)
     lint.warn("missing_effort", "<joint name='c'>", "q", "a", position=3)
     assert lint.warnings() == (
-        LintWarning("mimic_on_fixed", "s.urdf: <joint name='a'>, <joint name='b'>: p (a)"),
-        LintWarning("missing_effort", "s.urdf: <joint name='c'>: q (a)"),
-    )
+        LintWarning("mimic_on_fixed", "s.urdf: <joint name='a'>, <joint name='b'>: p (a)", Location("s.urdf")),
+        LintWarning("missing_effort", "s.urdf: <joint name='c'>: q (a)", Location("s.urdf")),
+    )  # no text to locate the elements in: the file alone
     with pytest.raises(ValueError, match="unknown lint code"):
         lint.warn("no_such_code", "<robot>", "p", "a")
 

@@ -30,9 +30,9 @@ from dataclasses import dataclass, field
 
 from fkref.errors import FkrefError, MJCFError, format_choices
 from fkref.readers.bounds import read_bounded
-from fkref.readers.lint import LintCollector
+from fkref.readers.lint import LintCollector, Location
 from fkref.readers.numbers import NumberError, parse_numbers
-from fkref.readers.xml import decode_xml, printable_name
+from fkref.readers.xml import ElementLocator, decode_xml, printable_name
 
 __all__ = ["Context", "Compiler", "DefaultClass", "read_compiler", "read_defaults",
            "expand_includes", "parse_xml", "label", "find_class", "JOINT_VALUE_ATTRIBUTES"]
@@ -89,13 +89,15 @@ class Context:
         self.lint = LintCollector(source)
         self.files: dict[int, str] = {}  # id(element) -> the included file it comes from
         self.order: dict[int, int] = {}  # id(element) -> document order, once includes are in
+        self.locators: list[ElementLocator] = []  # one per file read: where its elements are written
 
     def error(self, element: ET.Element | None, where: str, problem: str) -> MJCFError:
         file = self.source if element is None else self.files.get(id(element), self.source)
         return MJCFError(f"{file}: {where}: {problem}")
 
     def warn(self, code: str, element: ET.Element, where: str, problem: str, action: str) -> None:
-        self.lint.warn(code, where, problem, action, self.order.get(id(element), -1))
+        location = next((found for locator in self.locators if (found := locator.locate(element))), None)
+        self.lint.warn(code, where, problem, action, self.order.get(id(element), -1), location)
 
     def check_attributes(self, element: ET.Element, kind: str, where: str) -> None:
         allowed = ATTRIBUTES[kind]
@@ -142,10 +144,12 @@ def parse_xml(data: str | bytes, name: str, ctx: Context | None) -> ET.Element:
         root = ET.fromstring(decoded.text)
     except (ET.ParseError, ValueError, UnicodeError, TypeError) as exc:
         raise MJCFError(f"{name}: not well-formed XML: {exc}") from None
+    if ctx is not None:
+        ctx.locators.append(ElementLocator(name, decoded.text, root))
     if decoded.dropped and ctx is not None:
         ctx.lint.warn("text_before_declaration", "<?xml ...?>",
                       f"{decoded.dropped} before the XML declaration, which must open the file",
-                      "fkref drops what precedes it")
+                      "fkref drops what precedes it", location=Location(name, 1, 1))
     return root
 
 

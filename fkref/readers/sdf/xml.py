@@ -19,7 +19,7 @@ from fkref.readers.bounds import read_bounded
 from fkref.readers.lint import LintCollector
 from fkref.readers.numbers import INFINITE, NumberError, parse_numbers
 from fkref.readers.sdf.frames import pose_matrix
-from fkref.readers.xml import decode_xml, printable_name
+from fkref.readers.xml import ElementLocator, decode_xml, printable_name
 from fkref.spatial import make_transform, quat_wxyz_to_matrix
 
 __all__ = ["SDFFile", "open_file", "resolve_uri", "VERSIONS"]
@@ -42,13 +42,13 @@ class SDFFile:
     """Where we are, for messages, in one file (the top one or an included one); its
     SDFormat version, directory and warnings."""
 
-    def __init__(self, source: str, root: ET.Element, version: tuple[int, int], base_dir: str | None,
+    def __init__(self, source: str, locator: ElementLocator, version: tuple[int, int], base_dir: str | None,
                  lint: LintCollector) -> None:
         self.source = source
         self.version = version
         self.base_dir = base_dir
         self.lint = lint
-        self._order = {id(e): i for i, e in enumerate(root.iter())}  # document order
+        self._locator = locator  # document order, and where each element is written
 
     @property
     def version_text(self) -> str:
@@ -58,7 +58,7 @@ class SDFFile:
         return SDFError(f"{self.source}: {where}: {problem}")
 
     def warn(self, code: str, element: ET.Element, where: str, problem: str, action: str) -> None:
-        self.lint.warn(code, where, problem, action, self._order.get(id(element), -1))
+        self.lint.warn(code, where, problem, action, self._locator.position(element))
 
     def require(self, minor: int, where: str, what: str) -> None:
         """An error unless the file is SDFormat 1.<minor> or later."""
@@ -170,8 +170,8 @@ class SDFFile:
         return X, relative_to or "", element
 
 
-def _decode_and_parse(data: str | bytes, source: str) -> tuple[ET.Element, str | None]:
-    """The root element, and what preceded the XML declaration (to warn about)."""
+def _decode_and_parse(data: str | bytes, source: str) -> tuple[ET.Element, str, str | None]:
+    """The root element, the text it was parsed from, and what preceded the XML declaration (to warn about)."""
     try:
         decoded = decode_xml(data, source)
     except URDFError as exc:  # fkref.readers.source speaks URDF's error class; the message is the same
@@ -180,13 +180,14 @@ def _decode_and_parse(data: str | bytes, source: str) -> tuple[ET.Element, str |
         root = ET.fromstring(decoded.text)
     except (ET.ParseError, ValueError, UnicodeError, TypeError) as exc:
         raise SDFError(f"{source}: not well-formed XML: {exc}") from None
-    return root, decoded.dropped
+    return root, decoded.text, decoded.dropped
 
 
 def open_file(data: str | bytes, source: str, base_dir: str | None) -> tuple[SDFFile, ET.Element]:
     """Parse one SDFormat file: its ``<sdf version>`` root checked, its version read."""
-    root, dropped = _decode_and_parse(data, source)
-    lint = LintCollector(source)
+    root, decoded, dropped = _decode_and_parse(data, source)
+    locator = ElementLocator(source, decoded, root)
+    lint = LintCollector(source, locator.at)
     if dropped:
         lint.warn("text_before_declaration", "<?xml ...?>",
                   f"{dropped} before the XML declaration, which must open the file", "fkref drops what precedes it")
@@ -201,7 +202,7 @@ def open_file(data: str | bytes, source: str, base_dir: str | None) -> tuple[SDF
     if version not in VERSIONS:
         raise SDFError(f"{source}: <sdf version={text!r}>: fkref reads SDFormat 1.4 to 1.11")
     assert version is not None
-    return SDFFile(source, root, version, base_dir, lint), root
+    return SDFFile(source, locator, version, base_dir, lint), root
 
 
 @dataclass(frozen=True)
@@ -247,7 +248,7 @@ def _model_directory(file: SDFFile, directory: str, where: str) -> ResolvedURI:
         try:
             data = read_bounded(config, printable_name(config), "file a model includes",
                                 error=lambda message: file.error(where, message))
-            root, _ = _decode_and_parse(data, printable_name(config))
+            root, _, _ = _decode_and_parse(data, printable_name(config))
         except OSError as exc:
             raise file.error(where, f"cannot read {printable_name(config)!r}: {exc.strerror or exc}") from None
         best: tuple[tuple[int, int], str] | None = None

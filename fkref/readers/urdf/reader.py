@@ -29,7 +29,7 @@ from fkref.errors import FkrefError, URDFError, URDFSyntaxError, format_choices
 from fkref.model.elements import Joint, JointType, Limits, Link, Mimic, Origin
 from fkref.readers.lint import XACRO_HINT, XACRO_NAMESPACES, LintCollector, value_marker, xacro_marker
 from fkref.readers.numbers import NUMBER, NumberError, parse_numbers
-from fkref.readers.xml import decode_xml
+from fkref.readers.xml import ElementLocator, decode_xml
 
 if TYPE_CHECKING:
     from fkref.robot import Robot
@@ -49,16 +49,16 @@ class _Context:
     """Where we are in the file, for messages: ``source: <joint name='j'> <axis>: ...``,
     and the warnings collected so far."""
 
-    def __init__(self, source: str, root: ET.Element) -> None:
+    def __init__(self, source: str, root: ET.Element, text: str) -> None:
         self.source = source
-        self.lint = LintCollector(source)
-        self._order = {id(e): i for i, e in enumerate(root.iter())}  # document order
+        self.locator = ElementLocator(source, text, root)
+        self.lint = LintCollector(source, self.locator.at)
 
     def error(self, where: str, problem: str) -> URDFSyntaxError:
         return URDFSyntaxError(f"{self.source}: {where}: {problem}")
 
     def warn(self, code: str, element: ET.Element, where: str, problem: str, action: str) -> None:
-        self.lint.warn(code, where, problem, action, self._order.get(id(element), -1))
+        self.lint.warn(code, where, problem, action, self.locator.position(element))
 
     def first(self, parent: ET.Element, tag: str, where: str) -> ET.Element | None:
         """The first ``<tag>`` child; a second one is a warning, as urdfdom uses the first."""
@@ -132,7 +132,8 @@ def _lint_inertial(ctx: _Context, inertial: ET.Element, where: str, mass: float 
     moments that break A + B >= C, which MuJoCo refuses), a massless link with inertia.
     Returns the inertia as written (None: none, or not six numbers)."""
     if mass is not None and mass < 0:
-        ctx.warn("mass_negative", inertial, f"{where} <mass>", f"mass {mass:g} kg is negative",
+        mass_element = inertial.find("mass")
+        ctx.warn("mass_negative", inertial if mass_element is None else mass_element, f"{where} <mass>", f"mass {mass:g} kg is negative",
                  "fkref uses it as written for the centre of mass")
     element = ctx.first(inertial, "inertia", where)
     if element is None:
@@ -328,7 +329,7 @@ def _parse(data: str | bytes, source: str) -> Robot:
         root = ET.fromstring(decoded.text)
     except (ET.ParseError, ValueError, UnicodeError, TypeError) as exc:
         raise URDFSyntaxError(f"{source}: not well-formed XML: {exc}") from None
-    ctx = _Context(source, root)
+    ctx = _Context(source, root, decoded.text)
     if decoded.dropped:
         ctx.lint.warn("text_before_declaration", "<?xml ...?>",
                       f"{decoded.dropped} before the XML declaration, which must open the file",

@@ -26,7 +26,7 @@ import re
 import threading
 import xml.etree.ElementTree as ET
 from collections.abc import Callable, Iterator, Mapping
-from typing import Any
+from typing import Any, TypeVar
 
 from fkref.errors import URDFError, XacroError
 from fkref.readers.bounds import (
@@ -37,10 +37,10 @@ from fkref.readers.bounds import (
     xacro_bytes,
     xacro_seconds,
 )
-from fkref.readers.lint import XACRO_NAMESPACES, xacro_marker
+from fkref.readers.lint import XACRO_NAMESPACES, Location, xacro_marker
 from fkref.readers.xml import decode_xml, printable_name
 
-__all__ = ["expand_xacro", "is_xacro", "split_xacro_args", "parse_package_path", "find_package"]
+__all__ = ["expand_xacro", "expand_xacro_traced", "Trace", "is_xacro", "split_xacro_args", "parse_package_path", "find_package"]
 
 _LOCK = threading.Lock()
 _COMMENT = re.compile(r"<!--.*?(?:-->|\Z)", re.S)
@@ -50,6 +50,8 @@ _XACRO_ELEMENT = re.compile(r"</?xacro:[\w.-]+")
 _ROS_ARG = re.compile(r"([A-Za-z_][\w.-]*):=(.*)", re.S)
 _IGNORE_MARKERS = ("CATKIN_IGNORE", "COLCON_IGNORE", "AMENT_IGNORE")
 _MAX_DEPTH = 8  # below each ROS_PACKAGE_PATH entry
+_T = TypeVar("_T")
+Trace = tuple[Location | None, ...]  # per element of the expansion, in document order: where it is written
 
 
 # --- bounds ---------------------------------------------------------------------------
@@ -64,7 +66,7 @@ def _address_space() -> int:
         return 0
 
 
-def _bounded(expand: Callable[[], bytes], name: str) -> bytes:
+def _bounded(expand: Callable[[], _T], name: str) -> _T:
     """``expand()`` in a forked child held to the xacro bounds (`fkref.readers.bounds`):
     CPU time, and memory beyond what this process already maps. A Python expression
     costs what it costs (``${9**9**9}``, ``${'a' * 10**9}``): only the operating system
@@ -105,8 +107,8 @@ def _bounded(expand: Callable[[], bytes], name: str) -> bytes:
     _, status = os.waitpid(pid, 0)
     killed = os.WTERMSIG(status) if os.WIFSIGNALED(status) else None
     kind, payload = pickle.loads(data) if data else ("died", None)
-    if kind == "ok" and isinstance(payload, bytes):
-        return payload
+    if kind == "ok":
+        return payload  # type: ignore[return-value]  # what expand() returned, pickled
     if kind == "error" and isinstance(payload, tuple):
         raise (XacroError if payload[0] == "XacroError" else URDFError)(payload[1])
     if kind == "memory":
@@ -329,6 +331,75 @@ def _where(xacro: Any, filename: str | None) -> str:
     return f" ({'; '.join(parts)})" if parts else ""
 
 
+# --- tracing the expansion back to the user's lines ------------------------------------
+# Before xacro runs, each element a URDF reader looks at gets an attribute saying where it
+# is written (file index, line, column); xacro keeps it through macros (a macro's body is
+# cloned with its attributes) and includes, so an element of the expansion says which
+# line of which .xacro made it. Only these tags: on a xacro element an extra attribute
+# would be a macro parameter.
+_TRACED = frozenset({
+    "link", "joint", "inertial", "mass", "inertia", "origin", "axis", "limit", "mimic", "parent", "child", "visual",
+    "collision", "geometry", "mesh", "box", "cylinder", "sphere", "calibration", "dynamics", "safety_controller",
+})
+_AT = "_fkref_at"
+_AT_WRITTEN = re.compile(rb' _fkref_at="[0-9]+:[0-9]+:[0-9]+"')
+
+
+def _annotate(text: str, index: int) -> str:
+    """``text`` with every traced start tag marked ``_fkref_at="index:line:column"``
+    (unchanged when expat cannot read it: xacro's parser will say why)."""
+    import xml.parsers.expat
+
+    data = text.encode("utf-8")
+    parser = xml.parsers.expat.ParserCreate()
+    marks: list[tuple[int, bytes]] = []
+
+    def start(tag: str, attributes: object) -> None:
+        if tag in _TRACED:
+            end_of_name = parser.CurrentByteIndex + 1 + len(tag.encode("utf-8"))
+            marks.append((end_of_name, f' {_AT}="{index}:{parser.CurrentLineNumber}:'
+                                       f'{parser.CurrentColumnNumber + 1}"'.encode()))
+
+    parser.StartElementHandler = start
+    try:
+        parser.Parse(data, True)
+    except xml.parsers.expat.ExpatError:
+        return text
+    pieces, last = [], 0
+    for offset, mark in marks:
+        pieces += [data[last:offset], mark]
+        last = offset
+    pieces.append(data[last:])
+    return b"".join(pieces).decode("utf-8")
+
+
+def _shown(path: str) -> str:
+    """An included file's name for messages: relative to the working directory when inside it."""
+    relative = os.path.relpath(path)
+    return printable_name(path if relative.startswith("..") else relative)
+
+
+def _untrace(output: bytes, files: list[str]) -> tuple[bytes, Trace]:
+    """The expansion without the marks, and each element's `Location` (None: unmarked)."""
+    import xml.parsers.expat
+
+    parser = xml.parsers.expat.ParserCreate()
+    trace: list[Location | None] = []
+
+    def start(tag: str, attributes: dict[str, str]) -> None:
+        mark = attributes.get(_AT)
+        if mark is None:
+            trace.append(None)
+            return
+        index, line, column = (int(n) for n in mark.split(":"))
+        trace.append(Location(files[index], line, column))
+
+    parser.StartElementHandler = start
+    with contextlib.suppress(xml.parsers.expat.ExpatError):  # the reader will name what is wrong
+        parser.Parse(output, True)
+    return _AT_WRITTEN.sub(b"", output), tuple(trace)
+
+
 def expand_xacro(
     path_or_bytes: str | bytes | os.PathLike,
     name: str | None = None,
@@ -347,6 +418,19 @@ def expand_xacro(
 
     Raises `XacroError` (one line, naming the file) on anything xacro rejects.
     """
+    return expand_xacro_traced(path_or_bytes, name, args, package_paths, filename=filename)[0]
+
+
+def expand_xacro_traced(
+    path_or_bytes: str | bytes | os.PathLike,
+    name: str | None = None,
+    args: Mapping[str, str] | None = None,
+    package_paths: Mapping[str, str | os.PathLike] | None = None,
+    *,
+    filename: str | bytes | os.PathLike | None = None,
+) -> tuple[bytes, Trace]:
+    """`expand_xacro`, and where each element of the expansion is written (its `Trace`):
+    the line of the .xacro file, or of the included file, that made it."""
     if isinstance(path_or_bytes, bytes):
         data = path_or_bytes
         base = os.fsdecode(os.fspath(filename)) if filename is not None else None
@@ -372,17 +456,34 @@ def expand_xacro(
 
     mappings = {str(k): str(v) for k, v in (args or {}).items()}
 
-    def expand() -> bytes:
+    files = [name]  # the traced files, by the index their marks carry
+    parse = xacro.parse
+
+    def parse_traced(inp: Any, included: str | None = None) -> Any:
+        """xacro's parse, the included file marked (`_annotate`); xacro's own errors as they were."""
+        if inp is not None or included is None:
+            return parse(inp, included)
+        path = os.path.join(xacro.root_dir or "", included)
+        try:
+            with open(path, "rb") as f:
+                marked = _annotate(decode_xml(f.read(), printable_name(path)).text, len(files))
+        except (OSError, URDFError):
+            return parse(inp, included)
+        files.append(_shown(path))
+        return parse(marked, included)
+
+    def expand() -> tuple[bytes, list[str]]:
         captured = io.StringIO()
         with contextlib.redirect_stderr(captured), contextlib.redirect_stdout(captured):
             saved = (substitution_args._eval_find, substitution_args._eval_dict.get("find"), xacro.verbosity)
             substitution_args._eval_find = find
             substitution_args._eval_dict["find"] = find
+            xacro.parse = parse_traced
             try:
                 xacro.init_stacks(base)
                 xacro.all_includes = []
                 try:
-                    doc = xml.dom.minidom.parseString(text)
+                    doc = xml.dom.minidom.parseString(_annotate(text, 0))
                 except xml.parsers.expat.ExpatError as exc:
                     hint = ""
                     if "unbound prefix" in str(exc):
@@ -402,13 +503,15 @@ def expand_xacro(
                         message = f"not well-formed XML: {message}"
                     raise XacroError(f"{name}: xacro: {message}{_where(xacro, base)}") from None
             finally:
+                xacro.parse = parse
                 substitution_args._eval_find, find_before, xacro.verbosity = saved
                 if find_before is not None:
                     substitution_args._eval_dict["find"] = find_before
                 xacro.substitution_args_context["arg"] = {}
                 xacro.init_stacks(None)
-        return output
+        return output, files
 
     with _LOCK:  # xacro's module globals: one expansion at a time, each in a bounded child
-        return _bounded(expand, name)
+        output, traced = _bounded(expand, name)
+    return _untrace(output, traced)
 
