@@ -28,9 +28,12 @@ Parser = Callable[[bytes, str, "str | None"], "Robot"]
 
 
 def _urdf(data: bytes, name: str, base_dir: str | None) -> Robot:
+    from fkref.readers.meshes import mesh_resolver
     from fkref.readers.urdf.reader import parse_urdf
 
-    return parse_urdf(data, source=name)
+    # Meshes resolve from the model's directory (a file stands for it: packages are found near it).
+    meshes = mesh_resolver(os.path.join(base_dir, os.path.basename(name))) if base_dir is not None else None
+    return parse_urdf(data, source=name, meshes=meshes)
 
 
 def _mjcf(data: bytes, name: str, base_dir: str | None) -> Robot:

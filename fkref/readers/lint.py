@@ -77,6 +77,9 @@ CODES: dict[str, str] = {
                          "continuous joints (some engines clip to them); ignored",
     "xacro_in_urdf": "a file named .urdf that holds xacro: fkref expands it, engines that read it as written "
                      "refuse it",
+    "mesh_missing": "a <mesh> whose file does not resolve (package:// through the model's repository and "
+                    "ROS_PACKAGE_PATH, relative paths from the model's directory): engines that load geometry "
+                    "refuse the model or leave the mesh out; FK does not use it",
     "xacro_leftover": "xacro markup (${...}, $(find ...), <xacro:...>) in a file that parses as URDF; read as written",
     # MJCF (fkref.readers.mjcf.reader)
     "mass_from_geometry": "a body without <inertial> (or any body under inertiafromgeom=\"true\"), whose mass MuJoCo "

@@ -49,6 +49,9 @@ class ModelSource:
     # A xacro expansion's elements -> where the user wrote them (`expand_xacro_traced`):
     # lint names the .xacro line, not a line of the expansion nobody sees.
     trace: Trace | None = field(default=None, repr=False)
+    # Where a xacro expansion's file lives (its `path` is None: the expansion is no file),
+    # for what resolves from there (meshes).
+    directory: str | None = None
 
     @cached_property
     def text(self) -> str:
@@ -58,7 +61,7 @@ class ModelSource:
     @property
     def base_dir(self) -> str | None:
         """The directory the file's includes are relative to (None: the working directory)."""
-        return os.path.dirname(os.path.abspath(self.path)) if self.path is not None else None
+        return os.path.dirname(os.path.abspath(self.path)) if self.path is not None else self.directory
 
     def load(self) -> Robot:
         robot = get_format(self.format).parse(self.data, self.name, self.base_dir)
@@ -147,7 +150,7 @@ def _maybe_expand(
         warnings = (LintWarning("xacro_in_urdf", f"{source.name}: holds xacro, yet is named .urdf: fkref expanded "
                                 "it with xacro; engines that read it as written (Pinocchio, MuJoCo, urdfdom) refuse it "
                                 "(name it .urdf.xacro, or commit the expanded URDF)"),)
-    return ModelSource(urdf, source.name, "urdf", warnings=warnings, trace=trace)
+    return ModelSource(urdf, source.name, "urdf", warnings=warnings, trace=trace, directory=source.base_dir)
 
 
 def load_urdf(path: str | os.PathLike[str]) -> Robot:

@@ -36,6 +36,7 @@ def test_codes_are_documented_in_one_line_each():
         "lower_above_upper", "missing_effort", "missing_velocity", "duplicate_element",
         "text_before_declaration", "mimic_on_fixed", "xacro_leftover", "continuous_limits", "xacro_in_urdf",
         "mass_negative", "inertia_invalid", "inertia_without_mass", "range_single_point", "axis_not_unit", "axis_noisy",
+        "mesh_missing",
         "mass_from_geometry", "range_ignored",  # MJCF
         "closed_loop",  # SDFormat
     }

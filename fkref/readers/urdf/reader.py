@@ -23,6 +23,7 @@ from __future__ import annotations
 
 import math
 import xml.etree.ElementTree as ET
+from collections.abc import Callable
 from typing import TYPE_CHECKING
 
 from fkref.errors import FkrefError, URDFError, URDFSyntaxError, format_choices
@@ -97,8 +98,22 @@ class _Context:
         return Origin(xyz, rpy)  # type: ignore[arg-type]
 
 
-def _parse_link(ctx: _Context, element: ET.Element) -> Link:
+def _lint_meshes(ctx: _Context, element: ET.Element, name: str, resolve: Callable[[str], str | None]) -> None:
+    """A ``<mesh>`` whose file is not there (`fkref.readers.meshes`): FK does not need
+    it, engines that load geometry do."""
+    for part in ("visual", "collision"):
+        for mesh in element.findall(f"{part}/geometry/mesh"):
+            filename = (mesh.get("filename") or "").strip()
+            why = resolve(filename) if filename else "no filename"
+            if why is not None:
+                ctx.warn("mesh_missing", mesh, f"<link name={name!r}> <{part}> <mesh filename={filename!r}>",
+                         f"the mesh does not resolve: {why}", "FK does not use it")
+
+
+def _parse_link(ctx: _Context, element: ET.Element, meshes: Callable[[str], str | None] | None) -> Link:
     name = ctx.attribute(element, "name", "<link>")
+    if meshes is not None:
+        _lint_meshes(ctx, element, name, meshes)
     inertial = ctx.first(element, "inertial", f"<link name={name!r}>")
     if inertial is None:
         return Link(name)
@@ -321,7 +336,7 @@ def _owner(root: ET.Element, target: ET.Element) -> str:
     return label(target)  # pragma: no cover - target is in the tree
 
 
-def _parse(data: str | bytes, source: str) -> Robot:
+def _parse(data: str | bytes, source: str, meshes: Callable[[str], str | None] | None) -> Robot:
     from fkref.robot import Robot  # the robot module builds on this one
 
     decoded = decode_xml(data, source)
@@ -337,14 +352,17 @@ def _parse(data: str | bytes, source: str) -> Robot:
     if root.tag != "robot":
         raise ctx.error(f"<{root.tag}>", "the root element must be <robot>")
     robot_name = ctx.attribute(root, "name", "<robot>")
-    links = tuple(_parse_link(ctx, e) for e in root.findall("link"))
+    links = tuple(_parse_link(ctx, e, meshes) for e in root.findall("link"))
     joints = tuple(_parse_joint(ctx, e) for e in root.findall("joint"))
     _check_xacro(ctx, root, decoded.text)
     return Robot(robot_name, links, joints, source=source, warnings=ctx.lint.warnings())
 
 
-def parse_urdf(text: str | bytes, source: str = "<string>") -> Robot:
-    """Parse URDF text into a `Robot`; ``source`` names the text in error messages.
+def parse_urdf(text: str | bytes, source: str = "<string>", *, meshes: Callable[[str], str | None] | None = None
+               ) -> Robot:
+    """Parse URDF text into a `Robot`; ``source`` names the text in error messages;
+    ``meshes`` (`fkref.readers.meshes.mesh_resolver`) says why a mesh file is not there
+    (None: meshes are not checked, e.g. text with no file behind it).
 
     Bytes are decoded per `fkref.readers.source` (byte order mark, declared encoding, UTF-8).
     Raises `URDFError` (a `FkrefError`) for anything that is not a valid URDF tree; what
@@ -353,7 +371,7 @@ def parse_urdf(text: str | bytes, source: str = "<string>") -> Robot:
     if not isinstance(text, (str, bytes)):
         raise URDFSyntaxError(f"{source}: expected URDF text (str or bytes), got {type(text).__name__}")
     try:
-        return _parse(text, source)
+        return _parse(text, source, meshes)
     except FkrefError as exc:
         # Unexpanded xacro fails in many ways (unbound prefix, '${x}' is not a number,
         # missing links): say what the real problem is, in the same one line.

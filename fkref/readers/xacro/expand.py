@@ -40,7 +40,7 @@ from fkref.readers.bounds import (
 from fkref.readers.lint import XACRO_NAMESPACES, Location, xacro_marker
 from fkref.readers.xml import decode_xml, printable_name
 
-__all__ = ["expand_xacro", "expand_xacro_traced", "Trace", "is_xacro", "split_xacro_args", "parse_package_path", "find_package"]
+__all__ = ["expand_xacro", "expand_xacro_traced", "Trace", "UnknownPackage", "is_xacro", "split_xacro_args", "parse_package_path", "find_package"]
 
 _LOCK = threading.Lock()
 _COMMENT = re.compile(r"<!--.*?(?:-->|\Z)", re.S)
@@ -193,7 +193,7 @@ def parse_package_path(text: str) -> tuple[str, str]:
 # --- $(find pkg) --------------------------------------------------------------------
 
 
-class _UnknownPackage(Exception):
+class UnknownPackage(Exception):
     """Raised inside xacro by the package resolver; turned into XacroError outside."""
 
 
@@ -261,12 +261,12 @@ def find_package(
     the package of that name in the file's own repository (its enclosing package first:
     a revision's files resolve to that revision's tree, with no ``ROS_PACKAGE_PATH``);
     else the first ``ROS_PACKAGE_PATH`` entry (``ros_package_path``, default the
-    environment's) that holds it. Raises `_UnknownPackage` naming it and the packages found."""
+    environment's) that holds it. Raises `UnknownPackage` naming it and the packages found."""
     mapping = dict(package_paths or {})
     if pkg in mapping:
         directory = os.fsdecode(os.fspath(mapping[pkg]))
         if not os.path.isdir(directory):
-            raise _UnknownPackage(f"package {pkg!r} is mapped to {printable_name(directory)!r}, not a directory")
+            raise UnknownPackage(f"package {pkg!r} is mapped to {printable_name(directory)!r}, not a directory")
         return os.path.abspath(directory)
     if near is not None:
         found_near = _repository_package(pkg, near)
@@ -290,7 +290,7 @@ def find_package(
     names = sorted(found)
     shown = ", ".join(repr(n) for n in names[:8]) + (f" (and {len(names) - 8} more)" if len(names) > 8 else "")
     searched = f"ROS_PACKAGE_PATH={ros_package_path!r}" if roots else "ROS_PACKAGE_PATH is not set"
-    raise _UnknownPackage(
+    raise UnknownPackage(
         f"$(find {pkg}): unknown package {pkg!r} ({searched}; packages found: {shown or 'none'}; "
         f"map it with --package-path {pkg}=DIR)"
     )
@@ -303,7 +303,7 @@ def _one_line(text: str) -> str:
     return re.sub(r"[ \t]*(?:\r\n|\r|\n)[ \t]*", " ", text).strip()
 
 
-def _cause(exc: BaseException) -> _UnknownPackage | None:
+def _cause(exc: BaseException) -> UnknownPackage | None:
     """The package resolver's error that xacro wrapped, if any."""
     seen: set[int] = set()
     todo: list[BaseException | None] = [exc]
@@ -312,7 +312,7 @@ def _cause(exc: BaseException) -> _UnknownPackage | None:
         if item is None or id(item) in seen:
             continue
         seen.add(id(item))
-        if isinstance(item, _UnknownPackage):
+        if isinstance(item, UnknownPackage):
             return item
         inner = getattr(item, "exc", None)
         todo += [inner if isinstance(inner, BaseException) else None, item.__cause__, item.__context__]
