@@ -31,7 +31,8 @@ LAYERS: tuple[tuple[str, ...], ...] = (
     ("fkref.cli",),
     ("fkref", "fkref.__main__", "fkref.testing", "fkref.docs"),
 )
-READER_DISPATCH = ("fkref.readers.formats", "fkref.readers.source", "fkref.readers.folder", "fkref.readers.trajectory")
+READER_DISPATCH = ("fkref.readers.formats", "fkref.readers.source", "fkref.readers.folder", "fkref.readers.includes",
+                   "fkref.readers.trajectory")
 # Regenerates committed corpus files through MuJoCo's own converter: a tool, run by hand.
 LAYER_EXCEPTIONS = {("fkref.corpus.mjcf_conversion", "fkref.engines.mujoco.urdf")}
 

@@ -12,6 +12,11 @@ the rest. An include in a comment, or one naming a file elsewhere, excludes noth
 Hidden folders (``.git``, ``.venv``, ``.tox``: a virtual environment holds other
 packages' models) are not searched. A file that cannot be read (a symbolic link whose
 target is gone) is still a model: checking it fails as it does given alone.
+
+`keep_changed` (``fkref check DIR --changed-since REV``) leaves out, each named "not
+changed since REV", the models whose own file and every file their reading opens
+(`fkref.readers.includes`) are the same as in that revision (`fkref.readers.revision`);
+a model whose files cannot all be told is kept.
 """
 
 from __future__ import annotations
@@ -21,16 +26,21 @@ import fnmatch
 import os
 import re
 import xml.etree.ElementTree as ET
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 from fkref.errors import FkrefError
 from fkref.readers.bounds import read_bounded
 from fkref.readers.formats import FIRST_ELEMENT
+from fkref.readers.includes import files_read
 from fkref.readers.xml import decode_xml
 
-__all__ = ["MODEL_SUFFIXES", "FolderScan", "scan_folder", "model_files"]
+if TYPE_CHECKING:
+    from fkref.readers.revision import ChangedFiles
+
+__all__ = ["MODEL_SUFFIXES", "FolderScan", "scan_folder", "model_files", "keep_changed"]
 
 # Suffixes of model files; an ".xml" file only with a <mujoco> root (MJCF), since ROS
 # packages hold many other XML files. A file of the others is always a model: if it is
@@ -44,10 +54,12 @@ _FIND = re.compile(r"\$\(find ([^)\s]+)\)")
 @dataclass
 class FolderScan:
     """``models``: the model files to check (sorted); ``left_out``: every other file of a
-    model suffix, with the reason it is not one (path -> one line)."""
+    model suffix, with the reason it is not one (path -> one line); ``unknown``: the
+    models `keep_changed` kept because what they read cannot all be told (path -> why)."""
 
     models: list[Path] = field(default_factory=list)
     left_out: dict[Path, str] = field(default_factory=dict)
+    unknown: dict[Path, str] = field(default_factory=dict)
 
 
 def _root(path: Path) -> str | None:
@@ -104,7 +116,7 @@ def _includes(path: Path, packages: dict[str, Path]) -> list[Path]:
         if match:
             if match.group(1) not in packages:
                 continue
-            target = str(packages[match.group(1)]) + target[match.end():]
+            target = os.path.abspath(packages[match.group(1)]) + target[match.end():]  # not relative to path
         if "$" in target:
             continue
         resolved = Path(target) if os.path.isabs(target) else path.parent / target
@@ -169,3 +181,23 @@ def model_files(folder: Path, exclude: Sequence[str] = ()) -> list[Path]:
     """Every model file under ``folder`` (recursively, sorted), without the parts other
     files include (`scan_folder` also names what it leaves out)."""
     return scan_folder(folder, exclude).models
+
+
+def keep_changed(scan: FolderScan, changed: ChangedFiles, xacro_args: Mapping[str, str] | None = None,
+                 package_paths: Mapping[str, str | os.PathLike[str]] | None = None) -> FolderScan:
+    """``scan`` with each model none of whose files (its own, and every file its reading
+    opens, with the run's ``xacro_args`` and ``package_paths``) changed since
+    ``changed.rev`` moved to ``left_out``: "not changed since REV". A model whose files
+    cannot all be told stays, named in ``unknown``."""
+    out = FolderScan(left_out=dict(scan.left_out), unknown=dict(scan.unknown))
+    for model in scan.models:
+        read = files_read(model, xacro_args, package_paths)
+        if any(changed.touches(path) for path in read.files):
+            out.models.append(model)
+        elif read.unknown:
+            out.models.append(model)  # erring on the side of checking
+            out.unknown[model] = read.unknown
+        else:
+            out.left_out[model] = f"not changed since {changed.rev} (nor any file it includes)"
+    out.left_out = dict(sorted(out.left_out.items()))
+    return out

@@ -69,6 +69,16 @@ def test_xacro_includes_resolve_through_find_and_dirname_but_not_properties(tmp_
     assert _names(tmp_path, scan.left_out) == ["pkg/package.xml", "pkg/urdf/macro.xacro", "pkg/urdf/more.xacro"]
 
 
+def test_a_find_include_is_a_part_when_the_folder_is_given_relative(tmp_path, monkeypatch):
+    _write(tmp_path, {"pkg/package.xml": "<package><name>d</name></package>",
+                      "pkg/robot.urdf.xacro": f'<robot name="r" {XACRO}><xacro:include filename="$(find d)/m.xacro"/></robot>',
+                      "pkg/m.xacro": f'<robot {XACRO}/>'})
+    monkeypatch.chdir(tmp_path)
+    scan = scan_folder(Path("pkg"))
+    assert [p.as_posix() for p in scan.models] == ["pkg/robot.urdf.xacro"]
+    assert scan.left_out[Path("pkg/m.xacro")] == "included by pkg/robot.urdf.xacro (a part of that model)"
+
+
 @pytest.mark.parametrize("data", [
     b"\xef\xbb\xbf" + MJCF.encode(),  # a byte-order mark
     ('<?xml version="1.0" encoding="UTF-16"?>' + MJCF).encode("utf-16"),  # UTF-16, its mark
@@ -125,3 +135,42 @@ def test_every_file_of_a_model_suffix_outside_hidden_folders_is_a_model_or_named
     models, left = set(_names(root, scan.models)), set(_names(root, scan.left_out))
     assert not models & left
     assert models | left == {n for n in written if not n.startswith(".") and Path(n).suffix in MODEL_SUFFIXES}
+
+
+# -- --changed-since: the models whose files changed -------------------------------------
+def test_keep_changed_keeps_exactly_the_models_whose_files_or_includes_changed(tmp_path):
+    from fkref.readers.folder import keep_changed
+    from fkref.readers.revision import changed_files
+    from tests.git_repository import Repository
+
+    repo = Repository(tmp_path / "repo")
+    macro = f'<robot {XACRO}><xacro:macro name="hand"><link name="h"/></xacro:macro></robot>'
+    base = repo.commit("base", {
+        "desc/package.xml": "<package><name>desc</name></package>",
+        "desc/urdf/left.urdf.xacro": f'<robot name="l" {XACRO}><xacro:include filename="$(find desc)/urdf/hand.xacro"/>'
+                                     '<xacro:hand/></robot>',
+        "desc/urdf/right.urdf.xacro": f'<robot name="r" {XACRO}><xacro:include filename="arm.xacro"/></robot>',
+        "desc/urdf/hand.xacro": macro, "desc/urdf/arm.xacro": f'<robot {XACRO}><link name="a"/></robot>',
+        "desc/urdf/plain.urdf": ARM, "desc/urdf/edited.urdf": ARM,
+        "desc/mjcf/scene.xml": MJCF.replace("<worldbody>", '<include file="parts/body.xml"/><worldbody>'),
+        "desc/mjcf/parts/body.xml": "<mujocoinclude><body name='p'/></mujocoinclude>",
+        "desc/urdf/by_property.urdf.xacro": f'<robot name="p" {XACRO}><xacro:include filename="${{x}}.xacro"/></robot>',
+    })
+    repo.commit("the hand", {"desc/urdf/hand.xacro": macro.replace('"h"', '"h2"')})  # left includes it
+    repo.write({"desc/urdf/edited.urdf": ARM.replace('"b"', '"c"'),  # unstaged
+                "desc/mjcf/parts/body.xml": "<mujocoinclude><body name='q'/></mujocoinclude>",
+                "desc/urdf/new.urdf": ARM})  # untracked
+    folder = repo.top / "desc"
+    scan = scan_folder(folder)
+    assert "desc/urdf/hand.xacro" in _names(repo.top, scan.left_out)  # a part: its model counts its changes
+    kept = keep_changed(scan, changed_files(folder, base[:8]))
+    assert _names(folder, kept.models) == ["mjcf/scene.xml", "urdf/by_property.urdf.xacro", "urdf/edited.urdf",
+                                           "urdf/left.urdf.xacro", "urdf/new.urdf"]
+    why = {_names(folder, [p])[0]: w for p, w in kept.left_out.items()}
+    assert why["urdf/plain.urdf"] == why["urdf/right.urdf.xacro"] == \
+        f"not changed since {base[:8]} (nor any file it includes)"
+    assert why["urdf/hand.xacro"].startswith("included by")  # what the scan left out stays as it was
+    assert list(kept.unknown) == [folder / "urdf/by_property.urdf.xacro"]  # checked: its includes cannot be told
+    assert "a filename built from a property" in kept.unknown[folder / "urdf/by_property.urdf.xacro"]
+    nothing = keep_changed(scan_folder(folder), changed_files(folder, "HEAD"))  # the working tree's changes only
+    assert "urdf/plain.urdf" in _names(folder, nothing.left_out) and "urdf/edited.urdf" in _names(folder, nothing.models)
