@@ -11,6 +11,7 @@ from typing import TYPE_CHECKING, Any
 from fkref.check import (
     CheckOptions,
     ModelCheck,
+    ModelPaths,
     OptionError,
     check_model,
     check_models,
@@ -106,6 +107,9 @@ def cmd_check(args: argparse.Namespace) -> int:
         return _check_many(args, models, [f"{k}:={v}" for k, v in xacro_args.items()])
     if args.exclude:
         raise UsageError("fkref check: --exclude leaves files of a folder out: give a folder with it")
+    if args.changed_since is not None:
+        raise UsageError("fkref check: --changed-since REV picks the changed models among several: give a folder "
+                         "(or several files) with it")
     if args.update and args.against is None:
         raise UsageError("fkref check: --update writes the golden file of --against GOLDEN: give it")
     return _check_one(args)
@@ -150,6 +154,10 @@ def _check_many(args: argparse.Namespace, models: list[str], xacro_items: list[s
         found = model_paths(models, args.exclude)
     except OptionError as exc:
         raise UsageError(str(exc)) from None
+    if args.changed_since is not None:  # only the models whose files changed since REV
+        found = changed_only(args, found, models, xacro_items)
+        if not found.paths:
+            return nothing_changed(args, found)
     paths = found.paths
     options = check_options(args, project_of(args))
     targets = report_targets(args, {**{f"the model {path}": path for path in paths},
@@ -194,3 +202,48 @@ def _check_many(args: argparse.Namespace, models: list[str], xacro_items: list[s
     nothing = any(not compared(checked.model_report(path)) for path in checked.read)
     code = exit_code(report, args.strict, extra_failure=nothing)
     return EXIT_USAGE if checked.unreadable and code in (EXIT_OK, EXIT_FOUND) else code  # bad input, as for one file
+
+
+# --- --changed-since REV ------------------------------------------------------------------
+
+
+def changed_only(args: argparse.Namespace, found: ModelPaths, models: list[str], xacro_items: list[str]) -> ModelPaths:
+    """The models of ``found`` whose own file, or a file their reading opens, changed
+    between ``--changed-since REV`` and the working tree of the repository holding the
+    first model named (`fkref.readers.folder.keep_changed`); the others left out, each
+    "not changed since REV". A bad REV, or no repository, is a `RevisionError` (exit 2)."""
+    from fkref.readers.folder import FolderScan, keep_changed
+    from fkref.readers.revision import changed_files
+    from fkref.readers.xacro.expand import parse_package_path, split_xacro_args
+
+    try:
+        package_paths = dict(parse_package_path(text) for text in args.package_path)
+    except ValueError as exc:
+        raise UsageError(f"fkref: {exc}") from None
+    changed = changed_files(models[0], args.changed_since)
+    named = {Path(p): p for p in found.paths}  # the paths as the scan spelt them
+    scan = keep_changed(FolderScan(list(named)), changed, split_xacro_args(xacro_items)[0], package_paths)
+    for path, why in scan.unknown.items():
+        print(f"fkref check: --changed-since {args.changed_since}: checking {named[path]}: the files it includes "
+              f"cannot all be told ({why})", file=sys.stderr)
+    left_out = {**found.left_out, **{named[p]: why for p, why in scan.left_out.items()}}
+    return ModelPaths([named[p] for p in scan.models], dict(sorted(left_out.items())))
+
+
+def nothing_changed(args: argparse.Namespace, found: ModelPaths) -> int:
+    """``--changed-since REV`` left no model to check: said plainly, exit 0 (the user
+    asked for the changed models only); the reports, if asked for, list every model as
+    not checked."""
+    rev = args.changed_since
+    unchanged = [p for p, why in found.left_out.items() if why.startswith(f"not changed since {rev}")]
+    targets = report_targets(args, {f"the file {path}": path for path in found.left_out})
+    if targets:
+        options = check_options(args, project_of(args))
+        write_run_reports(check_models([], options, left_out=found.left_out).report, targets, args.strict)
+    print(f"fkref check: nothing to check: none of the {len(unchanged)} models changed since {rev}, nor any file "
+          "they include (--changed-since checks changed models only)")
+    print()
+    print(f"Not checked ({len(found.left_out)} file{'s' if len(found.left_out) > 1 else ''} found):")
+    for path, why in found.left_out.items():
+        print(f"  {path}: {why}")
+    return EXIT_OK

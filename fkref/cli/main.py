@@ -67,6 +67,9 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--exclude", action="append", default=[], metavar="GLOB",
                    help="in a folder, leave out the files whose path (relative to the folder) or name matches GLOB "
                         "(repeatable); each is named as left out")
+    p.add_argument("--changed-since", metavar="REV",
+                   help="of a folder (or several files), check only the models whose file, or a file they include, "
+                        "changed since git revision REV (committed, staged, unstaged or untracked)")
     add_run_options(p)
     p.set_defaults(func=cmd_check)
 
