@@ -1,22 +1,35 @@
 """``fkref diff OLD NEW``: two revisions (or two files) of one robot, compared by their
 kinematics (`fkref.diff`). Exit status: 0 equivalent within ``--tolerance``, 1 they
-differ, 2 bad input (one line)."""
+differ, 2 bad input (one line).
+
+A side is a file, ``-`` (standard input), or ``REV:PATH``, a file as git revision REV
+holds it (`fkref.readers.revision`: an argument that names an existing file is that
+file). A revision's side is read from that revision's whole tree, written to a
+temporary folder, so that its includes and ``$(find pkg)`` are that revision's too;
+messages and reports name it as written (``HEAD~1:robots/arm.urdf.xacro``).
+"""
 
 from __future__ import annotations
 
 import argparse
+import contextlib
+import dataclasses
 import re
 import sys
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from fkref.errors import FkrefError
 
-__all__ = ["add_parser", "run"]
+__all__ = ["add_parser", "run", "read_side"]
 
 from fkref.cli.options import EXIT_USAGE, MAX_SEED, UsageError, add_bound_options, int_in, position_rotation
 from fkref.diff.compare import DEFAULT_POSES, DEFAULT_TOLERANCE, diff
 from fkref.diff.render import render_html, render_json, render_markdown, render_text
+
+if TYPE_CHECKING:
+    from fkref.readers.source import ModelSource
+    from fkref.robot import Robot
 
 _MAP = re.compile(r"([^=]+)=([^=]+)")
 
@@ -33,8 +46,9 @@ def add_parser(subparsers: Any) -> argparse.ArgumentParser:
     from fkref.harness.runner import MAX_POSES
 
     p = subparsers.add_parser("diff", help="two revisions of one robot, compared by their kinematics")
-    p.add_argument("old", help="the old URDF file, or - for standard input")
-    p.add_argument("new", help="the new URDF file, or - for standard input")
+    p.add_argument("old", help="the old model: a file, - for standard input, or REV:PATH (the file as git revision "
+                   "REV holds it, with that revision's includes; HEAD~1:robots/arm.urdf.xacro)")
+    p.add_argument("new", help="the new model: a file, - for standard input, or REV:PATH")
     p.add_argument("--map", type=_map_item, action="append", default=[], metavar="OLD=NEW",
                    help="joint OLD in the old model is joint NEW in the new one (repeatable)")
     p.add_argument("--tolerance", type=position_rotation, default=DEFAULT_TOLERANCE, metavar="POS,ROT",
@@ -61,8 +75,29 @@ def run(args: argparse.Namespace) -> int:
         return EXIT_USAGE
 
 
-def _run(args: argparse.Namespace) -> int:
+def read_side(text: str, trees: contextlib.ExitStack) -> tuple[ModelSource, Robot]:
+    """One side, read and parsed: a file (or ``-``), or ``REV:PATH`` from its revision's
+    tree (entered on ``trees``), its messages naming it as written."""
+    from fkref.readers.revision import revision_path, revision_tree
     from fkref.readers.source import read_source
+
+    spec = revision_path(text)
+    if spec is None:
+        source = read_source(text)
+        return source, source.load()
+    tree = trees.enter_context(revision_tree(spec))
+    try:
+        source = dataclasses.replace(read_source(str(tree.file)), name=spec.text)
+        robot = source.load()
+    except FkrefError as exc:  # an included file of the tree: named in the revision too
+        raise FkrefError(tree.shown(str(exc))) from None
+    robot.warnings = tuple(dataclasses.replace(w, message=tree.shown(w.message), location=None if w.location is None
+                                               else dataclasses.replace(w.location, file=tree.shown(w.location.file)))
+                           for w in robot.warnings)
+    return source, robot
+
+
+def _run(args: argparse.Namespace) -> int:
     from fkref.reports.write import ReportWriteError, check_targets, write_text
 
     if args.old == "-" and args.new == "-":
@@ -72,8 +107,9 @@ def _run(args: argparse.Namespace) -> int:
         check_targets(targets, {"OLD": args.old, "NEW": args.new})
     except ReportWriteError as exc:
         raise UsageError(f"fkref diff: {exc}") from None
-    old_src, new_src = read_source(args.old), read_source(args.new)
-    old, new = old_src.load(), new_src.load()
+    with contextlib.ExitStack() as trees:  # a revision's tree lives while its side is read
+        old_src, old = read_side(args.old, trees)
+        new_src, new = read_side(args.new, trees)
     result = diff(old, new, joint_map=args.map, tolerance=(float(args.tolerance[0]), float(args.tolerance[1])), poses=args.poses, seed=args.seed,
                   strict=args.strict, old_name=old_src.name, new_name=new_src.name)
     renderers = {"json": render_json, "markdown": render_markdown, "html": render_html}

@@ -8,8 +8,11 @@ Joints are matched by name (``--map old=new`` for renames), links by name. The r
   links and joints found in only one model;
 - effect: the same poses for both models (5 edge-case poses, then ``--poses`` uniform
   ones drawn within both models' limits: the intersection of a common joint's sampling
-  ranges; a joint in only one model stays neutral), FK of both, and per common link the
-  largest position [m] and rotation [rad] error and the pose where it is largest.
+  ranges, whose "neutral" value is 0 clipped into it; two ranges that do not intersect
+  are named, and sampled within OLD's; a joint that only one model's poses move stays
+  at its default value, or at the value inside its limits nearest it), FK of both, and
+  per common link the largest position [m] and rotation [rad] error and the pose where
+  it is largest.
   Poses are in each model's root frame; when the roots differ, relative to the
   root-most common link, so that the poses cannot see a change of the joints above it:
   those are judged by the joint table (an origin change there is a ``motion`` one).
@@ -17,6 +20,14 @@ Joints are matched by name (``--map old=new`` for renames), links by name. The r
   left out of the tree, so no pose sees it: one in only one model, a joint that closes
   the loop in one model and is part of the tree in the other, and any change of one are
   ``motion`` changes.
+
+A joint is judged as a whole: when its axis or type changed, what counts is how its
+child moves relative to its parent over the poses (the FK of both models). If the
+child's pose is the old one times a constant at every pose (an origin turned by pi
+about a perpendicular of the axis, and the axis flipped: Franka's finger joint), the
+motion is unchanged: the change is a ``placement`` one (``Change.motion`` "unchanged")
+and the poses judge the constant. If no pose moves the joint, nothing judges it and it
+stays a ``motion`` change.
 
 Each change is of one of three kinds:
 
@@ -71,6 +82,7 @@ class Change:
     after: Any
     kind: str  # MOTION, PLACEMENT or NONE
     note: str = ""
+    motion: str = ""  # the joint judged as a whole (axis, type): "unchanged", "changed"; "": not judged
 
 
 @dataclass
@@ -121,6 +133,8 @@ class DiffResult:
     poses: dict[str, np.ndarray] = field(default_factory=dict)  # old name -> (B,) or (B, nq)
     relative_to: str | None = None  # the common link poses are relative to, when the roots differ
     notes: list[str] = field(default_factory=list)
+    # Joints that only one model's poses move, held inside their limits: side ("old", "new") -> name -> value
+    held: dict[str, dict[str, float]] = field(default_factory=lambda: {"old": {}, "new": {}})
 
     @property
     def n_poses(self) -> int:
@@ -270,7 +284,8 @@ def _compare_joint(a: Joint, b: Joint, joint_map: Mapping[str, str], tol: tuple[
 
 
 def _poses(result: DiffResult, rng: np.random.Generator) -> None:
-    """The poses, for the joints independent in both models: edge cases, then random."""
+    """The poses, for the joints independent in both models: edge cases, then random,
+    every value inside both models' limits (`_held` for the other joints)."""
     import numpy as np
 
     from fkref.model.config import scalar_range
@@ -282,17 +297,21 @@ def _poses(result: DiffResult, rng: np.random.Generator) -> None:
     for coord in old.coordinates:
         other = result.joint_map.get(coord.name)
         if other is None or other not in new_coords:
-            continue  # only in one model, or independent in only one: neutral
+            continue  # only in one model, or independent in only one: `_held`
         cb = new_coords[other]
         ka, kb = coord.kind, cb.kind
         if ka.window is not None and kb.window is not None:
             (la, ha), (lb, hb) = scalar_range(coord), scalar_range(cb)
             lo, hi = max(la, lb), min(ha, hb)
             if lo > hi:
-                result.notes.append(f"joint {coord.name}: the limits of OLD [{la:g}, {ha:g}] and NEW [{lb:g}, {hb:g}] "
-                                    "do not overlap: sampled within OLD's")
+                result.notes.append(f"joint {coord.name}: the ranges of OLD [{la:g}, {ha:g}] and NEW [{lb:g}, {hb:g}] "
+                                    "do not intersect: no pose lies inside both; sampled within OLD's")
                 lo, hi = la, ha
-            edge = np.zeros(5)
+            neutral = min(max(0.0, lo), hi)  # 0, or the value inside both ranges nearest it
+            if neutral != 0.0:
+                result.notes.append(f"joint {coord.name}: 0 lies outside [{lo:g}, {hi:g}]: the neutral pose holds it "
+                                    f"at {neutral:g}")
+            edge = np.full(5, neutral)
             has_limits = any(v is not None for v in (coord.limits.lower, coord.limits.upper,
                                                      cb.limits.lower, cb.limits.upper))
             if has_limits:
@@ -306,9 +325,90 @@ def _poses(result: DiffResult, rng: np.random.Generator) -> None:
             continue  # of different numbers of coordinates: both neutral
         result.sampled.append(coord.name)
         result.poses[coord.name] = values
+    _held(result)
 
 
-def _effects(result: DiffResult) -> None:
+def _held(result: DiffResult) -> None:
+    """Each one-coordinate joint that the poses do not sample (in only one model, or
+    independent in only one) stays at its default value; when that lies outside its
+    limits, at the value inside them nearest it."""
+    from fkref.model.config import scalar_range
+
+    sampled = {"old": set(result.sampled), "new": {result.joint_map[name] for name in result.sampled}}
+    for side, robot in (("old", result.old), ("new", result.new)):
+        for coord in robot.coordinates:
+            if coord.name in sampled[side] or coord.kind.window is None or \
+                    (coord.limits.lower is None and coord.limits.upper is None):
+                continue
+            value = coord.default[0] if coord.default else 0.0
+            lo, hi = scalar_range(coord)
+            inside = min(max(value, lo), hi)
+            if inside != value:
+                result.held[side][coord.name] = inside
+                result.notes.append(f"joint {coord.name} of {side.upper()}, which the poses do not move: held at "
+                                    f"{inside:g}, inside its limits [{lo:g}, {hi:g}] ({value:g} lies outside them)")
+
+
+@dataclass
+class _JointMotion:
+    """How a joint's child moves relative to its parent over the poses, in both models:
+    T_parent_child_new(q) against T_parent_child_old(q) @ T_old_new, T_old_new (the new
+    child frame in the old one) taken at the first pose."""
+
+    old_index: tuple[int, int]  # (parent, child) in OLD's links
+    new_index: tuple[int, int]
+    moved: bool = False  # some pose moves the child relative to its parent, in either model
+    residual: tuple[float, float] = (0.0, 0.0)  # the largest [m], [rad] beyond the constant T_old_new
+    offset: tuple[float, float] | None = None  # T_old_new's translation [m] and rotation [rad]
+    reference: tuple[np.ndarray, np.ndarray] | None = None  # both T_parent_child at the first pose
+    T_old_new: np.ndarray | None = None
+
+
+def _judged(result: DiffResult) -> dict[str, _JointMotion]:
+    """The joints to judge as a whole (old name -> its record): a motion change of axis or
+    type, the same parent and child links in both models, in both trees."""
+    loops = {j.name for j in result.old.loop_joints}, {j.name for j in result.new.loop_joints}
+    out: dict[str, _JointMotion] = {}
+    for c in result.changes:
+        if c.kind != MOTION or c.field not in ("axis", "type") or c.joint in loops[0] or c.new_joint in loops[1] \
+                or c.joint in out:
+            continue
+        a, b = result.old.joint(c.joint), result.new.joint(c.new_joint)
+        names_a, names_b = result.old.link_names, result.new.link_names
+        if (a.parent, a.child) != (b.parent, b.child) or not {a.parent, a.child} <= set(names_a) & set(names_b):
+            continue
+        out[c.joint] = _JointMotion((names_a.index(a.parent), names_a.index(a.child)),
+                                    (names_b.index(b.parent), names_b.index(b.child)))
+    return out
+
+
+def _follow(motion: _JointMotion, Ta: np.ndarray, Tb: np.ndarray, tol: tuple[float, float]) -> None:
+    """Update ``motion`` with a batch of both models' link poses, (b, L, 4, 4)."""
+    import numpy as np
+
+    from fkref.kinematics.metrics import position_error, rotation_error
+    from fkref.spatial import invert_transform
+
+    Ra = invert_transform(Ta[:, motion.old_index[0]]) @ Ta[:, motion.old_index[1]]  # T_parent_child, (b, 4, 4)
+    Rb = invert_transform(Tb[:, motion.new_index[0]]) @ Tb[:, motion.new_index[1]]
+    if motion.T_old_new is None:
+        motion.reference = (Ra[0], Rb[0])
+        motion.T_old_new = invert_transform(Ra[0]) @ Rb[0]
+        motion.offset = _transform_distance(np.eye(4), motion.T_old_new)
+    assert motion.reference is not None
+    pos_tol, rot_tol = tol
+    for R, ref in ((Ra, motion.reference[0]), (Rb, motion.reference[1])):
+        ref_b = np.broadcast_to(ref, R.shape)
+        if (position_error(R, ref_b) > pos_tol).any() or (rotation_error(R, ref_b) > rot_tol).any():
+            motion.moved = True
+    expected = Ra @ motion.T_old_new
+    motion.residual = (max(motion.residual[0], float(position_error(expected, Rb).max())),
+                       max(motion.residual[1], float(rotation_error(expected, Rb).max())))
+
+
+def _effects(result: DiffResult) -> dict[str, _JointMotion]:
+    """Each common link's largest difference over the poses; returns the joints judged
+    as a whole (`_judged`), followed over the same poses."""
     import numpy as np
 
     from fkref.harness.runner import BATCH
@@ -317,11 +417,12 @@ def _effects(result: DiffResult) -> None:
     from fkref.spatial import invert_transform
 
     old, new = result.old, result.new
+    motions = _judged(result)
     new_links = set(new.named_links)
     common = [link for link in old.named_links if link in new_links]
-    if not common:
-        return
-    if old.root_link != new.root_link:
+    if not common and not motions:
+        return motions
+    if common and old.root_link != new.root_link:
         result.relative_to = common[0]
     B = result.n_poses
     pos_max = np.full(len(common), -1.0)
@@ -335,9 +436,15 @@ def _effects(result: DiffResult) -> None:
         stop = min(B, start + BATCH)
         qa = {name: v[start:stop] for name, v in result.poses.items()}
         qb = {result.joint_map[name]: v for name, v in qa.items()}
+        qa.update({name: np.full(stop - start, v) for name, v in result.held["old"].items()})
+        qb.update({name: np.full(stop - start, v) for name, v in result.held["new"].items()})
         pa, pb = old.fk(qa, batch_size=stop - start), new.fk(qb, batch_size=stop - start)
         check_finite(old, pa)
         check_finite(new, pb)
+        for motion in motions.values():
+            _follow(motion, pa.array, pb.array, result.tolerance)
+        if not common:
+            continue
         Ta, Tb = pa.array[:, ia], pb.array[:, ib]  # (b, n_common, 4, 4)
         if result.relative_to is not None:
             Ta = invert_transform(Ta[:, :1]) @ Ta
@@ -354,6 +461,33 @@ def _effects(result: DiffResult) -> None:
     effects = [LinkEffect(link, float(pos_max[i]), float(rot_max[i]), int(worst[i]), float(score_max[i]))
                for i, link in enumerate(common)]
     result.effects = sorted(effects, key=lambda e: (-e.score, e.link))
+    return motions
+
+
+def _judge_joints(result: DiffResult, motions: dict[str, _JointMotion]) -> None:
+    """A joint's axis or type change, judged by how the joint moves its child (`_JointMotion`)."""
+    pos_tol, rot_tol = result.tolerance
+    for c in result.changes:
+        motion = motions.get(c.joint)
+        if motion is None or c.kind != MOTION or c.field not in ("axis", "type"):
+            continue
+        joint = result.old.joint(c.joint)
+        if not motion.moved:
+            c.note = "; ".join(filter(None, [c.note, "no pose moves the joint, so its motion is not judged"]))
+            continue
+        (dp, dr), (op, orot) = motion.residual, motion.offset or (0.0, 0.0)
+        if dp <= pos_tol and dr <= rot_tol:
+            c.kind, c.motion = PLACEMENT, "unchanged"
+            frame = (f"its frame moved {op:.3g} m and turned {orot:.3g} rad at every pose, which the poses judge"
+                     if op > pos_tol or orot > rot_tol else "at the same pose relative to it at every pose")
+            c.note = "; ".join(filter(None, [c.note, f"judged as a whole over {result.n_poses} poses, the joint "
+                                             f"moves its child {joint.child!r} the same way relative to "
+                                             f"{joint.parent!r} ({frame})"]))
+        else:
+            c.motion = "changed"
+            c.note = "; ".join(filter(None, [c.note, f"judged as a whole, the child {joint.child!r} moves otherwise "
+                                             f"relative to {joint.parent!r} (by up to {dp:.3g} m, {dr:.3g} rad "
+                                             "beyond its placement at the first pose)"]))
 
 
 def _check_map(pairs: list[tuple[str, str]], old: Robot, new: Robot) -> dict[str, str]:
@@ -417,7 +551,7 @@ def diff(old: Robot, new: Robot, *, joint_map: list[tuple[str, str]] | None = No
                 result.rename_hints.append((a, b))
     _inertials(result)
     _poses(result, np.random.default_rng(seed))
-    _effects(result)
+    _judge_joints(result, _effects(result))
     if result.relative_to is not None:
         _judge_above(result)
     return result
@@ -457,7 +591,8 @@ def _judge_above(result: DiffResult) -> None:
             above.add((side, joint.name))
             joint = parent.get(joint.parent)
     for c in result.changes:
-        if c.kind == PLACEMENT and c.field == "origin" and (("old", c.joint) in above or ("new", c.new_joint) in above):
+        if c.kind == PLACEMENT and c.field in ("origin", "axis", "type") and (("old", c.joint) in above
+                                                                           or ("new", c.new_joint) in above):
             c.kind = MOTION
             c.note += (f"; above the common link {result.relative_to!r}, which the poses are compared relative to "
                        "(the roots differ): no pose sees it")

@@ -1,11 +1,14 @@
-"""A `DiffResult` as text (the terminal), JSON, Markdown (a pull-request comment) and HTML."""
+"""A `DiffResult` as text (the terminal), JSON, Markdown (a pull-request comment) and HTML.
+
+In the Markdown, meant for a pull-request comment, the links that do not move are out
+of the way: a count, and their table in a collapsed ``<details>`` block."""
 
 from __future__ import annotations
 
 import json
 from typing import TYPE_CHECKING, Any
 
-from fkref.diff.compare import MOTION, NONE, PLACEMENT, SCHEMA_NAME, SCHEMA_VERSION, Change, DiffResult
+from fkref.diff.compare import MOTION, NONE, PLACEMENT, SCHEMA_NAME, SCHEMA_VERSION, Change, DiffResult, LinkEffect
 from fkref.model.config import value_text as joint_value_text
 
 if TYPE_CHECKING:
@@ -43,6 +46,16 @@ def _joint_label(c: Change) -> str:
     return c.joint if c.joint == c.new_joint else f"{c.joint} -> {c.new_joint}"
 
 
+_LABELS = {MOTION: "changes FK", PLACEMENT: "judged by the poses", NONE: "no effect on FK"}
+
+
+def _effect_label(c: Change) -> str:
+    """What the change does to FK, in words: a joint judged as a whole says its motion."""
+    if c.motion == "unchanged":
+        return f"motion unchanged; {_LABELS[c.kind]}"
+    return _LABELS[c.kind]
+
+
 def verdict_text(result: DiffResult) -> str:
     pos_tol, rot_tol = result.tolerance
     if result.equivalent:
@@ -62,11 +75,10 @@ def render_text(result: DiffResult) -> str:
         lines.append("Joints mapped: " + ", ".join(f"{ol(a)} -> {ol(b)}" for a, b in renamed))
     lines.append("")
     lines.append("Changes:" if r.changes else "Changes: none in the joints found in both")
-    labels = {MOTION: "changes FK", PLACEMENT: "judged by the poses", NONE: "no effect on FK"}
     for c in r.changes:
         note = f"; {c.note}" if c.note else ""
         lines.append(f"  joint {ol(_joint_label(c))}: {c.field}: {ol(_value_text(c.before))} -> "
-                     f"{ol(_value_text(c.after))}  [{labels[c.kind]}{note}]")
+                     f"{ol(_value_text(c.after))}  [{_effect_label(c)}{note}]")
     for inertial in r.inertials:
         unit = "kg" if inertial.field == "mass" else "m"
         lines.append(f"  link {ol(inertial.link)}: {'mass' if inertial.field == 'mass' else 'centre of mass'}: "
@@ -113,7 +125,8 @@ def to_json(result: DiffResult) -> dict[str, Any]:
         "relative_to": r.relative_to,
         "strict": r.strict,
         "changes": [{"joint": c.joint, "new_joint": c.new_joint, "field": c.field, "before": c.before,
-                     "after": c.after, "affects_fk": c.kind, "note": c.note} for c in r.changes],
+                     "after": c.after, "affects_fk": c.kind, "motion": c.motion or None, "note": c.note}
+                    for c in r.changes],
         "inertials": [{"link": c.link, "field": c.field, "before": c.before, "after": c.after,
                        "amount": c.amount if c.amount != float("inf") else None} for c in r.inertials],
         "only_in_old": {"links": r.only_old_links, "joints": r.only_old_joints},
@@ -123,6 +136,7 @@ def to_json(result: DiffResult) -> dict[str, Any]:
                    "max_rotation_error": e.max_rotation_error, "differs": e.differs,
                    "worst_pose": {"index": e.worst_pose, "kind": r.pose_kind(e.worst_pose),
                                   "configuration": r.pose_of(e.worst_pose)}} for e in r.effects],
+        "held": {side: dict(values) for side, values in r.held.items()},
         "notes": list(r.notes),
         "verdict": {"equivalent": r.equivalent, "exit_status": r.exit_status, "reasons": r.reasons(),
                     "text": verdict_text(r)},
@@ -144,7 +158,7 @@ def render_markdown(result: DiffResult) -> str:
     if r.changes:
         out += ["| joint | field | before | after | effect on FK | note |", "|---|---|---|---|---|---|"]
         out += [f"| {e(_joint_label(c))} | {e(c.field)} | {e(_value_text(c.before))} | {e(_value_text(c.after))} "
-                f"| {e(c.kind)} | {e(c.note)} |" for c in r.changes]
+                f"| {e(_effect_label(c))} | {e(c.note)} |" for c in r.changes]
     else:
         out.append("No change in the joints found in both.")
     if r.inertials:
@@ -156,13 +170,30 @@ def render_markdown(result: DiffResult) -> str:
                         ("Joints only in OLD", r.only_old_joints), ("Joints only in NEW", r.only_new_joints)):
         if names:
             out += [f"**{what}** (not compared): " + ", ".join(e(n) for n in names), ""]
+    pos_tol, rot_tol = r.tolerance
+    moved = [x for x in r.effects if x.differs]
+    still = [x for x in r.effects if not x.differs]
     out += ["## Effect on the common links", "",
             f"{r.n_poses} poses (5 edge cases + {r.n_random} random, seed {r.seed})"
-            + (f", relative to {e(r.relative_to)} (the roots differ)" if r.relative_to else "") + ".", "",
-            "| link | max position [m] | max rotation [rad] | worst pose |", "|---|---|---|---|"]
-    out += [f"| {e(x.link)} | {x.max_position_error:.3g} | {x.max_rotation_error:.3g} | {e(_pose_text(r, x.worst_pose))} |"
-            for x in r.effects]
-    return "\n".join(out) + "\n"
+            + (f", relative to {e(r.relative_to)} (the roots differ)" if r.relative_to else "") + ": "
+            + f"{len(moved)} of {len(r.effects)} common links move beyond {pos_tol:g} m, {rot_tol:g} rad; "
+            + f"{len(still)} stay within it.", ""]
+    header = ["| link | max position [m] | max rotation [rad] | worst pose |", "|---|---|---|---|"]
+
+    def rows(effects: list[LinkEffect]) -> list[str]:
+        return [f"| {e(x.link)} | {x.max_position_error:.3g} | {x.max_rotation_error:.3g} | "
+                f"{e(_pose_text(r, x.worst_pose))} |" for x in effects]
+
+    if moved:
+        out += header + rows(moved) + [""]
+    if still:  # out of the way in a pull-request comment: collapsed, without a worst pose to show
+        out += [f"<details><summary>{len(still)} link{'s' if len(still) > 1 else ''} within tolerance</summary>", "",
+                "| link | max position [m] | max rotation [rad] |", "|---|---|---|",
+                *(f"| {e(x.link)} | {x.max_position_error:.3g} | {x.max_rotation_error:.3g} |" for x in still),
+                "", "</details>", ""]
+    if r.notes:
+        out += ["## Notes", "", *(f"- {e(note)}" for note in r.notes), ""]
+    return "\n".join(out).rstrip("\n") + "\n"
 
 
 def _tree(result: DiffResult) -> str:
@@ -186,7 +217,7 @@ def render_html(result: DiffResult) -> str:
     r = result
     ok = r.equivalent
     rows = "".join(f"<tr><td>{esc(_joint_label(c))}</td><td>{esc(c.field)}</td><td>{esc(_value_text(c.before))}</td>"
-                   f"<td>{esc(_value_text(c.after))}</td><td>{esc(c.kind)}</td><td>{esc(c.note)}</td></tr>"
+                   f"<td>{esc(_value_text(c.after))}</td><td>{esc(_effect_label(c))}</td><td>{esc(c.note)}</td></tr>"
                    for c in r.changes)
     links = "".join(f"<tr class=\"{'bad' if x.differs else ''}\"><td>{esc(x.link)}</td>"
                     f"<td>{x.max_position_error:.3g}</td><td>{x.max_rotation_error:.3g}</td>"
@@ -195,6 +226,7 @@ def render_html(result: DiffResult) -> str:
                    for what, names in (("Links only in OLD", r.only_old_links), ("Links only in NEW", r.only_new_links),
                                        ("Joints only in OLD", r.only_old_joints),
                                        ("Joints only in NEW", r.only_new_joints)) if names)
+    notes = ("<h2>Notes</h2><ul>" + "".join(f"<li>{esc(note)}</li>" for note in r.notes) + "</ul>") if r.notes else ""
     style = ("body{font-family:sans-serif;margin:2em}table{border-collapse:collapse;font-size:12px}"
              "td,th{border:1px solid #ccc;padding:2px 6px;text-align:left}.banner{padding:.5em 1em;font-weight:bold}"
              ".ok{background:#d8f0d8}.bad{background:#f6c8c8}")
@@ -207,4 +239,4 @@ def render_html(result: DiffResult) -> str:
             f"<h2>The kinematic tree</h2>{_tree(r)}"
             f"<h2>Effect on the common links</h2><p>{r.n_poses} poses (5 edge cases + {r.n_random} random, "
             f"seed {r.seed})</p><table><tr><th>link</th><th>max position [m]</th><th>max rotation [rad]</th>"
-            f"<th>worst pose</th></tr>{links}</table></body></html>\n")
+            f"<th>worst pose</th></tr>{links}</table>{notes}</body></html>\n")

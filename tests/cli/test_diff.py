@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import contextlib
 import json
 import math
 import re
@@ -462,3 +463,183 @@ def test_a_moved_centre_of_mass_or_a_new_mass_is_a_difference_no_pose_shows(caps
     assert "moves the centre of mass" in out and "mass or centre of mass" in out
     same_code, _, same = run_json(capsys, tmp_path, _with_inertial(), _with_inertial())
     assert same_code == EXIT_OK and same["inertials"] == []
+
+
+# -- a joint judged as a whole ---------------------------------------------------------
+def _hand(rpy, axis, limit='<limit lower="0" upper="0.04" effort="1" velocity="1"/>'):
+    """Franka's hand: two prismatic fingers, the second mimicking the first."""
+    return (f'<robot name="hand"><link name="hand"/><link name="left"/><link name="right"/>'
+            f'<joint name="f1" type="prismatic"><parent link="hand"/><child link="left"/><origin xyz="0 0 0.0584"/>'
+            f'<axis xyz="0 1 0"/>{limit}</joint>'
+            f'<joint name="f2" type="prismatic"><parent link="hand"/><child link="right"/>'
+            f'<origin xyz="0 0 0.0584" rpy="{rpy}"/><axis xyz="{axis}"/>{limit}<mimic joint="f1"/></joint></robot>')
+
+
+def test_an_origin_turned_by_pi_with_its_axis_flipped_leaves_the_motion_unchanged(capsys, tmp_path):
+    # Franka's commit: the right finger's frame turned by pi about z, its axis flipped: it
+    # slides along the same line as before; only its frame turned, which the poses show.
+    code, out, data = run_json(capsys, tmp_path, _hand("0 0 0", "0 -1 0"), _hand(f"0 0 {math.pi!r}", "0 1 0"))
+    fields = {c["field"]: c for c in data["changes"]}
+    assert set(fields) == {"origin", "axis"}  # the written fields still reported
+    assert fields["axis"]["motion"] == "unchanged" and fields["axis"]["affects_fk"] == "placement"
+    assert "moves its child 'right' the same way relative to 'hand'" in fields["axis"]["note"]
+    [right] = [x for x in data["links"] if x["differs"]]
+    assert right["link"] == "right" and right["max_rotation_error"] == pytest.approx(math.pi)
+    assert right["max_position_error"] < 1e-12  # the same line of motion: no position moves
+    assert data["verdict"]["reasons"] == ["1 common link(s) move (largest: right)"]  # no "change of motion"
+    assert "[motion unchanged; judged by the poses;" in out and code == EXIT_FOUND
+
+
+def test_an_axis_flipped_alone_changes_the_motion(capsys, tmp_path):
+    code, out, data = run_json(capsys, tmp_path, _hand("0 0 0", "0 -1 0"), _hand("0 0 0", "0 1 0"))
+    [axis] = data["changes"]
+    assert axis["motion"] == "changed" and axis["affects_fk"] == "motion" and "moves otherwise" in axis["note"]
+    assert code == EXIT_FOUND and "change(s) of joint motion" in out
+
+
+def test_a_joint_no_pose_moves_is_not_judged_and_stays_a_motion_change(capsys, tmp_path):
+    point = '<limit lower="0.02" upper="0.02" effort="1" velocity="1"/>'  # a range that is one point
+    code, _, data = run_json(capsys, tmp_path, _hand("0 0 0", "0 -1 0", point), _hand(f"0 0 {math.pi!r}", "0 1 0", point))
+    axis = next(c for c in data["changes"] if c["field"] == "axis")
+    assert axis["motion"] is None and axis["affects_fk"] == "motion" and "no pose moves the joint" in axis["note"]
+    assert code == EXIT_FOUND
+
+
+# -- poses inside both models' limits --------------------------------------------------
+def test_the_neutral_pose_lies_inside_both_models_limits(capsys, tmp_path):
+    from fkref import parse_urdf
+
+    old = parse_urdf(_urdf(_arm(j1={"limit": '<limit lower="0.5" upper="2" effort="1" velocity="1"/>'})))
+    new = parse_urdf(_urdf(_arm(j1={"limit": '<limit lower="0.3" upper="1.5" effort="1" velocity="1"/>'})))
+    result = fdiff.diff(old, new, poses=50)
+    q = result.poses["j1"]
+    assert result.pose_kind(0) == "neutral" and q[0] == 0.5  # 0 clipped into [0.5, 1.5]
+    assert q.min() == 0.5 and q.max() == 1.5
+    assert any("0 lies outside [0.5, 1.5]" in note for note in result.notes)
+
+
+def test_ranges_that_do_not_intersect_are_said(capsys, tmp_path):
+    old = _urdf(_arm(j1={"limit": '<limit lower="-1" upper="-0.5" effort="1" velocity="1"/>'}))
+    new = _urdf(_arm(j1={"limit": '<limit lower="0.5" upper="1" effort="1" velocity="1"/>'}))
+    md = tmp_path / "d.md"
+    _, out, data = run_json(capsys, tmp_path, old, new, "--markdown", str(md))
+    [note] = [n for n in data["notes"] if "j1" in n and "do not intersect" in n]
+    assert "no pose lies inside both" in note and note in out
+    assert "do not intersect: no pose lies inside both; sampled within OLD's" in md.read_text()
+
+
+def test_a_joint_only_one_model_moves_is_held_inside_its_limits(capsys, tmp_path):
+    from fkref import parse_urdf
+
+    # NEW's side_joint moves (OLD's is fixed), its limits [0.5, 1] exclude its neutral 0.
+    limit = '<limit lower="0.5" upper="1" effort="1" velocity="1"/>'
+    new = parse_urdf(_urdf(_arm(side_joint={"type": "revolute", "limit": limit})))
+    result = fdiff.diff(parse_urdf(_urdf(_arm())), new, poses=5)
+    assert result.held == {"old": {}, "new": {"side_joint": 0.5}}
+    side = next(e for e in result.effects if e.link == "side")
+    assert side.max_rotation_error == pytest.approx(0.5)  # turned to 0.5 rad, at every pose
+
+
+# -- the Markdown of a pull-request comment --------------------------------------------
+def test_markdown_keeps_the_links_that_do_not_move_out_of_the_way(capsys, tmp_path):
+    md = tmp_path / "d.md"
+    run(capsys, tmp_path, _urdf(_arm()), _urdf(_arm(tool_joint={"xyz": "0.24 0 0"})), "--markdown", str(md))
+    text = md.read_text()
+    shown, _, hidden = text.partition("<details>")
+    assert "2 of 6 common links move beyond 1e-09 m, 1e-09 rad; 4 stay within it." in shown
+    moved_rows = {line.split("|")[1].strip() for line in shown.splitlines() if line.startswith("| ") and " m" not in line
+                  and "link |" not in line and "joint |" not in line and "tool_joint" not in line}
+    assert moved_rows == {"tool", "tip"}
+    assert hidden.startswith("<summary>4 links within tolerance</summary>") and "</details>" in hidden
+    assert {line.split("|")[1].strip() for line in hidden.splitlines() if line.startswith("| ")} - {"link"} == \
+        {"base", "l1", "l2", "side"}
+
+
+# -- REV:PATH: each side from its own revision's tree -------------------------------------
+_MACRO = ('<robot xmlns:xacro="http://www.ros.org/wiki/xacro"><xacro:macro name="tool" params="parent">'
+          '<link name="tool"/><joint name="tool_joint" type="fixed"><parent link="${parent}"/><child link="tool"/>'
+          '<origin xyz="{x} 0 0"/></joint></xacro:macro></robot>')
+_ARM_XACRO = ('<?xml version="1.0"?>\n<robot name="arm" xmlns:xacro="http://www.ros.org/wiki/xacro">\n'
+              '<xacro:include filename="$(find arm_description)/urdf/tool.xacro"/>\n'
+              '<link name="base"/><link name="l1"/>\n'
+              '<joint name="j1" type="revolute"><parent link="base"/><child link="l1"/><axis xyz="0 0 {axis}"/>\n'
+              '<limit lower="-1" upper="1" effort="1" velocity="1"/></joint>\n<xacro:tool parent="l1"/>\n</robot>\n')
+
+
+@pytest.fixture
+def repo(tmp_path, monkeypatch):
+    """A description package: arm.urdf.xacro includes tool.xacro through $(find); the
+    second commit moves the tool in the include only."""
+    from tests.git_repository import Repository
+
+    repo = Repository(tmp_path / "repo")
+    repo.commit("one", {"arm_description/package.xml": "<package><name>arm_description</name></package>",
+                        "arm_description/urdf/arm.urdf.xacro": _ARM_XACRO.replace("{axis}", "1"),
+                        "arm_description/urdf/tool.xacro": _MACRO.replace("{x}", "0.2")})
+    repo.commit("the tool moves", {"arm_description/urdf/tool.xacro": _MACRO.replace("{x}", "0.25")})
+    monkeypatch.chdir(repo.top)
+    monkeypatch.delenv("ROS_PACKAGE_PATH", raising=False)
+    return repo
+
+
+ARM = "arm_description/urdf/arm.urdf.xacro"
+
+
+def test_rev_path_reads_the_include_of_its_own_revision(capsys, tmp_path, repo):
+    js = tmp_path / "d.json"
+    code, out, _ = run_args(capsys, f"HEAD~1:{ARM}", f"HEAD:{ARM}", "--json", str(js))
+    data = json.loads(js.read_text())
+    assert code == EXIT_FOUND, out
+    [change] = data["changes"]
+    assert change["joint"] == "tool_joint" and (change["before"]["xyz"][0], change["after"]["xyz"][0]) == (0.2, 0.25)
+    assert data["old"]["path"] == f"HEAD~1:{ARM}" and data["new"]["path"] == f"HEAD:{ARM}"
+    assert f"fkref diff HEAD~1:{ARM} HEAD:{ARM}:" in out and str(tmp_path) not in out + js.read_text()
+    # the working tree on one side: the same as HEAD's
+    code, out, _ = run_args(capsys, f"HEAD~1:{ARM}", ARM)
+    assert code == EXIT_FOUND and "tool_joint: origin" in out
+    assert run_args(capsys, f"HEAD:{ARM}", ARM)[0] == EXIT_OK
+    assert run_args(capsys, f"HEAD~1:./{ARM}", f"HEAD~1:{ARM}")[0] == EXIT_OK
+
+
+def test_a_revisions_messages_and_lines_are_the_users(capsys, tmp_path, repo):
+    from fkref.cli.diff import read_side
+
+    repo.commit("an unknown macro", {"arm_description/urdf/tool.xacro": _MACRO.replace("{x}", "0.2").replace(
+        '<link name="tool"/>', '<link name="tool"/><xacro:oops/>')})
+    code, out, err = run_args(capsys, f"HEAD:{ARM}", f"HEAD~1:{ARM}")
+    assert code == EXIT_USAGE and out == "" and err.count("\n") == 1
+    assert err.startswith(f"HEAD:{ARM}: xacro: unknown macro name: xacro:oops") and "fkref-revision" not in err
+    plain = "\n".join(_urdf(_arm(j2={"axis": "0 2 0"})).replace("><", ">\n<").splitlines()) + "\n"
+    line = next(i for i, text in enumerate(plain.splitlines(), 1) if 'xyz="0 2 0"' in text)
+    repo.commit("a long axis", {"arm_description/urdf/plain.urdf": plain})
+    repo.write({"arm_description/urdf/plain.urdf": "\n" * 5 + plain})  # the working tree's lines are others
+    with contextlib.ExitStack() as trees:
+        _, robot = read_side("HEAD:arm_description/urdf/plain.urdf", trees)
+    [warning] = [w for w in robot.warnings if w.code == "axis_not_unit"]
+    assert warning.message.startswith("HEAD:arm_description/urdf/plain.urdf: ") and "fkref-revision" not in str(warning)
+    assert warning.location is not None
+    assert (warning.location.file, warning.location.line) == ("HEAD:arm_description/urdf/plain.urdf", line)
+
+
+@pytest.mark.parametrize("old, message", [
+    (f"HEAD~9:{ARM}", "'HEAD~9' is not a revision of the repository"),
+    ("HEAD:arm_description/urdf/arm.urdf", "revision HEAD has no file arm_description/urdf/arm.urdf (closest: "),
+    ("HEAD:arm_description", "arm_description is a folder in revision HEAD"),
+])
+def test_a_revision_or_path_git_cannot_give_is_one_line_exit_2(capsys, repo, old, message):
+    code, out, err = run_args(capsys, old, ARM)
+    assert code == EXIT_USAGE and out == "" and err.count("\n") == 1
+    assert err.startswith(f"{old}: ") and message in err
+
+
+def test_outside_a_repository_rev_path_is_one_line_exit_2(capsys, tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    (tmp_path / "a.urdf").write_text(_urdf(_arm()))
+    code, _, err = run_args(capsys, "HEAD:a.urdf", "a.urdf")
+    assert code == EXIT_USAGE and err.count("\n") == 1 and "is not in a git repository" in err
+
+
+def test_an_existing_file_with_a_colon_in_its_name_is_that_file(capsys, tmp_path, repo):
+    odd = repo.top / "HEAD:odd.urdf"
+    odd.write_text(_urdf(_arm()))
+    assert run_args(capsys, "HEAD:odd.urdf", str(odd))[0] == EXIT_OK  # not HEAD's odd.urdf, which is not there
