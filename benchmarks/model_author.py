@@ -442,9 +442,7 @@ def _srdf(case: Case) -> Path | None:
 
 
 def run_fkref(case: Case, ctx: Context) -> Outcome:
-    """``fkref check MODEL --json OUT``: its lint (every warning of the JSON's ``warnings``,
-    each field of it read as text, so fields lint gains are kept) and, when it refuses
-    the file, the error it prints; every engine result that is not agreement."""
+    """``fkref check MODEL --json OUT``, read by `fkref_outcome`."""
     out = ctx.work / "fkref" / f"{case.name}.json"
     out.parent.mkdir(exist_ok=True)
     out.unlink(missing_ok=True)
@@ -453,14 +451,27 @@ def run_fkref(case: Case, ctx: Context) -> Outcome:
     if ctx.engines:
         argv += ["--engines", ctx.engines]
     exit, _, stderr = _run(argv, case, ctx)
+    return fkref_outcome(exit, json.loads(out.read_text()) if out.is_file() else None, stderr)
+
+
+def fkref_outcome(exit: int | None, report: object, stderr: str) -> Outcome:
+    """What ``fkref check`` did, from its exit status, its JSON report (None when it
+    wrote none) and its standard error. Each lint warning is a finding with its code, its
+    text every other field of the warning (message, and whatever lint gains: file, line,
+    element), so a new field neither breaks the reading nor is lost; each engine result
+    that is neither agreement nor unsupported is an engine blamed, with the rule or match
+    that explains it."""
     findings: list[Finding] = []
     engines: list[str] = []
-    report = json.loads(out.read_text()) if out.is_file() else None
-    if isinstance(report, dict):
+    if not isinstance(report, dict):
+        report = None
+    if report is not None:
         for warnings in (report.get("warnings") or {}).values():
             for warning in warnings or ():
                 if isinstance(warning, dict):
-                    text = " ".join(str(v) for k, v in sorted(warning.items()) if k != "code" and v is not None)
+                    extra = [f"{k}={v if isinstance(v, str) else json.dumps(v, sort_keys=True)}"
+                             for k, v in sorted(warning.items()) if k not in ("code", "message") and v is not None]
+                    text = " ".join([str(warning.get("message", "")), *extra]).strip()
                     error = str(warning.get("severity", warning.get("level", ""))).lower() == "error"
                     findings.append(Finding(str(warning.get("code", "lint")), text, error))
         for result in report.get("results") or ():
