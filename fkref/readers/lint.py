@@ -68,6 +68,9 @@ CODES: dict[str, str] = {
     "inertia_invalid": "an <inertia> that is no rigid body's: not positive semi-definite, or principal moments "
                        "that break A + B >= C (MuJoCo refuses it); FK does not use it",
     "inertia_without_mass": "mass 0 with a non-zero <inertia> (Drake weighs such a link 1 kg); fkref weighs it 0 kg",
+    "moving_link_massless": "an <inertial> of a link a joint moves whose mass or a principal inertia is below "
+                            "MuJoCo's mjMINVAL (1e-15), as are those of the links fixed to it: MuJoCo refuses the "
+                            "model; FK does not use them",
     "range_single_point": "a revolute or prismatic joint whose lower limit equals its upper one: it cannot move",
     "axis_not_unit": "a joint <axis> whose length is not 1 (engines that do not normalize it move the wrong "
                      "amount); fkref normalizes it",
@@ -144,6 +147,9 @@ class LintCollector:
         if code not in CODES:  # a programming error, not bad input
             raise ValueError(f"unknown lint code {code!r}")
         self._items.append((position, code, where, problem, action, location))
+
+    def __len__(self) -> int:
+        return len(self._items)
 
     def warnings(self) -> tuple[LintWarning, ...]:
         # Sorted first (stable: ties keep collection order), so each group sits at its

@@ -196,3 +196,42 @@ def test_a_centre_of_mass_near_its_links_origin_is_moved_onto_it(offset: float, 
     assert model.body_ipos[arm][2] == offset  # compiled as written...
     assert data.xipos[arm][2] == (0.0 if dropped else pytest.approx(offset, rel=1e-12))  # ...and dropped below ~1e-6
     assert ENGINE.random_models.get("tiny_com_offsets") is False  # its random models leave such offsets out
+
+
+def _massless_urdf(child_inertial: str, welded_inertial: str = "", collision: str = "") -> str:
+    def inertial(mass_inertia: str) -> str:
+        if not mass_inertia:
+            return ""
+        mass, moment = mass_inertia.split()
+        return (f'<inertial><mass value="{mass}"/><inertia ixx="{moment}" iyy="{moment}" izz="{moment}" '
+                'ixy="0" ixz="0" iyz="0"/></inertial>')
+
+    return f"""<robot name="r">
+  <link name="base">{inertial("1 1")}</link>
+  <link name="arm">{inertial(child_inertial)}{collision}</link>
+  <link name="tool">{inertial(welded_inertial)}</link>
+  <joint name="j" type="revolute"><parent link="base"/><child link="arm"/><axis xyz="0 0 1"/>
+    <limit lower="-1" upper="1" effort="1" velocity="1"/></joint>
+  <joint name="w" type="fixed"><parent link="arm"/><child link="tool"/></joint>
+</robot>"""
+
+
+@pytest.mark.parametrize("arm, tool, collision", [
+    ("0 0", "", ""),  # nothing weighs: refused
+    ("1e-16 1e-16", "", ""),  # below mjMINVAL
+    ("1 1e-16", "", ""),  # the inertia alone below it
+    ("0 1", "", ""),  # no mass
+    ("0 0", "1 1", ""),  # carried by the link welded to it
+    ("1 1", "", ""),
+    ("", "", '<collision><geometry><box size="0.1 0.1 0.1"/></geometry></collision>'),  # weighed from geometry
+])
+def test_lint_moving_link_massless_says_what_mujocos_compiler_does(arm, tool, collision):
+    """MuJoCo's compiler, fed the URDF as written, is the judge of the lint."""
+    text = _massless_urdf(arm, tool, collision)
+    linted = any(w.code == "moving_link_massless" for w in fkref.parse_urdf(text).warnings)
+    try:
+        mujoco.MjModel.from_xml_string(text.replace("</robot>", '<mujoco><compiler fusestatic="true"/></mujoco></robot>'))
+        refused = False
+    except ValueError as exc:  # two checks: the body's mass and inertia, the tensor's eigenvalues
+        refused = "mass and inertia" in str(exc) or "inertia must have positive eigenvalues" in str(exc)
+    assert linted == refused

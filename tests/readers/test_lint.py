@@ -36,7 +36,7 @@ def test_codes_are_documented_in_one_line_each():
         "lower_above_upper", "missing_effort", "missing_velocity", "duplicate_element",
         "text_before_declaration", "mimic_on_fixed", "xacro_leftover", "continuous_limits", "xacro_in_urdf",
         "mass_negative", "inertia_invalid", "inertia_without_mass", "range_single_point", "axis_not_unit", "axis_noisy",
-        "mesh_missing",
+        "mesh_missing", "moving_link_massless",
         "mass_from_geometry", "range_ignored",  # MJCF
         "closed_loop",  # SDFormat
     }
@@ -70,14 +70,29 @@ def _inertial(mass: str, inertia: str) -> str:
     ("0", "0.01 0 0 0.01 0 0.01", "inertia_without_mass", "mass 0 with a non-zero inertia"),
 ])
 def test_an_inertial_no_rigid_body_has_is_named(mass, inertia, code, problem):
-    message = only(parse(_inertial(mass, inertia)), code)
+    robot = parse(_inertial(mass, inertia))
+    if mass == "0":  # a moving link without mass: MuJoCo refuses it too, a second problem
+        assert [w.code for w in robot.warnings] == ["moving_link_massless", code]  # file order
+        robot.warnings = robot.warnings[1:]
+    message = only(robot, code)
     assert "<link name='arm'> <inertial>" in message and problem in message, message
 
 
 @pytest.mark.parametrize("inertia", ["1 0 0 1 0 1", "0.1 0 0 0.2 0 0.3", "0 0 0 0 0 0", "0.2 0.05 0 0.3 0 0.4"])
 def test_a_rigid_bodys_inertia_and_a_massless_frame_are_clean(inertia):
-    assert parse(_inertial("1", inertia)).warnings == ()
-    assert parse(_inertial("0", "0 0 0 0 0 0")).warnings == ()
+    codes = [w.code for w in parse(_inertial("1", inertia)).warnings]
+    assert codes == (["moving_link_massless"] if inertia == "0 0 0 0 0 0" else [])  # MuJoCo: no inertia, refused
+    welded = _inertial("0", "0 0 0 0 0 0").replace('type="revolute"', 'type="fixed"')  # a frame: no joint moves it
+    assert parse(welded).warnings == ()
+
+
+def test_a_moving_link_that_weighs_nothing_is_named_unless_a_link_welded_to_it_weighs():
+    message = only(parse(_inertial("0", "0 0 0 0 0 0")), "moving_link_massless")  # MuJoCo refuses it
+    assert "<link name='arm'> <inertial>" in message and "moved by joint 'j1'" in message
+    carried = _inertial("0", "0 0 0 0 0 0").replace('type="continuous"', 'type="fixed"').replace(
+        '<link name="hand"/>', '<link name="hand"><inertial><mass value="1"/>'
+        '<inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="1"/></inertial></link>')
+    assert parse(carried).warnings == ()
 
 
 def test_a_range_that_is_one_point_is_named():

@@ -54,6 +54,7 @@ class _Context:
         self.source = source
         self.locator = ElementLocator(source, text, root)
         self.lint = LintCollector(source, self.locator.at)
+        self.inertial_linted: set[str] = set()  # links whose <inertial> has a warning
 
     def error(self, where: str, problem: str) -> URDFSyntaxError:
         return URDFSyntaxError(f"{self.source}: {where}: {problem}")
@@ -98,6 +99,59 @@ class _Context:
         return Origin(xyz, rpy)  # type: ignore[arg-type]
 
 
+_MJMINVAL = 1e-15  # MuJoCo's mjMINVAL: the least mass and principal inertia of a moving body
+
+
+def _weighs(link: Link, has_inertial: bool) -> bool:
+    """Whether MuJoCo takes the link's mass and inertia (both at least mjMINVAL). Without
+    <inertial> it weighs nothing; an <inertial> without a mass or six inertia numbers is
+    given the benefit of the doubt (engines name what is missing)."""
+    if not has_inertial:
+        return False
+    if link.mass is None or link.inertia is None:
+        return True
+    if link.mass < _MJMINVAL:
+        return False
+    import numpy as np
+
+    ixx, ixy, ixz, iyy, iyz, izz = link.inertia
+    return bool(np.linalg.eigvalsh(np.array([[ixx, ixy, ixz], [ixy, iyy, iyz], [ixz, iyz, izz]]))[0] >= _MJMINVAL)
+
+
+def _lint_moving_massless(ctx: _Context, elements: list[ET.Element], links: tuple[Link, ...],
+                          joints: tuple[Joint, ...]) -> None:
+    """A link a joint moves whose written <inertial> weighs less than MuJoCo accepts, as
+    does every link welded to it by fixed joints (MuJoCo's CheckBodyMassInertia, after
+    fusing static bodies). A link without <inertial> is a kinematic frame (with
+    <collision>, MuJoCo weighs its geometry): not linted, but carries nothing."""
+    weighs = {link.name: _weighs(link, element.find("inertial") is not None) for link, element in zip(links, elements)}
+    welded: dict[str, list[str]] = {}
+    for joint in joints:
+        if joint.type is JointType.FIXED:
+            welded.setdefault(joint.parent, []).append(joint.child)
+
+    def carried(name: str) -> bool:
+        stack, seen = [name], set()
+        while stack:
+            current = stack.pop()
+            if current in seen:
+                continue
+            seen.add(current)
+            if weighs.get(current, True):  # an unknown link: the tree's checks say so
+                return True
+            stack += welded.get(current, [])
+        return False
+
+    inertials = {link.name: element.find("inertial") for link, element in zip(links, elements)}
+    for joint in joints:
+        inertial = inertials.get(joint.child)
+        if joint.type is JointType.FIXED or inertial is None or joint.child in ctx.inertial_linted or carried(joint.child):
+            continue
+        ctx.warn("moving_link_massless", inertial, f"<link name={joint.child!r}> <inertial>",
+                 f"moved by joint {joint.name!r}, its mass or a principal inertia is below {_MJMINVAL:g} (as are "
+                 "those of the links fixed to it): MuJoCo refuses such a model", "FK does not use them")
+
+
 def _lint_meshes(ctx: _Context, element: ET.Element, name: str, resolve: Callable[[str], str | None]) -> None:
     """A ``<mesh>`` whose file is not there (`fkref.readers.meshes`): FK does not need
     it, engines that load geometry do."""
@@ -120,7 +174,9 @@ def _parse_link(ctx: _Context, element: ET.Element, meshes: Callable[[str], str 
     where = f"<link name={name!r}> <inertial>"
     mass_element = ctx.first(inertial, "mass", where)
     mass = None if mass_element is None else ctx.optional_number(mass_element, "value", f"{where} <mass>")
-    inertia = _lint_inertial(ctx, inertial, where, mass)
+    inertia, rigid = _lint_inertial(ctx, inertial, where, mass)
+    if not rigid:
+        ctx.inertial_linted.add(name)  # no rigid body's: that warning says enough
     return Link(name, ctx.origin(inertial, where), mass, inertia=inertia)
 
 
@@ -141,27 +197,30 @@ _INERTIA_KEYS = ("ixx", "ixy", "ixz", "iyy", "iyz", "izz")
 
 
 def _lint_inertial(ctx: _Context, inertial: ET.Element, where: str, mass: float | None
-                   ) -> tuple[float, float, float, float, float, float] | None:
+                   ) -> tuple[tuple[float, float, float, float, float, float] | None, bool]:
     """The physics of an <inertial>, which FK does not use but engines do: a negative
     mass, an inertia that is no rigid body's (not positive semi-definite, or principal
     moments that break A + B >= C, which MuJoCo refuses), a massless link with inertia.
-    Returns the inertia as written (None: none, or not six numbers)."""
-    if mass is not None and mass < 0:
+    Returns the inertia as written (None: none, or not six numbers) and whether the
+    <inertial> could be a rigid body's (neither of the first two warnings)."""
+    rigid = mass is None or mass >= 0
+    if not rigid:
         mass_element = inertial.find("mass")
-        ctx.warn("mass_negative", inertial if mass_element is None else mass_element, f"{where} <mass>", f"mass {mass:g} kg is negative",
-                 "fkref uses it as written for the centre of mass")
+        ctx.warn("mass_negative", inertial if mass_element is None else mass_element, f"{where} <mass>",
+                 f"mass {mass:g} kg is negative", "fkref uses it as written for the centre of mass")
     element = ctx.first(inertial, "inertia", where)
     if element is None:
-        return None
+        return None, rigid
     values = {k: _quiet_number(element.get(k)) for k in _INERTIA_KEYS}
     if any(v is None for v in values.values()):
-        return None  # missing or not a number: engines say so; FK does not need it
+        return None, rigid  # missing or not a number: engines say so; FK does not need it
     ixx, ixy, ixz, iyy, iyz, izz = (float(values[k]) for k in _INERTIA_KEYS)  # type: ignore[arg-type]
     import numpy as np
 
     moments = np.linalg.eigvalsh(np.array([[ixx, ixy, ixz], [ixy, iyy, iyz], [ixz, iyz, izz]]))
     scale = max(1e-300, float(np.max(np.abs(moments))))
     a, b, c = (float(m) for m in moments)
+    rigid = rigid and a >= -1e-12 * scale and a + b >= c * (1 - 1e-9)
     if a < -1e-12 * scale:
         ctx.warn("inertia_invalid", element, f"{where} <inertia>",
                  f"not positive semi-definite (principal moments {a:.3g}, {b:.3g}, {c:.3g} kg m^2): no rigid body's",
@@ -174,7 +233,7 @@ def _lint_inertial(ctx: _Context, inertial: ET.Element, where: str, mass: float 
         ctx.warn("inertia_without_mass", element, f"{where} <inertia>",
                  f"mass 0 with a non-zero inertia (largest moment {c:.3g} kg m^2)",
                  "fkref weighs the link 0 kg; Drake weighs it 1 kg")
-    return ixx, ixy, ixz, iyy, iyz, izz
+    return (ixx, ixy, ixz, iyy, iyz, izz), rigid
 
 
 def _quiet_number(text: str | None) -> float | None:
@@ -352,8 +411,10 @@ def _parse(data: str | bytes, source: str, meshes: Callable[[str], str | None] |
     if root.tag != "robot":
         raise ctx.error(f"<{root.tag}>", "the root element must be <robot>")
     robot_name = ctx.attribute(root, "name", "<robot>")
-    links = tuple(_parse_link(ctx, e, meshes) for e in root.findall("link"))
+    link_elements = root.findall("link")
+    links = tuple(_parse_link(ctx, e, meshes) for e in link_elements)
     joints = tuple(_parse_joint(ctx, e) for e in root.findall("joint"))
+    _lint_moving_massless(ctx, link_elements, links, joints)
     _check_xacro(ctx, root, decoded.text)
     return Robot(robot_name, links, joints, source=source, warnings=ctx.lint.warnings())
 
