@@ -187,9 +187,11 @@ def reproducer_command(model_argv: list[str], floating_base: bool, configuration
 
 
 def make_report(results: list[CaseResult], outcome: RunOutcome, options: CheckOptions,
-                warnings: dict[str, list[dict[str, str]]], planned: int, started: float,
-                model_args: dict[str, list[str]], unexercised: Mapping[str, Unexercised] | None = None) -> Report:
-    """The run's report; each reproducer gets the command that names its model again."""
+                warnings: dict[str, list[dict[str, Any]]], planned: int, started: float,
+                model_args: dict[str, list[str]], unexercised: Mapping[str, Unexercised] | None = None,
+                model_files: Mapping[str, str] | None = None) -> Report:
+    """The run's report; each reproducer gets the command that names its model again;
+    ``model_files``: each model's file as the user named it (where CI points)."""
     from fkref.reports.document import build_report
 
     for r in results:
@@ -213,11 +215,18 @@ def make_report(results: list[CaseResult], outcome: RunOutcome, options: CheckOp
         wall_time_s=round(time.monotonic() - started, 2),
         jobs=options.jobs,
         unexercised={name: u.to_json() for name, u in (unexercised or {}).items() if u},
+        model_files=model_files,
     )
 
 
-def warnings_json(robot: Robot) -> list[dict[str, str]]:
-    return [{"code": w.code, "message": w.message} for w in robot.warnings]
+def warnings_json(robot: Robot) -> list[dict[str, Any]]:
+    """The robot's lint as the report keeps it: code, message, and where (file, line, column)."""
+    out: list[dict[str, Any]] = []
+    for w in robot.warnings:
+        where = w.location
+        located = {} if where is None else {"file": where.file, "line": where.line, "column": where.column}
+        out.append({"code": w.code, "message": w.message, **{k: v for k, v in located.items() if v is not None}})
+    return out
 
 
 def strict_lint(robot: Robot) -> None:
@@ -258,7 +267,8 @@ def check_model(source: ModelSource, options: CheckOptions, *, robot: Robot | No
     apply_rules(outcome.results, {name: robot}, options.project, {name: source.name})
     argv = model_argv if model_argv is not None else ["-" if source.name == "<stdin>" else source.name]
     report = make_report(outcome.results, outcome, options, {name: warnings_json(robot)},
-                         len(specs) * len(options.quantities), started, {name: argv}, {name: still})
+                         len(specs) * len(options.quantities), started, {name: argv}, {name: still},
+                         {name: source.name})
     n_trajectory = 0 if extra is None else len(next(iter(extra.values()), ()))
     return ModelCheck(report, robot, source, n_trajectory, outcome.engine_server,
                       engine_notes(robot, options.engines))
@@ -344,7 +354,7 @@ def check_models(paths: Sequence[str], options: CheckOptions, *, floating_base: 
     loaded: dict[str, tuple[Robot, ModelSource]] = {}
     unreadable: dict[str, str] = {}
     model_args: dict[str, list[str]] = {}
-    warnings: dict[str, list[dict[str, str]]] = {}
+    warnings: dict[str, list[dict[str, Any]]] = {}
     still: dict[str, Unexercised] = {}
     for path in paths:
         try:
@@ -369,7 +379,7 @@ def check_models(paths: Sequence[str], options: CheckOptions, *, floating_base: 
     apply_rules(outcome.results, {path: robot for path, (robot, _) in loaded.items()}, options.project,
                 {path: path for path in loaded})
     report = make_report(outcome.results, outcome, options, warnings, len(specs) * len(options.quantities), started,
-                         model_args, still)
+                         model_args, still, {path: path for path in loaded})
     report["not_checked"] = {
         **{p: {"status": "unreadable", "reason": why} for p, why in unreadable.items()},
         **{p: {"status": "left_out", "reason": why} for p, why in (left_out or {}).items()}}

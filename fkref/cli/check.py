@@ -34,6 +34,8 @@ from fkref.cli.run import (
 from fkref.cli.snapshot import against, print_against
 
 if TYPE_CHECKING:
+    from fkref.harness.schema import Report
+    from fkref.readers.lint import LintWarning
     from fkref.readers.source import ModelSource
 
 
@@ -72,7 +74,7 @@ def print_check(checked: ModelCheck, options: CheckOptions, trajectory: Path | N
         title = get_format(robot.format).title
         print(f"Lint warnings (the {title} specification's rules that leave FK defined; errors under --strict):")
         for w in robot.warnings:
-            print(f"  [{w.code}] {w.message}")
+            print(f"  {lint_line(w, robot.source)}")
     print()
     explained = [(r, f) for r in report["results"] if (f := r.get("finding")) and f.get("rule")]
     if explained:
@@ -92,6 +94,22 @@ def print_check(checked: ModelCheck, options: CheckOptions, trajectory: Path | N
         n = len(compared["differences"])
         moved = f"; against {compared['golden']}: {n} difference{'s' if n > 1 else ''}, so it fails" if n else ""
     print(f"Verdict: {verdict(report, options)}{moved}.")
+
+
+def lint_line(warning: LintWarning, source: str) -> str:
+    """``file:line:column: [code] message``, as compilers and editors spell it (the
+    message's own leading file name dropped when it is the location's)."""
+    message = warning.message.removeprefix(f"{source}: ")
+    return f"{warning.location}: [{warning.code}] {message}" if warning.location else f"[{warning.code}] {warning.message}"
+
+
+def annotate(report: Report, strict: bool) -> None:
+    """Under GitHub Actions, what fkref found as annotations on the user's lines."""
+    from fkref.reports.github import in_github_actions, render
+
+    if in_github_actions():
+        for line in render(report, strict):
+            print(line)
 
 
 def cmd_check(args: argparse.Namespace) -> int:
@@ -137,6 +155,7 @@ def _check_one(args: argparse.Namespace) -> int:
         compared = against(robot, args.urdf, args.against, golden)
         checked.report["against"] = compared
     write_run_reports(checked.report, targets, args.strict)
+    annotate(checked.report, args.strict)
     print_check(checked, options, args.trajectory, compared)
     code = exit_code(checked.report, args.strict)
     return EXIT_FOUND if code == EXIT_OK and compared is not None and compared["differences"] else code
@@ -177,6 +196,7 @@ def _check_many(args: argparse.Namespace, models: list[str], xacro_items: list[s
     say_how_it_ran(checked.engine_server, checked.report["complete"], checked.report["interrupted"])
     report = checked.report
     write_run_reports(report, targets, args.strict)
+    annotate(report, args.strict)
     width = max(len(p) for p in paths)
     print(f"fkref check: {len(paths)} models x {len(options.engines)} engines; {report['random_poses']} random + 5 "
           "edge-case poses per engine")

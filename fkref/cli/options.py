@@ -130,11 +130,13 @@ def add_run_options(p: argparse.ArgumentParser) -> None:
                    help="worker processes (default: this machine's usable cores, %(default)s here)")
     p.add_argument("--timeout", type=float_above(0.0, "the timeout must be a positive number of seconds"),
                    default=600.0, help="seconds before a case's worker is killed (default 600)")
-    p.add_argument("--out", type=Path, help="write report.json, report.md, report.html, junit.xml, timings.json here")
+    p.add_argument("--out", type=Path, help="write report.json, report.md, report.html, junit.xml, report.sarif, "
+                   "timings.json here")
     p.add_argument("--json", type=Path, help="write the JSON report here")
     p.add_argument("--markdown", type=Path, help="write the Markdown report here")
     p.add_argument("--html", type=Path, help="write the HTML report here")
     p.add_argument("--junit", type=Path, help="write JUnit XML here")
+    p.add_argument("--sarif", type=Path, help="write SARIF 2.1.0 here (code scanning: lint and failures at the user's lines)")
     p.add_argument("--strict", action="store_true", help="known findings and lint warnings fail the run too")
     p.add_argument("--no-server", action="store_true",
                    help="start the engines here even when an engine server (fkref serve) runs")
@@ -144,15 +146,15 @@ def report_targets(args: argparse.Namespace, inputs: Mapping[str, Path | str | N
                    ) -> dict[str, Path]:
     """Report files by kind, checked up front (exit 2 before any case runs); none may be
     one of the run's ``inputs`` (description -> file)."""
+    from fkref.reports.document import DEFAULT_FILE_NAMES
     from fkref.reports.write import ReportWriteError, check_out_dir, check_targets
 
-    targets = {"json": args.json, "markdown": args.markdown, "html": args.html, "junit": args.junit}
+    targets = {"json": args.json, "markdown": args.markdown, "html": args.html, "junit": args.junit,
+               "sarif": args.sarif}
     try:
         if args.out is not None:
             check_out_dir(args.out)
-            defaults = {"json": "report.json", "markdown": "report.md", "html": "report.html",
-                        "junit": "junit.xml", "timings": "timings.json"}
-            targets = {k: targets.get(k) or args.out / name for k, name in defaults.items()}
+            targets = {k: targets.get(k) or args.out / name for k, name in DEFAULT_FILE_NAMES.items()}
         targets = {k: v for k, v in targets.items() if v is not None}
         check_targets(targets, inputs)
     except ReportWriteError as exc:

@@ -110,9 +110,16 @@ class ToleranceJSON(TypedDict, total=False):
     reason: str
 
 
-class WarningJSON(TypedDict):
+class _WarningText(TypedDict):
     code: str
     message: str
+
+
+class WarningJSON(_WarningText, total=False):
+    # Where its element is written in the user's file (`fkref.readers.lint.Location`).
+    file: str
+    line: int
+    column: int
 
 
 class UnexercisedJSON(TypedDict):
@@ -143,5 +150,6 @@ class Report(TypedDict, total=False):
     unexercised: dict[str, UnexercisedJSON]  # robot -> joints no pose moved (fkref.harness.coverage)
     not_checked: dict[str, NotCheckedJSON]  # check DIR: files found and not checked, with why
     against: dict[str, Any]  # check --against GOLDEN: the differences from the golden file (fkref.snapshot)
+    model_files: dict[str, str]  # check: each model's file as the user named it
     summary: SummaryJSON
     results: list[ResultJSON]

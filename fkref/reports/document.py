@@ -39,9 +39,9 @@ NONFINITE_SUFFIX = "_nonfinite"
 TIMING_KEYS = ("load_time_s", "engine_time_s", "total_time_s")
 SUMMARY_TIMING_KEYS = ("wall_time_s", "jobs")  # jobs: the machine's cores by default, so not in report.json
 
-REPORT_KINDS = ("json", "markdown", "html", "junit", "timings")
+REPORT_KINDS = ("json", "markdown", "html", "junit", "sarif", "timings")
 DEFAULT_FILE_NAMES = {"json": "report.json", "markdown": "report.md", "html": "report.html",
-                      "junit": "junit.xml", "timings": "timings.json"}
+                      "junit": "junit.xml", "sarif": "report.sarif", "timings": "timings.json"}
 
 # Dicts keyed by names whose order could vary between runs: written sorted.
 _SORTED_RESULT_KEYS = ("links", "missing_links")
@@ -64,6 +64,7 @@ def build_report(
     warnings: Mapping[str, Sequence[Any]] | None = None,
     planned: int | None = None,
     unexercised: Mapping[str, Mapping[str, Any]] | None = None,
+    model_files: Mapping[str, str] | None = None,
 ) -> Report:
     """The report dict (schema version 4). ``results`` are `CaseResult` or their JSON
     dicts, in a deterministic order (the specs' order); ``planned`` is the number of
@@ -104,15 +105,25 @@ def build_report(
         },
         "results": entries,
     }
+    if model_files:
+        report["model_files"] = {str(name): str(model_files[name]) for name in sorted(model_files)}
     return cast(Report, report)
 
 
-def _warning(w: Any) -> dict[str, str]:
-    """A lint warning as ``{"code", "message"}``: from a mapping or an object with
-    ``code`` and ``message`` attributes (`fkref.readers.lint`'s warnings)."""
-    if isinstance(w, Mapping):
-        return {"code": str(w["code"]), "message": str(w["message"])}
-    return {"code": str(w.code), "message": str(w.message)}
+def _warning(w: Any) -> dict[str, Any]:
+    """A lint warning as ``{"code", "message"}`` and, when known, ``file``, ``line``,
+    ``column``: from a mapping or a `fkref.readers.lint.LintWarning`."""
+    if not isinstance(w, Mapping):
+        where = getattr(w, "location", None)
+        w = {"code": w.code, "message": w.message,
+             **({} if where is None else {"file": where.file, "line": where.line, "column": where.column})}
+    out: dict[str, Any] = {"code": str(w["code"]), "message": str(w["message"])}
+    if w.get("file") is not None:
+        out["file"] = str(w["file"])
+    for key in ("line", "column"):
+        if isinstance(w.get(key), int):
+            out[key] = int(w[key])
+    return out
 
 
 # -- reading values back ----------------------------------------------------------------

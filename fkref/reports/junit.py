@@ -16,7 +16,7 @@ from collections.abc import Mapping
 from typing import Any
 
 from fkref.engines.status import Status
-from fkref.harness.schema import Report, ResultJSON
+from fkref.harness.schema import Report, ResultJSON, WarningJSON
 from fkref.harness.verdict import failure_reason, is_failure
 from fkref.reports.document import number, unexercised_lines, warnings_for
 from fkref.reports.markdown import cell_text, incomplete_line
@@ -56,6 +56,11 @@ def _details(r: ResultJSON) -> str:
     return "\n".join(lines)
 
 
+def _lint_line(w: WarningJSON) -> str:
+    where = ":".join(str(w[k]) for k in ("file", "line", "column") if k in w)
+    return f"{where + ': ' if where else ''}{w.get('code', '')}: {w.get('message', '')}"
+
+
 def render(report: Report, strict: bool = False) -> str:
     """The JUnit XML document; ``strict`` (or the report's own ``strict``): known
     findings fail too."""
@@ -72,6 +77,7 @@ def render(report: Report, strict: bool = False) -> str:
         _element(properties, "property", name=name, value=value)
     failures = skipped = errors = 0
     still = unexercised_lines(report)
+    files = report.get("model_files", {})
     not_applicable = []  # an engine that computes no such quantity: nothing to test, not a skip
     for r in results:
         quantity = str(r.get("quantity") or "fk")
@@ -80,6 +86,8 @@ def render(report: Report, strict: bool = False) -> str:
             continue
         # One test per robot, engine and quantity; FK keeps the robot's name alone.
         attrs = {"classname": f"fkref.{r['engine']}", "name": r["robot"] if quantity == "fk" else f"{r['robot']} ({quantity})"}
+        if str(r["robot"]) in files:  # the model's file, where CI points (GitLab, Jenkins read it)
+            attrs["file"] = files[str(r["robot"])]
         seconds = _seconds(number(r, "total_time_s"))
         if seconds is not None:
             attrs["time"] = seconds
@@ -100,7 +108,7 @@ def render(report: Report, strict: bool = False) -> str:
         out = [f"never exercised: {text}" for name, text in still if name == r["robot"]]
         if lint:
             out.insert(0, "lint warnings (specification violations that leave FK defined):\n"
-                       + "\n".join(f"{w.get('code', '')}: {w.get('message', '')}" for w in lint))
+                       + "\n".join(_lint_line(w) for w in lint))
         if out:
             _element(case, "system-out", "\n".join(out))
     tests = len(results) - len(not_applicable)

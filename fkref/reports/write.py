@@ -17,7 +17,7 @@ from collections.abc import Mapping, Sequence
 from pathlib import Path
 
 from fkref.harness.schema import Report
-from fkref.reports import html, junit, markdown
+from fkref.reports import html, junit, markdown, sarif
 from fkref.reports.document import DEFAULT_FILE_NAMES, REPORT_KINDS, render_json, render_timings
 
 __all__ = ["ReportWriteError", "oserror_text", "is_input", "write_text", "write_json", "write_timings", "write_reports", "check_targets",
@@ -143,6 +143,8 @@ def _render(kind: str, report: Report, strict: bool) -> str:
         return html.render(report)
     if kind == "junit":
         return junit.render(report, strict)
+    if kind == "sarif":
+        return sarif.render(report, strict)
     raise ValueError(f"unknown report kind {kind!r} (one of {', '.join(REPORT_KINDS)})")
 
 
