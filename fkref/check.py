@@ -458,6 +458,10 @@ def verdict(report: Report, options: CheckOptions) -> str:
                          if (r.get("finding") or {}).get("rule"))
         strict_note = ": they fail under --strict" if options.strict and unaccepted else ""
         text += f" (explained: {'; '.join(explained)}{strict_note})"
+    repaired = sorted({r["engine"] for r in report["results"] for a in r.get("adaptations") or [] if a.get("refused")})
+    if repaired:  # what the author's file does in these engines is not what was compared
+        text += f" (as written, {' and '.join(repaired)} {'refuses' if len(repaired) == 1 else 'refuse'} the file: " \
+                "compared after the adapter's repair)"
     if unsupported_engines:
         verb = "does" if len(unsupported_engines) == 1 else "do"
         text += f" (not checked: {' and '.join(unsupported_engines)} {verb} not support this model)"

@@ -82,6 +82,12 @@ def print_check(checked: ModelCheck, options: CheckOptions, trajectory: Path | N
         for r, f in explained:
             print(f"  {r['engine']} {TITLES[r.get('quantity', 'fk')]}: {f.get('detail', '')}: {f.get('summary', '')}")
         print()
+    refused = as_written(report)
+    if refused:
+        print("As written (what an engine refuses in this file, and what its adapter changed to compare it):")
+        for engine, (why, changes) in refused.items():
+            print(f"  {engine}: {why}; compared after the adapter's repair: {'; '.join(changes)}")
+        print()
     if any(checked.notes.values()):
         print("What each engine does differently with this file:")
         for engine, notes in checked.notes.items():
@@ -94,6 +100,17 @@ def print_check(checked: ModelCheck, options: CheckOptions, trajectory: Path | N
         n = len(compared["differences"])
         moved = f"; against {compared['golden']}: {n} difference{'s' if n > 1 else ''}, so it fails" if n else ""
     print(f"Verdict: {verdict(report, options)}{moved}.")
+
+
+def as_written(report: Report) -> dict[str, tuple[str, list[str]]]:
+    """Engine -> (what it says of the file as written, the adapter's repairs), for the
+    engines whose adapter had to change the file to load it (`Adaptation.refused`)."""
+    out: dict[str, tuple[str, list[str]]] = {}
+    for r in report["results"]:
+        repairs = [a for a in r.get("adaptations") or [] if a.get("refused")]
+        if repairs and r["engine"] not in out:
+            out[r["engine"]] = (repairs[0]["refused"], [a["description"] for a in repairs])
+    return out
 
 
 def lint_line(warning: LintWarning, source: str) -> str:

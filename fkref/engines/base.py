@@ -72,10 +72,14 @@ __all__ = [
 
 @dataclass(frozen=True)
 class Adaptation:
-    """A named workaround, e.g. ``Adaptation("fusestatic_disabled", "fixed-joint children kept as bodies")``."""
+    """A named workaround, e.g. ``Adaptation("fusestatic_disabled", "fixed-joint children kept as bodies")``.
+    ``refused``: what the engine says of the file as written, when this adaptation
+    changes the file so that the engine loads it (a model author's file is not what the
+    engine compared); empty for workarounds that leave the file's meaning alone."""
 
     name: str
     description: str
+    refused: str = ""
 
     def __str__(self) -> str:
         return self.description

@@ -349,7 +349,8 @@ def run_case(
             raise _Stop from None
         tol = tolerance or engine.tolerance
         model = _load(engine, robot, source, case)
-        case.adaptations = [{"name": a.name, "description": a.description} for a in model.adaptations]
+        case.adaptations = [{"name": a.name, "description": a.description, **({"refused": a.refused} if a.refused else {})}
+                            for a in model.adaptations]
     except _Stop:
         results = [_copy(case, name) for name in quantities]
         results[0].total_time_s = time.perf_counter() - started

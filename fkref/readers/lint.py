@@ -67,6 +67,8 @@ CODES: dict[str, str] = {
     "mass_negative": "an <inertial> whose <mass> is negative; used as written",
     "inertia_invalid": "an <inertia> that is no rigid body's: not positive semi-definite, or principal moments "
                        "that break A + B >= C (MuJoCo refuses it); FK does not use it",
+    "inertia_full_tiny": "an <inertia> with off-diagonal terms (MuJoCo's fullinertia) whose smallest principal "
+                         "moment is at most mjEPS (1e-14): MuJoCo refuses it; FK does not use it",
     "inertia_without_mass": "mass 0 with a non-zero <inertia> (Drake weighs such a link 1 kg); fkref weighs it 0 kg",
     "moving_link_massless": "an <inertial> of a link a joint moves whose mass or a principal inertia is below "
                             "MuJoCo's mjMINVAL (1e-15), as are those of the links fixed to it: MuJoCo refuses the "

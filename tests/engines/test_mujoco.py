@@ -151,6 +151,28 @@ def test_only_what_mujoco_rejects_is_changed():
     assert not disagreeing_links(compare_com(ref, model.center_of_mass(values, 6)), TOL)
 
 
+@pytest.mark.parametrize("link, refused_on", [
+    (_link("arm", 1.0, (0.0, 0.0, 0.0)), "arm"),  # zero inertia on a moving link
+    (_link("arm", 0.2, (0.01, 0.01, 0.05)), "arm"),  # A + B < C: balanced
+    (_link("arm", 1.0), None),  # read as written: nothing refused
+])
+def test_a_repair_says_what_mujoco_says_of_the_file_as_written(link, refused_on):
+    _, model = _robot(_link("base", 1.0), link, _joint("j", "base", "arm"))
+    refused = {a.refused for a in model.adaptations if a.refused}
+    if refused_on is None:
+        assert refused == set()
+        return
+    [text] = refused  # one message, on every repair
+    assert text.startswith("MuJoCo refuses the file as written: ") and f"'{refused_on}'" in text
+    try:  # and it is MuJoCo's own word on the file (geometry aside)
+        mujoco.MjModel.from_xml_string('<robot name="t">' + _link("base", 1.0) + link + _joint("j", "base", "arm")
+                                       + '<mujoco><compiler fusestatic="false"/></mujoco></robot>')
+    except ValueError as exc:
+        assert " ".join(str(exc).split())[:60] in text
+    else:
+        raise AssertionError("MuJoCo compiled the file the adapter says it refuses")
+
+
 def test_inertials_the_adapter_cannot_repair_are_replaced_and_no_com_is_compared():
     # An <inertial> without <mass>: fkref weighs it 0, MuJoCo's importer requires it.
     robot, model = _robot('<link name="a"><inertial><origin xyz="0 0 0"/></inertial></link>', _link("b", 1.0),
@@ -202,9 +224,9 @@ def _massless_urdf(child_inertial: str, welded_inertial: str = "", collision: st
     def inertial(mass_inertia: str) -> str:
         if not mass_inertia:
             return ""
-        mass, moment = mass_inertia.split()
+        mass, moment, *off = mass_inertia.split()  # off: an ixz, which makes it MuJoCo's fullinertia
         return (f'<inertial><mass value="{mass}"/><inertia ixx="{moment}" iyy="{moment}" izz="{moment}" '
-                'ixy="0" ixz="0" iyz="0"/></inertial>')
+                f'ixy="0" ixz="{off[0] if off else 0}" iyz="0"/></inertial>')
 
     return f"""<robot name="r">
   <link name="base">{inertial("1 1")}</link>
@@ -221,14 +243,19 @@ def _massless_urdf(child_inertial: str, welded_inertial: str = "", collision: st
     ("1e-16 1e-16", "", ""),  # below mjMINVAL
     ("1 1e-16", "", ""),  # the inertia alone below it
     ("0 1", "", ""),  # no mass
+    ("1 1 0", "0 0 1e-20", ""),  # a welded link's full inertia of nearly nothing (icub's l_ankle_2)
+    ("1 1e-14 1e-20", "", ""),  # a full inertia at mjEPS
+    ("1 2e-14 1e-20", "", ""),  # and just above it
+    ("1 1 1e-20", "", ""),
     ("0 0", "1 1", ""),  # carried by the link welded to it
     ("1 1", "", ""),
     ("", "", '<collision><geometry><box size="0.1 0.1 0.1"/></geometry></collision>'),  # weighed from geometry
 ])
-def test_lint_moving_link_massless_says_what_mujocos_compiler_does(arm, tool, collision):
+def test_lint_of_inertials_mujoco_refuses_says_what_mujocos_compiler_does(arm, tool, collision):
     """MuJoCo's compiler, fed the URDF as written, is the judge of the lint."""
     text = _massless_urdf(arm, tool, collision)
-    linted = any(w.code == "moving_link_massless" for w in fkref.parse_urdf(text).warnings)
+    linted = any(w.code in ("moving_link_massless", "inertia_full_tiny", "inertia_invalid")
+                 for w in fkref.parse_urdf(text).warnings)
     try:
         mujoco.MjModel.from_xml_string(text.replace("</robot>", '<mujoco><compiler fusestatic="true"/></mujoco></robot>'))
         refused = False

@@ -36,7 +36,7 @@ def test_codes_are_documented_in_one_line_each():
         "lower_above_upper", "missing_effort", "missing_velocity", "duplicate_element",
         "text_before_declaration", "mimic_on_fixed", "xacro_leftover", "continuous_limits", "xacro_in_urdf",
         "mass_negative", "inertia_invalid", "inertia_without_mass", "range_single_point", "axis_not_unit", "axis_noisy",
-        "mesh_missing", "moving_link_massless",
+        "mesh_missing", "moving_link_massless", "inertia_full_tiny",
         "mass_from_geometry", "range_ignored",  # MJCF
         "closed_loop",  # SDFormat
     }
@@ -88,7 +88,7 @@ def test_a_rigid_bodys_inertia_and_a_massless_frame_are_clean(inertia):
 
 def test_a_moving_link_that_weighs_nothing_is_named_unless_a_link_welded_to_it_weighs():
     message = only(parse(_inertial("0", "0 0 0 0 0 0")), "moving_link_massless")  # MuJoCo refuses it
-    assert "<link name='arm'> <inertial>" in message and "moved by joint 'j1'" in message
+    assert "<link name='arm'> <inertial> (joint 'j1')" in message and "MuJoCo refuses" in message
     carried = _inertial("0", "0 0 0 0 0 0").replace('type="continuous"', 'type="fixed"').replace(
         '<link name="hand"/>', '<link name="hand"><inertial><mass value="1"/>'
         '<inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="1"/></inertial></link>')

@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import xml.etree.ElementTree as ET
 from collections.abc import Mapping
+from dataclasses import replace
 from typing import Any
 
 import numpy as np
@@ -196,6 +197,26 @@ def _balanced(model: Any, eigenvalues: Mapping[str, np.ndarray]) -> bool:
     return False
 
 
+def _refused_as_written(urdf: str, floating_base: str | None) -> str:
+    """MuJoCo's own error on the URDF as written, but for its geometry (meshes are not
+    read here; inertias MuJoCo would compute from it are not at stake), or "" when it
+    compiles: what a model author meets, said in MuJoCo's words."""
+    import mujoco
+
+    root = strip_geometry(urdf)
+    for element in root.findall("mujoco"):
+        root.remove(element)
+    root.append(ET.fromstring('<mujoco><compiler fusestatic="false" discardvisual="true"/></mujoco>'))
+    try:
+        spec = mujoco.MjSpec.from_string(ET.tostring(root, encoding="unicode"))
+        if floating_base:
+            spec.worldbody.first_body().add_freejoint(name=floating_base)
+        spec.compile()
+    except Exception as exc:  # noqa: BLE001 - MuJoCo raises ValueError with the compiler's text
+        return f"MuJoCo refuses the file as written: {one_line(exc, 300)}"
+    return ""
+
+
 def load_urdf(robot: Robot, source: ModelSource) -> MujocoModel:
     """The URDF as `prepare_urdf` makes it, through MuJoCo's importer (``MjSpec``)."""
     import mujoco
@@ -227,7 +248,10 @@ def load_urdf(robot: Robot, source: ModelSource) -> MujocoModel:
             raise Unsupported(f"floating joint below the top of the tree: {message}") from None
         raise LoadFailed(message) from None
     balanced = [INERTIA_BALANCED] if eigenvalues and _balanced(model, eigenvalues) else []
-    adaptations = [GEOMETRY_STRIPPED, *used, *balanced, FUSESTATIC_DISABLED]
+    repairs = [*used, *balanced]  # what changed the file's inertials
+    refused = _refused_as_written(urdf, robot.floating_base) if repairs else ""
+    repairs = [replace(a, refused=refused) for a in repairs] if refused else repairs
+    adaptations = [GEOMETRY_STRIPPED, *repairs, FUSESTATIC_DISABLED]
     if robot.floating_base:
         adaptations.append(Adaptation("floating_base_freejoint", "floating base: a free joint added to the root body"))
     types = {j.name: j.type for j in robot.joints}
@@ -278,7 +302,7 @@ def load_urdf(robot: Robot, source: ModelSource) -> MujocoModel:
         adaptations=adaptations,
         missing_links=missing,
         jacobian_frames=("world_aligned",),
-        com_entries=() if INERTIAS_REPLACED in adaptations else COM_ENTRIES,
+        com_entries=() if INERTIAS_REPLACED.name in {a.name for a in adaptations} else COM_ENTRIES,
         model=model,
         data=mujoco.MjData(model),
         slots=slots,

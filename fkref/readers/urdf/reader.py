@@ -100,6 +100,7 @@ class _Context:
 
 
 _MJMINVAL = 1e-15  # MuJoCo's mjMINVAL: the least mass and principal inertia of a moving body
+_MJEPS = 1e-14  # MuJoCo's mjEPS: a full inertia tensor's eigenvalues must be above it
 
 
 def _weighs(link: Link, has_inertial: bool) -> bool:
@@ -147,9 +148,9 @@ def _lint_moving_massless(ctx: _Context, elements: list[ET.Element], links: tupl
         inertial = inertials.get(joint.child)
         if joint.type is JointType.FIXED or inertial is None or joint.child in ctx.inertial_linted or carried(joint.child):
             continue
-        ctx.warn("moving_link_massless", inertial, f"<link name={joint.child!r}> <inertial>",
-                 f"moved by joint {joint.name!r}, its mass or a principal inertia is below {_MJMINVAL:g} (as are "
-                 "those of the links fixed to it): MuJoCo refuses such a model", "FK does not use them")
+        ctx.warn("moving_link_massless", inertial, f"<link name={joint.child!r}> <inertial> (joint {joint.name!r})",
+                 f"a link a joint moves, whose mass or a principal inertia is below {_MJMINVAL:g}, as are those of "
+                 "the links fixed to it: MuJoCo refuses such a model", "FK does not use them")
 
 
 def _lint_meshes(ctx: _Context, element: ET.Element, name: str, resolve: Callable[[str], str | None]) -> None:
@@ -229,6 +230,12 @@ def _lint_inertial(ctx: _Context, inertial: ET.Element, where: str, mass: float 
         ctx.warn("inertia_invalid", element, f"{where} <inertia>",
                  f"principal moments {a:.3g} + {b:.3g} < {c:.3g} kg m^2 break the triangle inequality A + B >= C "
                  "(no rigid body's; MuJoCo refuses it)", "FK does not use it; engines may refuse the model")
+    elif (ixy, ixz, iyz) != (0.0, 0.0, 0.0) and a <= _MJEPS:
+        rigid = False  # for MuJoCo, which refuses it: one warning says so
+        ctx.warn("inertia_full_tiny", element, f"{where} <inertia>",
+                 f"off-diagonal terms (MuJoCo's fullinertia) with a smallest principal moment of {a:.3g} kg m^2, "
+                 f"not above {_MJEPS:g}: MuJoCo refuses it ('inertia must have positive eigenvalues')",
+                 "FK does not use it")
     if mass == 0.0 and c > 0:
         ctx.warn("inertia_without_mass", element, f"{where} <inertia>",
                  f"mass 0 with a non-zero inertia (largest moment {c:.3g} kg m^2)",
