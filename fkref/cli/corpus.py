@@ -6,9 +6,9 @@ import argparse
 import time
 from collections.abc import Sequence
 from pathlib import Path
-from typing import TYPE_CHECKING, Any
+from typing import TYPE_CHECKING, Any, NamedTuple
 
-from fkref.check import CheckOptions, make_report, preflight, warnings_json
+from fkref.check import CheckOptions, apply_rules, make_report, preflight, warnings_json
 from fkref.cli.options import UsageError, report_targets
 from fkref.cli.run import check_options, exit_code, run_specs, write_run_reports
 from fkref.errors import FkrefError, format_choices
@@ -16,14 +16,24 @@ from fkref.errors import FkrefError, format_choices
 if TYPE_CHECKING:
     from fkref.harness.runner import CaseResult
     from fkref.harness.worker import CaseSpec
+    from fkref.robot import Robot
 
 
-def corpus_cases(options: CheckOptions, models: Sequence[Any], floating_base: bool = True
-                 ) -> tuple[list[CaseSpec], list[CaseResult], dict[str, list[dict[str, str]]], dict[str, list[str]]]:
-    """``fkref corpus``'s cases of ``models`` (registry entries), with their floating-base
-    variants unless ``floating_base`` is False: the specs for the workers, fkref's own
-    results (models it rejects, or whose reference overflows), the lint warnings and each
-    case's model arguments for its reproducers."""
+class CorpusCases(NamedTuple):
+    """``fkref corpus``'s cases: the specs for the workers, fkref's own results (models it
+    rejects, or whose reference overflows), the lint warnings, each case's model
+    arguments for its reproducers, and each case's robot (for the engines' rules)."""
+
+    specs: list[CaseSpec]
+    fkref_results: list[CaseResult]
+    warnings: dict[str, list[dict[str, Any]]]
+    model_args: dict[str, list[str]]
+    robots: dict[str, Robot]
+
+
+def corpus_cases(options: CheckOptions, models: Sequence[Any], floating_base: bool = True) -> CorpusCases:
+    """The `CorpusCases` of ``models`` (registry entries), with their floating-base
+    variants unless ``floating_base`` is False."""
     import fkref.corpus as corpus
     from fkref.engines import registry
     from fkref.engines.registry import finding_for
@@ -33,8 +43,9 @@ def corpus_cases(options: CheckOptions, models: Sequence[Any], floating_base: bo
 
     fkref_results: list[CaseResult] = []
     specs: list[CaseSpec] = []
-    warnings: dict[str, list[dict[str, str]]] = {}
+    warnings: dict[str, list[dict[str, Any]]] = {}
     model_args: dict[str, list[str]] = {}
+    robots: dict[str, Robot] = {}
     for m in models:
         known = finding_for("fkref", m.name)
         if m.invalid:
@@ -62,10 +73,11 @@ def corpus_cases(options: CheckOptions, models: Sequence[Any], floating_base: bo
                                                 reason=f"fkref failed before any engine ran: {type(exc).__name__}: {exc}"))
                 continue
             model_args[name] = [str(m.path)]
+            robots[name] = robot
             specs += [CaseSpec(source, name, e, fb, options.poses, options.seed, options.tolerances[e],
                                quantities=options.quantities)
                       for e in options.engines if m.format in registry.get_engine(e).formats]  # engines reading it
-    return specs, fkref_results, warnings, model_args
+    return CorpusCases(specs, fkref_results, warnings, model_args, robots)
 
 
 def cmd_corpus(args: argparse.Namespace) -> int:
@@ -88,8 +100,10 @@ def cmd_corpus(args: argparse.Namespace) -> int:
     inputs: dict[str, Path | str | None] = {f"the model of {m.name}": m.path for m in models}
     targets = report_targets(args, {**inputs, "the baseline": args.baseline})
     started = time.monotonic()
-    specs, fkref_results, warnings, model_args = corpus_cases(options, models, not args.no_floating_base)
+    specs, fkref_results, warnings, model_args, robots = corpus_cases(options, models, not args.no_floating_base)
     outcome = run_specs(specs, options)
+    # What no recorded finding covers, the engines' rules may explain, as in check.
+    apply_rules(outcome.results, robots)
     report = make_report(fkref_results + outcome.results, outcome, options, warnings,
                          len(fkref_results) + len(specs) * len(options.quantities), started, model_args)
     write_run_reports(report, targets, args.strict)
