@@ -250,6 +250,10 @@ def test_readme_ci_job_checks_the_folder_and_writes_junit_and_html(repo: Path) -
     assert (repo / "fkref-report.html").read_text().lstrip().lower().startswith("<!doctype html")
     assert {u["path"] for u in uploaded if "path" in u} == {"fkref-report.html"}
     assert {u.get("report_paths") for u in uploaded if "report_paths" in u} == {"fkref-junit.xml"}
+    assert {u.get("sarif_file") for u in uploaded if "sarif_file" in u} == {"fkref.sarif"}
+    from sarif import loader  # a real SARIF reader: the file code scanning gets
+
+    assert loader.load_sarif_file(str(repo / "fkref.sarif")).get_distinct_tool_names() == ["fkref"]
     shutil.copy(MODELS / BAD, repo / "urdf" / BAD)
     again = subprocess.run(shlex.split(command), cwd=repo, capture_output=True, text=True, timeout=600)
     assert again.returncode == 1, again.stdout
