@@ -15,7 +15,10 @@ Choose a Hypothesis profile with ``FKREF_PROFILE=ci|full|thorough|dev``. A failu
 shrunk example and a ``@reproduce_failure`` line; with the ci profile (derandomized)
 re-running the same test reproduces it.
 
-Every test runs in a temporary working folder (engines such as MuJoCo write logs into
+Every process a test starts (fkref's command line, engine workers, the engine server,
+Dask workers) imports this checkout's fkref: the checkout is put first on PYTHONPATH,
+so a second working copy does not test the code of the one installed in development
+mode. Every test runs in a temporary working folder (engines such as MuJoCo write logs into
 the working folder: nothing but caches is written into the repository), and Ctrl-C
 stops the suite even when a test runs fkref's command line in-process (whose own
 SIGINT handler would otherwise turn it into exit status 130 and let the suite go on).
@@ -35,6 +38,10 @@ from hypothesis import HealthCheck, settings
 # here, room for a busy machine. Engines are imported when their test modules are
 # collected, and numba's kernels compile in a session fixture: neither counts.
 FAST_LIMIT_S = float(os.environ.get("FKREF_FAST_LIMIT_S", "5"))  # the variable: tests/test_tiers.py's own
+
+_CHECKOUT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+os.environ["PYTHONPATH"] = os.pathsep.join([_CHECKOUT, *[p for p in os.environ.get("PYTHONPATH", "").split(os.pathsep)
+                                                          if p and p != _CHECKOUT]])
 
 
 def _profile(name: str, max_examples: int, derandomize: bool) -> None:
@@ -147,7 +154,10 @@ def _compiled_kernels():
 
 @pytest.fixture(autouse=True, scope="session")
 def _working_folder(tmp_path_factory: pytest.TempPathFactory):
-    """Every test runs in a temporary working folder: what engines write there (MuJoCo's
+    """Every process a test starts (fkref's command line, engine workers, the engine server,
+Dask workers) imports this checkout's fkref: the checkout is put first on PYTHONPATH,
+so a second working copy does not test the code of the one installed in development
+mode. Every test runs in a temporary working folder: what engines write there (MuJoCo's
     MUJOCO_LOG.TXT) never lands in the repository."""
     before = os.getcwd()
     os.chdir(tmp_path_factory.mktemp("cwd"))
