@@ -6,6 +6,7 @@ nearest folder above it (up to a repository's root), or ``--config FILE``.
     engines = ["pinocchio", "mujoco", "pytransform3d"]   # as --engines (default: every installed one)
     poses = 64                                           # as --poses
     strict = true                                        # as --strict
+    package_paths = { arm_description = "arm_description" }  # as --package-path NAME=DIR (relative to this file)
 
     [[accept]]                       # a known engine behaviour this project lives with
     engine = "pytransform3d"
@@ -34,7 +35,7 @@ from fkref.errors import FkrefError, format_choices
 __all__ = ["PROJECT_FILE", "Accept", "Project", "ProjectError", "find_project", "load_project"]
 
 PROJECT_FILE = "fkref.toml"
-_CHECK_KEYS = {"engines": list, "poses": int, "strict": bool}
+_CHECK_KEYS = {"engines": list, "poses": int, "strict": bool, "package_paths": dict}
 _ACCEPT_KEYS = {"engine", "rule", "reason", "models"}
 
 
@@ -70,6 +71,8 @@ class Project:
     poses: int | None = None
     strict: bool | None = None
     accepts: tuple[Accept, ...] = field(default_factory=tuple)
+    # $(find NAME) and package://NAME -> an absolute folder (`[check] package_paths`).
+    package_paths: Mapping[str, str] = field(default_factory=dict)
 
     def accepted(self, engine: str, rules: Sequence[str], model: str) -> Accept | None:
         return next((a for a in self.accepts if a.covers(engine, rules, model)), None)
@@ -125,6 +128,11 @@ def load_project(path: Path) -> Project:
     poses = check.get("poses")
     if poses is not None and not 1 <= poses <= 100_000:
         raise ProjectError(f"{path}: [check] poses = {poses}: expected 1 to 100000, as --poses")
+    package_paths = {}
+    for name, folder in check.get("package_paths", {}).items():
+        if not isinstance(folder, str) or not folder.strip():
+            raise ProjectError(f"{path}: [check] package_paths.{name} = {folder!r}: expected a folder (a string)")
+        package_paths[str(name)] = os.path.normpath(os.path.join(path.parent.resolve(), folder))
     accepts = []
     entries = data.get("accept", [])
     if not isinstance(entries, list):
@@ -150,4 +158,5 @@ def load_project(path: Path) -> Project:
         if not isinstance(models, list) or not all(isinstance(g, str) for g in models):
             raise ProjectError(f"{where}: models must be a list of globs")
         accepts.append(Accept(entry["engine"], entry["rule"], entry["reason"].strip(), tuple(models), path.parent))
-    return Project(path, tuple(engines) if engines is not None else None, poses, check.get("strict"), tuple(accepts))
+    return Project(path, tuple(engines) if engines is not None else None, poses, check.get("strict"), tuple(accepts),
+                   package_paths)

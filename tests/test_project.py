@@ -106,3 +106,52 @@ def test_assert_engines_agree_and_the_plugin_apply_the_project_file(tmp_path):
     assert_engines_agree(root / "urdf" / "leg.urdf", engines=["pytransform3d"], poses=2, project=root / "fkref.toml")
     with pytest.raises(AssertionError, match="fail under --strict"):
         assert_engines_agree(root / "urdf" / "leg.urdf", engines=["pytransform3d"], poses=2, strict=True)
+
+
+ARM_XACRO = """<robot name="arm" xmlns:xacro="http://www.ros.org/wiki/xacro">
+  <xacro:include filename="$(find arm_parts)/part.xacro"/>
+  <link name="base"/>
+  <xacro:part parent="base"/>
+</robot>
+"""
+PART = """<robot xmlns:xacro="http://www.ros.org/wiki/xacro">
+  <xacro:macro name="part" params="parent">
+    <link name="tip"/>
+    <joint name="j" type="revolute"><parent link="${parent}"/><child link="tip"/><origin xyz="0 0 0.5"/>
+      <limit lower="-1" upper="1" effort="1" velocity="1"/></joint>
+  </xacro:macro>
+</robot>
+"""
+
+
+def _packages(tmp_path: Path) -> Path:
+    """A model whose $(find arm_parts) only the project file resolves (no package.xml names it)."""
+    (tmp_path / ".git").mkdir()
+    (tmp_path / "vendor" / "parts").mkdir(parents=True)
+    (tmp_path / "vendor" / "parts" / "part.xacro").write_text(PART)
+    (tmp_path / "arm.urdf.xacro").write_text(ARM_XACRO)
+    (tmp_path / "fkref.toml").write_text('[check]\nengines = ["pinocchio"]\nposes = 4\n'
+                                         'package_paths = { arm_parts = "vendor/parts" }\n')
+    return tmp_path
+
+
+def test_the_project_files_package_paths_resolve_find_in_check_diff_and_assert(tmp_path, capsys, monkeypatch):
+    from fkref.testing import assert_engines_agree
+
+    root = _packages(tmp_path)
+    monkeypatch.chdir(root)
+    assert load_project(root / "fkref.toml").package_paths == {"arm_parts": str(root / "vendor" / "parts")}
+    code, out, err = run_cli(capsys, "check", "arm.urdf.xacro", "--quantities", "fk")
+    assert code == 0, out + err
+    code, out, err = run_cli(capsys, "diff", "arm.urdf.xacro", "arm.urdf.xacro")
+    assert code == 0, out + err
+    assert_engines_agree(root / "arm.urdf.xacro", ["pinocchio"], 4, quantities=["fk"], project=root / "fkref.toml")
+    (root / "fkref.toml").unlink()  # without it, the package is unknown: exit 2, naming it
+    code, _, err = run_cli(capsys, "check", "arm.urdf.xacro", "--engines", "pinocchio")
+    assert code == 2 and "unknown package 'arm_parts'" in err
+
+
+def test_a_package_path_that_is_no_string_is_one_line(tmp_path):
+    (tmp_path / "fkref.toml").write_text("[check]\npackage_paths = { arm_parts = 3 }\n")
+    with pytest.raises(ProjectError, match=r"package_paths.arm_parts = 3: expected a folder"):
+        load_project(tmp_path / "fkref.toml")

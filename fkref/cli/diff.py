@@ -24,10 +24,13 @@ from fkref.errors import FkrefError
 __all__ = ["add_parser", "run", "read_side"]
 
 from fkref.cli.options import EXIT_USAGE, MAX_SEED, UsageError, add_bound_options, int_in, position_rotation
+from fkref.cli.run import project_of
 from fkref.diff.compare import DEFAULT_POSES, DEFAULT_TOLERANCE, diff
 from fkref.diff.render import render_html, render_json, render_markdown, render_text
 
 if TYPE_CHECKING:
+    from collections.abc import Mapping
+
     from fkref.readers.source import ModelSource
     from fkref.robot import Robot
 
@@ -75,15 +78,17 @@ def run(args: argparse.Namespace) -> int:
         return EXIT_USAGE
 
 
-def read_side(text: str, trees: contextlib.ExitStack) -> tuple[ModelSource, Robot]:
-    """One side, read and parsed: a file (or ``-``), or ``REV:PATH`` from its revision's
-    tree (entered on ``trees``), its messages naming it as written."""
+def read_side(text: str, trees: contextlib.ExitStack, package_paths: Mapping[str, str] | None = None
+              ) -> tuple[ModelSource, Robot]:
+    """One side, read and parsed: a file (or ``-``), with ``package_paths`` (the project
+    file's, `fkref.project`), or ``REV:PATH`` from its revision's tree (entered on
+    ``trees``; its packages are the revision's own), its messages naming it as written."""
     from fkref.readers.revision import revision_path, revision_tree
     from fkref.readers.source import read_source
 
     spec = revision_path(text)
     if spec is None:
-        source = read_source(text)
+        source = read_source(text, package_paths=package_paths)
         return source, source.load()
     tree = trees.enter_context(revision_tree(spec))
     try:
@@ -108,8 +113,10 @@ def _run(args: argparse.Namespace) -> int:
     except ReportWriteError as exc:
         raise UsageError(f"fkref diff: {exc}") from None
     with contextlib.ExitStack() as trees:  # a revision's tree lives while its side is read
-        old_src, old = read_side(args.old, trees)
-        new_src, new = read_side(args.new, trees)
+        project = project_of(args)
+        packages = project.package_paths if project is not None else None
+        old_src, old = read_side(args.old, trees, packages)
+        new_src, new = read_side(args.new, trees, packages)
     result = diff(old, new, joint_map=args.map, tolerance=(float(args.tolerance[0]), float(args.tolerance[1])), poses=args.poses, seed=args.seed,
                   strict=args.strict, old_name=old_src.name, new_name=new_src.name)
     renderers = {"json": render_json, "markdown": render_markdown, "html": render_html}

@@ -100,9 +100,11 @@ def read_model(args: argparse.Namespace, xacro_items: list[str]) -> tuple[ModelS
     from fkref.readers.xacro.expand import parse_package_path, split_xacro_args
 
     try:
-        package_paths = dict(parse_package_path(text) for text in args.package_path)
+        given = dict(parse_package_path(text) for text in args.package_path)
     except ValueError as exc:
         raise UsageError(f"fkref: {exc}") from None
+    project = project_of(args)
+    package_paths = {**(project.package_paths if project is not None else {}), **given}  # the command line wins
     xacro_args, rest = split_xacro_args(xacro_items)
     if rest:
         raise UsageError(f"fkref: {rest[0]!r} is not a xacro argument name:=value")
@@ -111,7 +113,7 @@ def read_model(args: argparse.Namespace, xacro_items: list[str]) -> tuple[ModelS
     argv = ["-" if source.name == "<stdin>" else args.urdf, *(f"{k}:={v}" for k, v in xacro_args.items())]
     if fmt is not None:
         argv += ["--format", fmt]
-    for name, folder in package_paths.items():
+    for name, folder in given.items():  # the project's are found again from the model's folder
         argv += ["--package-path", f"{name}={folder}"]
     return source, argv
 

@@ -50,7 +50,8 @@ def assert_engines_agree(
     left out (parts other models include, ``.xml`` files that are not MJCF, ``exclude``
     globs, as ``fkref check DIR --exclude``) are named in the failure's message.
     ``project``: a project file (``fkref.toml``, `fkref.project`) whose ``[[accept]]``ed
-    engine behaviours pass even under ``strict``, and whose ``strict`` applies.
+    engine behaviours pass even under ``strict``, and whose ``strict`` and
+    ``package_paths`` apply.
     ``against``: the model's golden file (``fkref snapshot``, `fkref.snapshot`): any
     difference from it fails too, named (one model only).
     """
@@ -64,7 +65,8 @@ def assert_engines_agree(
         options = CheckOptions.resolve(engines, poses=poses, seed=seed, strict=strict, project=settings,
                                        quantities=tuple(quantities) if quantities is not None else QUANTITIES)
         if not Path(where).is_dir():
-            checked = check_model(read_source(where), options, floating_base=floating_base)
+            packages = settings.package_paths if settings is not None else None
+            checked = check_model(read_source(where, package_paths=packages), options, floating_base=floating_base)
             if failed(checked.report, strict):
                 raise AssertionError("\n".join([f"fkref check {where}: {verdict(checked.report, options)}",
                                                  *worst_entries(checked.report)]))
@@ -78,7 +80,9 @@ def assert_engines_agree(
                                                      *(f"  {d.text()}" for d in moved[:20])]))
             return
         found = model_paths([where], exclude)
-        models = check_models(found.paths, options, floating_base=floating_base, left_out=found.left_out)
+        packages = settings.package_paths if settings is not None else None
+        models = check_models(found.paths, options, floating_base=floating_base, left_out=found.left_out,
+                              read=lambda p: (read_source(p, package_paths=packages), [p]))
     except FkrefError as exc:  # bad input: the one line ``fkref check`` would print
         raise AssertionError(f"fkref check {where} failed: {str(exc).splitlines()[0] if str(exc) else exc!r}") from None
     failing = [p for p in models.read if failed(models.model_report(p), strict)]  # each model as if alone
