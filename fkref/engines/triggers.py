@@ -134,6 +134,15 @@ def non_unit_prismatic_axis(robot: Robot) -> Trigger | None:
     return Trigger(hits, _after(robot, (robot.joint(name) for name, _ in hits)))
 
 
+def missing_axis(robot: Robot) -> Trigger | None:
+    """A URDF joint that moves about or along an axis and has no ``<axis>``: the
+    specification's default is (1, 0, 0); some loaders take (0, 0, 1)."""
+    if robot.format != "urdf":  # MJCF's and SDFormat's defaults differ, and their readers say so
+        return None
+    return _joints_where(robot, lambda j: "no <axis> (the specification's 1 0 0)" if j.type.has_axis
+                         and j.axis_written is None else None)
+
+
 def mimic_on_fixed(robot: Robot) -> Trigger | None:
     """A ``<mimic>`` on a fixed joint, which has no value to copy (some loaders refuse it)."""
     return _joints_where(robot, lambda j: f"mimics {j.mimic.joint!r}" if j.mimic is not None
@@ -151,7 +160,7 @@ def zero_mass_link(robot: Robot) -> Trigger | None:
 
 TRIGGERS: dict[str, Callable[[Robot], Trigger | None]] = {
     f.__name__: f for f in (limits_exclude_zero, continuous_with_limits, mimic_with_limits, multi_component_axis,
-                            non_unit_axis, non_unit_prismatic_axis, mimic_on_fixed, zero_mass_link)
+                            non_unit_axis, non_unit_prismatic_axis, missing_axis, mimic_on_fixed, zero_mass_link)
 }
 
 

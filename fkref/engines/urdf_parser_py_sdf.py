@@ -28,7 +28,8 @@ def load_findings_with_sdf(path: Path, engine: str) -> Findings:
     named = dict(own.named)
     for name, found in shared.named.items():
         named[name] = named.get(name, ()) + found
-    return Findings(own.corpus + shared.corpus, own.outside_corpus + shared.outside_corpus, named, own.seen_with)
+    return Findings(own.corpus + shared.corpus, own.outside_corpus + shared.outside_corpus, named, own.seen_with,
+                    own.rules + shared.rules)
 
 
 def sdf_notes(robot: Robot) -> list[str]:

@@ -94,7 +94,8 @@ def test_every_trigger_fires_on_a_model_made_for_it_and_not_on_a_sound_arm():
                 "mimic_with_limits": "edge/pytransform3d_mimic_limits",
                 "multi_component_axis": "edge/roboticstoolbox_oblique_axis",
                 "non_unit_axis": "edge/axes", "non_unit_prismatic_axis": "edge/pybullet_prismatic_axis",
-                "mimic_on_fixed": "talos_left_arm", "zero_mass_link": "edge/drake_massless_inertia"}
+                "mimic_on_fixed": "talos_left_arm", "zero_mass_link": "edge/drake_massless_inertia",
+                "missing_axis": "edge/axes"}  # l4: kinpy and pytorch-kinematics take z
     assert set(made_for) == set(TRIGGERS)
     for trigger, robot in made_for.items():
         fired = fire(trigger, _robot(robot))

@@ -30,6 +30,7 @@ class KinpyEngine(Engine):
     extra = "kinpy"
     findings = FINDINGS.corpus
     findings_outside_corpus = FINDINGS.outside_corpus
+    rules = FINDINGS.rules
     # Its random models leave out planar and floating joints (unsupported), missing axes
     # (+z there) and non-unit axes (prismatic not normalized): edge/axes.
     support = Support(lacks=PLANAR_AND_FLOATING, missing_axes=False, non_unit_axes=False)

@@ -39,6 +39,7 @@ class PytorchKinematicsEngine(Engine):
     extra = "pytorch-kinematics"
     findings = FINDINGS.corpus
     findings_outside_corpus = FINDINGS.outside_corpus
+    rules = FINDINGS.rules
     # Its joint origins are built in float32 at parse time (even after .to(float64)):
     # measured up to 3e-7 m and 5e-7 rad on example-robot-data; float32 epsilon is 1.2e-7.
     # A float32 rotation (e.g. sin(pi) = -8.7e-8) moves a point 115 m away by 1e-5 m, so
