@@ -41,14 +41,17 @@ every list is sorted or in the order of the tables here.
 from __future__ import annotations
 
 import argparse
+import contextlib
 import dataclasses
 import json
 import os
 import re
 import shutil
+import signal
 import subprocess
 import sys
 import tempfile
+import time
 from collections.abc import Callable, Iterable, Sequence
 from pathlib import Path
 
@@ -210,8 +213,8 @@ DEFECTS: tuple[Defect, ...] = (
                    '        <parent link="panda_hand"/>\n'
                    '        <child link="panda_extra_tcp"/>\n'
                    '    </joint>')),
-    Defect("loop", "a joint that closes a loop (a link with two parents)", "joint 'panda_loop_joint'",
-           ("panda_loop_joint",), "panda_loop_joint makes panda_link7 a second parent of panda_link2: a loop",
+    Defect("loop", "a joint that closes a loop (a link with two parents)",
+           "joint 'panda_loop_joint' (link 'panda_link2' its child)", ("panda_loop_joint", "panda_link2"), "panda_loop_joint makes panda_link7 a second parent of panda_link2: a loop",
            _append('    <joint name="panda_loop_joint" type="fixed">\n'
                    '        <parent link="panda_link7"/>\n'
                    '        <child link="panda_link2"/>\n'
@@ -358,17 +361,53 @@ class Context:
     timeout: float
 
 
-def _run(argv: Sequence[str], case: Case, ctx: Context, cwd: Path | None = None) -> tuple[int | None, str, str]:
-    """``argv`` run on ``case``'s environment: (exit status or None on time-out, stdout, stderr)."""
+# What one run of a tool may print before it is stopped: sdformat's `ign sdf -k` on a
+# loop prints the same warnings without end (gigabytes a minute), which held in memory
+# would end this run. And the address space a peer may take (fkref bounds its own).
+MAX_OUTPUT = 16 * 2**20
+MAX_PEER_MEMORY = 8 * 2**30
+
+
+def _limit_memory() -> None:
+    import resource
+
+    resource.setrlimit(resource.RLIMIT_AS, (MAX_PEER_MEMORY, MAX_PEER_MEMORY))
+
+
+class Stopped(Exception):
+    """A tool stopped by this benchmark: it ran past ``--timeout`` or printed more than
+    `MAX_OUTPUT`; its outcome says why."""
+
+
+def _run(argv: Sequence[str], case: Case, ctx: Context, cwd: Path | None = None,
+         peer: bool = True) -> tuple[int, str, str]:
+    """``argv`` run on ``case``'s environment, its output in files (read up to
+    `MAX_OUTPUT` each): (exit status, stdout, stderr). `Stopped` when it runs past the
+    time-out or prints more than `MAX_OUTPUT`: its process group is killed. A ``peer``
+    gets at most `MAX_PEER_MEMORY` of address space."""
     env = {**os.environ, **case.env, "PYTHONHASHSEED": "0", "NO_COLOR": "1"}
-    try:
-        done = subprocess.run(list(argv), capture_output=True, text=True, errors="replace", env=env,
-                              cwd=cwd or ctx.work, timeout=ctx.timeout, check=False, stdin=subprocess.DEVNULL)
-    except subprocess.TimeoutExpired as timeout:
-        def text(data: str | bytes | None) -> str:
-            return data.decode(errors="replace") if isinstance(data, bytes) else data or ""
-        return None, text(timeout.stdout), text(timeout.stderr)
-    return done.returncode, done.stdout, done.stderr
+    with tempfile.TemporaryFile(dir=ctx.work) as out, tempfile.TemporaryFile(dir=ctx.work) as err:
+        process = subprocess.Popen(list(argv), stdout=out, stderr=err, stdin=subprocess.DEVNULL, env=env,
+                                   cwd=cwd or ctx.work, start_new_session=True,
+                                   preexec_fn=_limit_memory if peer else None)
+        deadline = time.monotonic() + ctx.timeout
+        while True:
+            try:
+                exit = process.wait(timeout=0.2)
+                break
+            except subprocess.TimeoutExpired:
+                printed = os.fstat(out.fileno()).st_size + os.fstat(err.fileno()).st_size
+                if time.monotonic() > deadline or printed > MAX_OUTPUT:
+                    with contextlib.suppress(ProcessLookupError):
+                        os.killpg(process.pid, signal.SIGKILL)
+                    process.wait()
+                    raise Stopped(f"stopped after {ctx.timeout:g} s" if printed <= MAX_OUTPUT else
+                                  f"stopped: printed more than {MAX_OUTPUT >> 20} MiB") from None
+        texts = []
+        for file in (out, err):
+            file.seek(0)
+            texts.append(file.read(MAX_OUTPUT).decode(errors="replace"))
+    return exit, texts[0], texts[1]
 
 
 _ANSI = re.compile(r"\x1b\[[0-9;]*m")
@@ -394,8 +433,6 @@ def _outcome(exit: int | None, findings: Iterable[Finding], refused: bool | None
              engines: Iterable[str] = (), note: str | None = None) -> Outcome:
     found = tuple(findings)
     refused = (exit != 0) if refused is None else refused
-    if exit is None:
-        note = note or "timed out"
     return Outcome(exit, refused, found, tuple(engines), note if note is not None else _first(found))
 
 
@@ -450,7 +487,7 @@ def run_fkref(case: Case, ctx: Context) -> Outcome:
             "--seed", "0", "--no-server", "--no-config"]
     if ctx.engines:
         argv += ["--engines", ctx.engines]
-    exit, _, stderr = _run(argv, case, ctx)
+    exit, _, stderr = _run(argv, case, ctx, peer=False)
     return fkref_outcome(exit, json.loads(out.read_text()) if out.is_file() else None, stderr)
 
 
@@ -639,8 +676,12 @@ def _api(tool: str, model: Callable[[Case, Context], Path] = lambda case, ctx: c
         printed, _, result = stdout.rpartition("\n@@peer@@")
         try:
             said = json.loads(result)
-        except ValueError:
-            return _outcome(exit, _lines(stderr + stdout), refused=True)
+        except ValueError:  # it crashed
+            how = f"signal {-exit}" if exit < 0 else f"exit {exit}"
+            with contextlib.suppress(ValueError):
+                how = f"{signal.Signals(-exit).name}" if exit < 0 else how
+            return _outcome(exit, [Finding("crash", f"crashed ({how})", True), *_chunks(stdout + stderr, keep)],
+                            refused=True)
         findings = [Finding(code, text, True) for code, text in said["found"]]
         findings += _chunks(printed + "\n" + stderr, keep)
         return _outcome(0 if not said["refused"] else (exit or 1), findings, refused=said["refused"])
@@ -828,7 +869,10 @@ def run(tools: Sequence[Tool], ctx: Context, case_names: Sequence[str] | None = 
     todo = [base, *cases] if any(c.defect for c in cases) else cases
     for i, case in enumerate(todo, 1):
         for tool in runnable:
-            outcome = tool.run(case, ctx)
+            try:
+                outcome = tool.run(case, ctx)
+            except Stopped as stopped:
+                outcome = Outcome(None, True, (), (), str(stopped))
             outcomes[tool.name, case.name] = outcome
             progress(f"[{i}/{len(todo)}] {case.name} {tool.name}: exit {outcome.exit}, {len(outcome.findings)} "
                      f"finding(s){', engines ' + str(len(outcome.engines)) if outcome.engines else ''}")
@@ -929,7 +973,7 @@ def markdown(results: Results, command: str, replace: dict[str, str]) -> str:
         for tool in ran:
             outcome = results.outcomes[tool.name, case.name]
             verdict = classify(case.defect, outcome, results.outcomes[tool.name, results.base.name])
-            cells.append(f"{_CELL[verdict]} ({'timeout' if outcome.exit is None else outcome.exit})")
+            cells.append(f"{_CELL[verdict]} ({'stopped' if outcome.exit is None else outcome.exit})")
         mark = "" if case.defect.id in THE_15 else " (variant)"
         out.append(f"| `{case.defect.id}`{mark} | {_escape(case.defect.element)} | " + " | ".join(cells) + " |")
     out += ["", "## Sound models", "",
@@ -974,6 +1018,8 @@ def markdown(results: Results, command: str, replace: dict[str, str]) -> str:
                 said = f"[{new[0].code}] {new[0].text}"
             elif engines:
                 said = "engines: " + ", ".join(engines)
+            elif outcome.exit is None:
+                said = outcome.note
             else:
                 said = "nothing new" + (" (refuses the base too)" if base.refused and outcome.refused else "")
             out.append(f"  - {tool.name}: {_escape(_plain(said, replace)[:160])}")
@@ -1006,7 +1052,8 @@ def main(argv: Sequence[str] | None = None) -> int:
                         help=f"the peers' virtual environment (default {PEERS_VENV}; FKREF_PEERS_VENV)")
     parser.add_argument("--usd-venv", type=Path, default=None,
                         help="urdf-usd-bridge's virtual environment (default: PEERS_VENV-usd)")
-    parser.add_argument("--timeout", type=float, default=900, help="seconds one tool may take on one file")
+    parser.add_argument("--timeout", type=float, default=300,
+                        help="seconds one tool may take on one file (default 300: urdf_validate never ends on a loop)")
     parser.add_argument("--keep", type=Path, metavar="DIR", help="build the set and run in DIR (kept; it must not "
                                                                  "exist) instead of a temporary folder")
     args = parser.parse_args(argv)
