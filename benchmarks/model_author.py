@@ -34,8 +34,22 @@ fkref runs as ``fkref check MODEL --json OUT --poses N`` (the JSON read by
 `fkref_outcome`, tolerant of fields lint gains); the peers run from their own virtual
 environment (``--peers-venv``, never fkref's), each through a small adapter in `PEERS`
 that turns its report into a list of findings. A peer that is not installed is listed
-with the reason (`UNAVAILABLE`). The run is deterministic: fkref's seed is fixed, and
+with its install line (`INSTALL`). The run is deterministic: fkref's seed is fixed, and
 every list is sorted or in the order of the tables here.
+
+The peers, in virtual environments of their own (never fkref's), as measured here::
+
+    python3 -m venv /tmp/peers-venv
+    /tmp/peers-venv/bin/pip install simcheck==0.2.0 isaaclab-robot-doctor==0.1.0 urdf-validator==1.6.0 \
+        mjcf-doctor==0.2.1 urdf-parser-py==0.0.4 yourdfpy==0.0.60 pybullet==3.2.7 cmeel-urdfdom==6.0.0
+    python3 -m venv /tmp/peers-venv-usd   # usd-exchange's pxr and usd-core's cannot share one
+    /tmp/peers-venv-usd/bin/pip install 'urdf-usd-bridge[convert]==0.1.1'
+    apt-get install ignition-tools libsdformat-dev   # sdformat 12's `ign sdf -k` (`gz sdf -k` today)
+
+(simcheck brings mujoco 4.2.0, the version fkref checks.) A tool that runs past
+``--timeout`` or prints more than `MAX_OUTPUT` is stopped and counted as failing the
+file: urdf_validate never ends on a loop, and check_urdf and ``ign sdf -k`` print without
+end on it.
 """
 
 from __future__ import annotations
@@ -276,7 +290,7 @@ def build_cases(folder: Path, defects: Sequence[Defect] = DEFECTS,
                 sound: Sequence[Sound] = SOUND) -> tuple[Case, list[Case]]:
     """The base copy and every case, the defects written under ``folder``: a package tree
     like the installed one (``share/example-robot-data/robots/panda_description/urdf/``,
-    the ``meshes`` folder a link to the installed one)."""
+    its other folders, ``meshes`` and ``srdf``, links to the installed ones)."""
     from fkref import corpus
 
     original = Path(corpus.get(BASE).path)
@@ -287,7 +301,9 @@ def build_cases(folder: Path, defects: Sequence[Defect] = DEFECTS,
     urdf_dir = mirror / description / original.parent.name
     urdf_dir.mkdir(parents=True)
     shutil.copy(package / "package.xml", mirror / "package.xml")
-    (mirror / description / "meshes").symlink_to(package / description / "meshes", target_is_directory=True)
+    for entry in sorted((package / description).iterdir()):  # meshes, srdf, ...: linked
+        if entry.name != original.parent.name:
+            (mirror / description / entry.name).symlink_to(entry, target_is_directory=entry.is_dir())
     text = original.read_text()
     env = {"ROS_PACKAGE_PATH": str(share)}
     base_path = urdf_dir / "base.urdf"
@@ -845,6 +861,29 @@ INSTALL = {
 }
 
 
+def _commit() -> str:
+    """The commit fkref runs from, and whether its files differ from it."""
+    root = Path(__file__).resolve().parent.parent
+    done = subprocess.run(["git", "-C", str(root), "rev-parse", "--short=12", "HEAD"], capture_output=True,
+                          text=True, check=False)
+    if done.returncode != 0:
+        return "an unknown commit"
+    dirty = subprocess.run(["git", "-C", str(root), "status", "--porcelain", "--", "fkref"], capture_output=True,
+                           text=True, check=False).stdout.strip()
+    return f"commit {done.stdout.strip()}" + (" with changes to fkref/ not committed" if dirty else "")
+
+
+def _fkref_engines(ctx: Context) -> str:
+    """The engines fkref ran, with their versions, as its first report lists them."""
+    for report in sorted((ctx.work / "fkref").glob("*.json")):
+        engines = json.loads(report.read_text()).get("engines") or {}
+        ran = [f"{name} {e['version']}" for name, e in sorted(engines.items()) if isinstance(e, dict) and
+               e.get("version")]
+        if ran:
+            return ("`--engines " + ctx.engines + "`: " if ctx.engines else "every installed engine: ") + ", ".join(ran)
+    return f"`--engines {ctx.engines}`" if ctx.engines else "every installed engine"
+
+
 @dataclasses.dataclass
 class Results:
     tools: list[Tool]
@@ -853,6 +892,10 @@ class Results:
     cases: list[Case]
     outcomes: dict[tuple[str, str], Outcome]  # (tool, case) -> what it did; case "base" included
     options: dict[str, str]
+
+    def verdict(self, tool: str, case: Case) -> str:
+        assert case.defect is not None
+        return classify(case.defect, self.outcomes[tool, case.name], self.outcomes[tool, self.base.name])
 
 
 def run(tools: Sequence[Tool], ctx: Context, case_names: Sequence[str] | None = None,
@@ -876,7 +919,7 @@ def run(tools: Sequence[Tool], ctx: Context, case_names: Sequence[str] | None = 
             outcomes[tool.name, case.name] = outcome
             progress(f"[{i}/{len(todo)}] {case.name} {tool.name}: exit {outcome.exit}, {len(outcome.findings)} "
                      f"finding(s){', engines ' + str(len(outcome.engines)) if outcome.engines else ''}")
-    options = {"poses": str(ctx.poses), "engines": ctx.engines or "every installed engine"}
+    options = {"poses": str(ctx.poses), "engines": _fkref_engines(ctx), "commit": _commit()}
     return Results(list(tools), found, base, cases, outcomes, options)
 
 
@@ -938,9 +981,10 @@ def markdown(results: Results, command: str, replace: dict[str, str]) -> str:
         command,
         "```",
         "",
-        f"fkref ran with `--poses {results.options['poses']}` and {results.options['engines']} "
-        "(`--engines` unset), seed 0; the peers ran from a virtual environment of their own "
-        "(the setup is in the script's docstring). "
+        f"fkref ({results.options['commit']}) ran with `--poses {results.options['poses']}` and "
+        f"{results.options['engines']}, "
+        "seed 0; the peers ran from virtual environments of their own (the setup is in the "
+        "script's docstring). "
         f"{len(defects)} planted defects (the {n15} of the issue's count, then the other "
         f"{len(defects) - n15}) in copies of example-robot-data's Panda, and {len(sound)} sound "
         "real models as published.",
@@ -963,6 +1007,31 @@ def markdown(results: Results, command: str, replace: dict[str, str]) -> str:
         c15 = row.the_15
         out.append(f"| {tool.name} | {results.versions[tool.name]} | {c15[NAMED]} | {c15[ENGINE]} | "
                    f"{c15[REFUSED]} | {c15[MISSED]} | {row.all[NAMED]} | {row.passed} of {row.sound} |")
+    fk = next((t for t in ran if t.name == "fkref"), None)
+    if fk is not None and len(ran) > 1:
+        out += ["", "## fkref beside each peer", "",
+                "The defects each names and the other does not (named as the model's, by the rule above), "
+                "and the sound models each fails that the other passes.", "",
+                "| peer | names, fkref does not | fkref names, the peer does not | fails, fkref passes | "
+                "fkref fails, the peer passes |", "|---|---|---|---|---|"]
+        for tool in ran:
+            if tool is fk:
+                continue
+            def named(who: Tool, case: Case) -> bool:
+                return results.verdict(who.name, case) == NAMED
+
+            def passes(who: Tool, case: Case) -> bool:
+                return results.outcomes[who.name, case.name].exit == 0
+
+            only_peer = [c.name for c in defects if named(tool, c) and not named(fk, c)]
+            only_fk = [c.name for c in defects if named(fk, c) and not named(tool, c)]
+            peer_fails = [c.name for c in sound if passes(fk, c) and not passes(tool, c)]
+            fk_fails = [c.name for c in sound if passes(tool, c) and not passes(fk, c)]
+
+            def names(items: list[str]) -> str:
+                return ", ".join(f"`{n}`" for n in items) or "–"
+            out.append(f"| {tool.name} | {names(only_peer)} | {names(only_fk)} | {names(peer_fails)} | "
+                       f"{names(fk_fails)} |")
     out += ["", "## Per defect", "",
             "Each cell: the outcome and the tool's exit status.", "",
             "| defect | element | " + " | ".join(t.name for t in ran) + " |",
@@ -972,7 +1041,7 @@ def markdown(results: Results, command: str, replace: dict[str, str]) -> str:
         cells = []
         for tool in ran:
             outcome = results.outcomes[tool.name, case.name]
-            verdict = classify(case.defect, outcome, results.outcomes[tool.name, results.base.name])
+            verdict = results.verdict(tool.name, case)
             cells.append(f"{_CELL[verdict]} ({'stopped' if outcome.exit is None else outcome.exit})")
         mark = "" if case.defect.id in THE_15 else " (variant)"
         out.append(f"| `{case.defect.id}`{mark} | {_escape(case.defect.element)} | " + " | ".join(cells) + " |")
@@ -985,7 +1054,9 @@ def markdown(results: Results, command: str, replace: dict[str, str]) -> str:
         for tool in ran:
             outcome = results.outcomes[tool.name, case.name]
             cells.append("pass" if outcome.exit == 0 else f"**fail** ({outcome.exit})")
-        out.append(f"| {case.name} | `{_escape(_plain(str(case.path), replace))}` | " + " | ".join(cells) + " |")
+        shown = case.path.relative_to(case.package[1].parent) if case.package else \
+            str(case.path).rpartition("site-packages/")[2]
+        out.append(f"| {case.name} | `{_escape(str(shown))}` | " + " | ".join(cells) + " |")
     out += ["", "### Why a sound model fails", "",
             "Each tool's first warning or error on each sound model it fails.", ""]
     for tool in ran:
@@ -1006,6 +1077,7 @@ def markdown(results: Results, command: str, replace: dict[str, str]) -> str:
     for case in defects:
         assert case.defect is not None
         out.append(f"- `{case.defect.id}`")
+        here = {**replace, str(case.path): case.path.name}
         for tool in ran:
             outcome = results.outcomes[tool.name, case.name]
             base = results.outcomes[tool.name, results.base.name]
@@ -1022,7 +1094,7 @@ def markdown(results: Results, command: str, replace: dict[str, str]) -> str:
                 said = outcome.note
             else:
                 said = "nothing new" + (" (refuses the base too)" if base.refused and outcome.refused else "")
-            out.append(f"  - {tool.name}: {_escape(_plain(said, replace)[:160])}")
+            out.append(f"  - {tool.name}: {_escape(_plain(said, here)[:160])}")
     out += ["", "## The tools", "", "| tool | how it was run |", "|---|---|"]
     out += [f"| {t.name} | {t.how} |" for t in ran]
     missing = [t for t in results.tools if not results.versions.get(t.name)]
