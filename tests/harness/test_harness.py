@@ -76,13 +76,15 @@ def test_engines_lists_every_engine(capsys):
 @pytest.mark.slow(reason="every engine in workers")
 def test_check_gives_a_verdict_and_plain_words(capsys):
     code, out, _ = run_cli(capsys, "check", str(EDGE / "axes.urdf"), "--poses", "16")
-    assert code == 1
-    assert "pytorch-kinematics   " in out and "disagree" in out
+    # Every disagreement is a known behaviour axes.urdf sets off (a missing <axis>, a
+    # non-unit prismatic axis): explained by the engines' rules, so the check passes.
+    assert code == 0, out
+    assert "pytorch-kinematics   " in out and "disagree" in out and "[explained: AXIS_DEFAULT_Z]" in out
     assert "reads the missing <axis> of missing_axis_revolute, missing_axis_prismatic as +z" in out
     assert "moves prismatic joints by q * |axis|" in out
     assert "minimal reproducer (pytorch-kinematics FK): fkref fk" in out
     verdict = next(line for line in out.splitlines() if line.startswith("Verdict: "))
-    assert "pytorch-kinematics disagrees with the reference" in verdict
+    assert "pytorch-kinematics on FK by its known behaviour AXIS_DEFAULT_Z" in verdict
     # yourdfpy's disagreement is its known behaviour, which this model's non-unit prismatic axes set off
     assert "yourdfpy on FK by its known behaviour PRISMATIC_AXIS_NOT_NORMALIZED" in verdict
 

@@ -338,7 +338,7 @@ def test_a_printed_reproducer_is_safe_to_paste(tmp_path, capsys):
     path = tmp_path / "axes $(touch pwned).urdf"
     path.write_text(text)
     code, out, _ = run_cli(capsys, "check", str(path), "--engines", "pytorch-kinematics", "--poses", "8")
-    assert code == 1
+    assert code == 0, out  # explained (AXIS_DEFAULT_Z), and still reproduced
     line = next(line for line in out.splitlines() if "minimal reproducer (pytorch-kinematics FK):" in line)
     command = line.split("): ", 1)[1].split("  -> ")[0]
     argv = shlex.split(command)
