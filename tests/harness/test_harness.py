@@ -195,7 +195,11 @@ def test_corpus_writes_all_four_reports(edge_report):
     html = (out / "report.html").read_text()
     assert html.startswith("<!DOCTYPE html>") and html.count("<svg") >= 9 and "http" not in html.split("<body>")[1]
     junit = ET.parse(out / "junit.xml").getroot()
-    assert len(junit.findall("testcase")) == len(report["results"]) and junit.get("failures") == "0"
+    # A quantity an engine computes none of is not applicable: no test case (the suite's system-out lists it).
+    not_applicable = [r for r in report["results"] if r["status"] == "unsupported"
+                      and str(r.get("reason", "")).startswith(f"{r['engine']} computes no")]
+    assert not_applicable and len(junit.findall("testcase")) == len(report["results"]) - len(not_applicable)
+    assert junit.get("failures") == "0"
 
 
 def test_baseline_catches_an_injected_regression(tmp_path, capsys):
