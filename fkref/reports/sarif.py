@@ -27,12 +27,11 @@ from fkref.reports.markdown import incomplete_line
 __all__ = ["Found", "findings", "render", "locations"]
 
 SCHEMA_URI = "https://json.schemastore.org/sarif-2.1.0.json"
-_ENGINE_RULES = {
+_ENGINE_RULES = {  # by `fkref.engines.status.Status`
     "disagree": "an engine's numbers differ from the reference's beyond its tolerance",
     "load_failed": "an engine refuses or cannot load the model",
-    "crash": "an engine crashed on the model",
-    "timeout": "an engine ran past the case's timeout",
-    "invalid": "fkref rejects the model",
+    "crashed": "an engine crashed on the model, or its worker died or hung",
+    "invalid": "fkref rejects the model, or FK overflows on it",
     "fkref_error": "fkref itself failed (fkref's bug, not the engine's)",
 }
 

@@ -142,3 +142,10 @@ def test_check_prints_annotations_at_the_models_line_under_github_actions(tmp_pa
     assert [(level, p["file"], p["line"], p["col"]) for level, p, _ in commands] == [("warning", "arm.urdf", "5", "5")]
     [record] = loader.load_sarif_file(str(tmp_path / "out.sarif")).get_records()
     assert (record["Location"], record["Line"], record["Code"]) == ("arm.urdf", 5, "lint/axis_not_unit")
+
+
+def test_every_failing_status_has_a_rule_description():
+    from fkref.harness.verdict import FAILING_STATUSES
+
+    for status in FAILING_STATUSES:
+        assert sarif._rule(f"engine/{status}")["shortDescription"]["text"] != f"engine/{status}", status
