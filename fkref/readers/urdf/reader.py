@@ -113,10 +113,16 @@ def _weighs(link: Link, has_inertial: bool) -> bool:
         return True
     if link.mass < _MJMINVAL:
         return False
+    return _principal_moments(link.inertia)[0] >= _MJMINVAL
+
+
+def _principal_moments(inertia: tuple[float, float, float, float, float, float]) -> tuple[float, float, float]:
+    """The principal moments of (ixx, ixy, ixz, iyy, iyz, izz) [kg m^2], ascending."""
     import numpy as np
 
-    ixx, ixy, ixz, iyy, iyz, izz = link.inertia
-    return bool(np.linalg.eigvalsh(np.array([[ixx, ixy, ixz], [ixy, iyy, iyz], [ixz, iyz, izz]]))[0] >= _MJMINVAL)
+    ixx, ixy, ixz, iyy, iyz, izz = inertia
+    a, b, c = np.linalg.eigvalsh(np.array([[ixx, ixy, ixz], [ixy, iyy, iyz], [ixz, iyz, izz]]))
+    return float(a), float(b), float(c)
 
 
 def _lint_moving_massless(ctx: _Context, elements: list[ET.Element], links: tuple[Link, ...],
@@ -216,11 +222,8 @@ def _lint_inertial(ctx: _Context, inertial: ET.Element, where: str, mass: float 
     if any(v is None for v in values.values()):
         return None, rigid  # missing or not a number: engines say so; FK does not need it
     ixx, ixy, ixz, iyy, iyz, izz = (float(values[k]) for k in _INERTIA_KEYS)  # type: ignore[arg-type]
-    import numpy as np
-
-    moments = np.linalg.eigvalsh(np.array([[ixx, ixy, ixz], [ixy, iyy, iyz], [ixz, iyz, izz]]))
-    scale = max(1e-300, float(np.max(np.abs(moments))))
-    a, b, c = (float(m) for m in moments)
+    a, b, c = _principal_moments((ixx, ixy, ixz, iyy, iyz, izz))
+    scale = max(1e-300, abs(a), abs(c))
     rigid = rigid and a >= -1e-12 * scale and a + b >= c * (1 - 1e-9)
     if a < -1e-12 * scale:
         ctx.warn("inertia_invalid", element, f"{where} <inertia>",
